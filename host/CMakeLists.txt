@@ -1,0 +1,20 @@
+# furgather_core: everything but main(), linked by the tool and by the tests.
+add_library(furgather_core STATIC
+    vk/check.cpp
+    vk/context.cpp
+    vk/buffer.cpp
+    vk/one_shot.cpp
+    vk/pipeline.cpp
+    vk/command_batch.cpp
+    vk/spirv_registry.cpp
+    cli/devices_command.cpp
+)
+target_include_directories(furgather_core PUBLIC
+    "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/shaders/shared")
+target_link_libraries(furgather_core PUBLIC Vulkan::Vulkan glm::glm PRIVATE furgather_warnings)
+target_compile_definitions(furgather_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE
+    FURGATHER_VERSION="${PROJECT_VERSION}")
+furgather_embed_shaders(furgather_core PRODUCT)
+
+add_executable(furgather cli/main.cpp)
+target_link_libraries(furgather PRIVATE furgather_core furgather_warnings)

@@ -1,0 +1,79 @@
+// furgather: the command-line entry point. Each subcommand lives in its own file under cli/;
+// this file only routes and turns exceptions into exit codes (core/error.h).
+#include "cli/devices_command.h"
+#include "core/error.h"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage =
+    "usage: furgather [--device NAME|INDEX] <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  devices              list Vulkan devices with their limits; * marks the one used\n"
+    "\n"
+    "options:\n"
+    "  --device NAME|INDEX  run on this device (also FURGATHER_DEVICE); default: the best GPU,\n"
+    "                       else Mesa's lavapipe on the CPU\n"
+    "  --help               this text\n"
+    "  --version            the version\n"
+    "\n"
+    "exit codes: 0 success, 2 bad usage or input (or no Vulkan device), 3 device failure\n";
+
+int run(std::vector<std::string> args) {
+    std::string command;
+    std::vector<std::string> rest;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (a == "--version") {
+            std::printf("furgather %s\n", FURGATHER_VERSION);
+            return 0;
+        }
+        if (a == "--device") {
+            if (i + 1 == args.size()) throw fg::UsageError("--device needs a NAME or an INDEX");
+            // Passed on through the environment so every Context in the process sees it.
+            setenv("FURGATHER_DEVICE", args[++i].c_str(), 1);
+            continue;
+        }
+        if (command.empty() && !a.starts_with("-")) {
+            command = a;
+            continue;
+        }
+        rest.push_back(a);
+    }
+    if (command.empty()) throw fg::UsageError("no command given");
+    if (command == "devices") {
+        if (!rest.empty()) throw fg::UsageError("devices takes no options, got '" + rest[0] + "'");
+        return fg::cli::devices_command(stdout);
+    }
+    throw fg::UsageError("unknown command '" + command + "'");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const fg::UsageError& e) {
+        std::fprintf(stderr, "furgather: %s\n\n%s", e.what(), kUsage);
+        return fg::kExitInput;
+    } catch (const fg::InputError& e) {
+        std::fprintf(stderr, "furgather: %s\n", e.what());
+        return fg::kExitInput;
+    } catch (const fg::DeviceError& e) {
+        std::fprintf(stderr, "furgather: %s\n", e.what());
+        return e.no_device() ? fg::kExitInput : fg::kExitDevice;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "furgather: internal error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,84 @@
+#pragma once
+// Device buffers with their memory, and texel-buffer views over them. On a device whose
+// device-local memory is also host-visible and coherent (lavapipe, UMA GPUs) a buffer is mapped
+// and written in place; elsewhere uploads and readbacks go through a staging buffer.
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace fg::vk {
+
+class Context;
+
+enum class MemoryUse {
+    Device,   // read and written by shaders; host access through staging where needed
+    Readback, // host-visible, written by copies, read by the host
+};
+
+class Buffer {
+public:
+    Buffer() = default;
+    Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use,
+           const std::string& name);
+    ~Buffer();
+    Buffer(Buffer&& o) noexcept;
+    Buffer& operator=(Buffer&& o) noexcept;
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    const std::string& name() const { return name_; }
+    bool valid() const { return buffer_ != VK_NULL_HANDLE; }
+
+    // Host -> buffer at `offset` (staging when the memory is not mappable). Waits for the copy.
+    void upload(const void* data, VkDeviceSize bytes, VkDeviceSize offset = 0);
+    template <class T> void upload(std::span<const T> data) {
+        upload(data.data(), data.size_bytes());
+    }
+    // Buffer -> host. Waits for the copy; the caller must have waited for writing shaders.
+    void download(void* data, VkDeviceSize bytes, VkDeviceSize offset = 0) const;
+    template <class T> std::vector<T> download_all() const {
+        std::vector<T> out(static_cast<std::size_t>(size_ / sizeof(T)));
+        download(out.data(), out.size() * sizeof(T));
+        return out;
+    }
+
+private:
+    void release();
+    Context* ctx_ = nullptr;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize size_ = 0;
+    VkDeviceSize allocation_size_ = 0;
+    void* mapped_ = nullptr;
+    std::string name_;
+};
+
+// A uniform texel buffer view: texelFetch on a (u|i)samplerBuffer, which lavapipe reads about 7x
+// faster than a storage buffer (DESIGN.md section 3). The whole view must fit
+// maxTexelBufferElements.
+class TexelView {
+public:
+    TexelView() = default;
+    TexelView(Context& ctx, const Buffer& buffer, VkFormat format, const std::string& name);
+    ~TexelView();
+    TexelView(TexelView&& o) noexcept;
+    TexelView& operator=(TexelView&& o) noexcept;
+    TexelView(const TexelView&) = delete;
+    TexelView& operator=(const TexelView&) = delete;
+    VkBufferView handle() const { return view_; }
+
+private:
+    Context* ctx_ = nullptr;
+    VkBufferView view_ = VK_NULL_HANDLE;
+};
+
+// Bytes per texel of the formats furgather uses for texel buffers.
+uint32_t texel_size(VkFormat format);
+
+} // namespace fg::vk

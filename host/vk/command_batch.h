@@ -1,0 +1,57 @@
+#pragma once
+// A sequence of compute passes recorded into one command buffer, each optionally timed with
+// GPU timestamps, with a full compute/transfer barrier between consecutive commands (the passes
+// of a render are dependent, so finer barriers would buy nothing). Submitted once, waited for.
+#include "vk/one_shot.h"
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fg::vk {
+
+class Buffer;
+class DescriptorSet;
+
+struct PassTiming {
+    std::string label;
+    double milliseconds = 0.0; // 0 where the device has no timestamps
+};
+
+class CommandBatch {
+public:
+    CommandBatch(Context& ctx, const std::string& name, uint32_t max_timed_passes = 64);
+    ~CommandBatch();
+    CommandBatch(const CommandBatch&) = delete;
+    CommandBatch& operator=(const CommandBatch&) = delete;
+
+    // Dispatches `groups` workgroups of the set's pipeline. A non-null label times the pass.
+    void dispatch(const DescriptorSet& set, const void* push, uint32_t push_bytes, uint32_t groups_x,
+                  uint32_t groups_y = 1, uint32_t groups_z = 1, const char* label = nullptr);
+    template <class Push>
+    void dispatch(const DescriptorSet& set, const Push& push, uint32_t groups_x,
+                  uint32_t groups_y = 1, uint32_t groups_z = 1, const char* label = nullptr) {
+        dispatch(set, &push, sizeof(Push), groups_x, groups_y, groups_z, label);
+    }
+    void fill(const Buffer& buffer, uint32_t value);
+
+    void submit_and_wait();
+    const std::vector<PassTiming>& timings() const { return timings_; }
+
+private:
+    void barrier();
+    Context& ctx_;
+    OneShot cmd_;
+    VkQueryPool queries_ = VK_NULL_HANDLE;
+    uint32_t max_timed_ = 0;
+    std::vector<PassTiming> timings_;
+};
+
+// Workgroups needed to cover `items` with groups of `group_size`.
+inline uint32_t group_count(uint64_t items, uint32_t group_size) {
+    return static_cast<uint32_t>((items + group_size - 1) / group_size);
+}
+
+} // namespace fg::vk

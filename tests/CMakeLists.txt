@@ -1,0 +1,36 @@
+# One GoogleTest program, furgather_tests, run by ctest with every test pinned to Mesa's
+# lavapipe and the Khronos validation layer on: a validation message fails the test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB FURGATHER_LAVAPIPE_ICD "/usr/share/vulkan/icd.d/lvp_icd.*.json")
+if(NOT FURGATHER_LAVAPIPE_ICD)
+    message(FATAL_ERROR "lavapipe's ICD manifest is missing: run tools/install-deps")
+endif()
+list(GET FURGATHER_LAVAPIPE_ICD 0 FURGATHER_LAVAPIPE_ICD)
+
+add_executable(furgather_tests
+    test_main.cpp
+    gpu.cpp
+    cli_test.cpp
+    vk/runtime_test.cpp
+    vk/validation_test.cpp
+)
+target_link_libraries(furgather_tests PRIVATE furgather_core furgather_warnings GTest::gtest)
+target_include_directories(furgather_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(furgather_tests PRIVATE
+    FURGATHER_EXE="$<TARGET_FILE:furgather>"
+    FURGATHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+add_dependencies(furgather_tests furgather)
+furgather_embed_shaders(furgather_tests TEST)
+
+# The environment every test runs in; also what README's single-test command sets.
+set(FURGATHER_TEST_ENV
+    "VK_DRIVER_FILES=${FURGATHER_LAVAPIPE_ICD}"
+    "VK_ICD_FILENAMES=${FURGATHER_LAVAPIPE_ICD}"
+    "FURGATHER_DEVICE="
+    "XDG_RUNTIME_DIR=/tmp")
+gtest_discover_tests(furgather_tests
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600)
