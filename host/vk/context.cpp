@@ -114,8 +114,9 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
         info.unusable_reason = "needs Vulkan 1.2";
     else if (compute_queue_family(pd) < 0)
         info.unusable_reason = "has no compute queue";
-    else if (!f12.scalarBlockLayout || !f12.hostQueryReset)
-        info.unusable_reason = "lacks scalarBlockLayout or hostQueryReset";
+    else if (!f12.scalarBlockLayout || !f12.hostQueryReset || !f12.shaderBufferInt64Atomics ||
+             !features.features.shaderInt64)
+        info.unusable_reason = "lacks scalarBlockLayout, hostQueryReset or 64-bit buffer atomics";
     info.usable = info.unusable_reason.empty();
     return info;
 }
@@ -258,7 +259,10 @@ Context::Context(const ContextOptions& options) : validation_(options.validation
         VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
         f12.scalarBlockLayout = VK_TRUE;
         f12.hostQueryReset = VK_TRUE;
+        // 64-bit atomicMin resolves hair visibility (depth | primitive) order-independently.
+        f12.shaderBufferInt64Atomics = VK_TRUE;
         VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+        features2.features.shaderInt64 = VK_TRUE;
         features2.pNext = &f12;
         VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
         dci.pNext = &features2;
