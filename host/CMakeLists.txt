@@ -8,10 +8,22 @@ add_library(furgather_core STATIC
     vk/command_batch.cpp
     vk/spirv_registry.cpp
     cli/devices_command.cpp
+    image/image.cpp
+    image/atomic_file.cpp
+    image/exr_writer.cpp
+    image/exr_reader.cpp
+    image/hdr_reader.cpp
+    image/tone_map.cpp
+    image/png_writer.cpp
+    image/environment.cpp
+    image/environment_radiance.cpp
+    image/gpu_environment.cpp
+    image/compare.cpp
 )
 target_include_directories(furgather_core PUBLIC
     "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/shaders/shared")
 target_link_libraries(furgather_core PUBLIC Vulkan::Vulkan glm::glm PRIVATE furgather_warnings)
+target_link_libraries(furgather_core PRIVATE OpenEXR::OpenEXR PNG::PNG)
 target_compile_definitions(furgather_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE
     FURGATHER_VERSION="${PROJECT_VERSION}")
 furgather_embed_shaders(furgather_core PRODUCT)

@@ -15,8 +15,17 @@ add_executable(furgather_tests
     cli_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
+    image/atomic_file_test.cpp
+    image/exr_test.cpp
+    image/hdr_test.cpp
+    image/png_test.cpp
+    image/environment_test.cpp
+    image/environment_gpu_test.cpp
+    image/compare_test.cpp
 )
 target_link_libraries(furgather_tests PRIVATE furgather_core furgather_warnings GTest::gtest)
+# The image tests read back what furgather wrote with the libraries themselves.
+target_link_libraries(furgather_tests PRIVATE OpenEXR::OpenEXR PNG::PNG)
 target_include_directories(furgather_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(furgather_tests PRIVATE
     FURGATHER_EXE="$<TARGET_FILE:furgather>"
