@@ -8,6 +8,11 @@ add_library(furgather_core STATIC
     vk/command_batch.cpp
     vk/spirv_registry.cpp
     cli/devices_command.cpp
+    model/cone_shell_ref.cpp
+    model/raised_triangular_ref.cpp
+    model/kajiya_kay_ref.cpp
+    model/frame_ref.cpp
+    model/strand_samples_ref.cpp
     image/image.cpp
     image/atomic_file.cpp
     image/exr_writer.cpp

@@ -10,4 +10,12 @@ furgather_shader(NAME test_environment_eval SOURCE tests/environment_eval.comp T
 furgather_shader(NAME test_environment_eval_specialized SOURCE tests/environment_eval.comp
                  DEFINES FG_TEST_SPECIALIZED TEST)
 
+# --- hair lobes (shaders/lib/cone_shell.glsl, raised_triangular.glsl, kajiya_kay.glsl,
+#     frame.glsl, strand_samples.glsl) ---
+furgather_shader(NAME test_lobe_eval SOURCE tests/lobe_eval.comp TEST)
+furgather_shader(NAME test_lobe_eval_compact SOURCE tests/lobe_eval.comp DEFINES LOBE_EVAL_COMPACT=1 TEST)
+furgather_shader(NAME test_lobe_math_eval SOURCE tests/lobe_math_eval.comp TEST)
+furgather_shader(NAME test_frame_eval SOURCE tests/frame_eval.comp TEST)
+furgather_shader(NAME test_strand_samples_eval SOURCE tests/strand_samples_eval.comp TEST)
+
 furgather_shader_targets()

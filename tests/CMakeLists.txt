@@ -15,6 +15,11 @@ add_executable(furgather_tests
     cli_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
+    model/raised_triangular_test.cpp
+    model/cone_shell_test.cpp
+    model/lobe_integral_test.cpp
+    model/frame_test.cpp
+    model/strand_samples_test.cpp
     image/atomic_file_test.cpp
     image/exr_test.cpp
     image/hdr_test.cpp

@@ -1,0 +1,114 @@
+// Per-strand canonical sample sets (DESIGN.md 1.6): every shading point of a strand, in every
+// frame, uses the same (xi1, xi2) set, seeded by the strand id and a stream (lobe), rotated into
+// its own frame by the caller. Integer arithmetic only (32-bit, umulExtended for one 24x24-bit
+// product), so every device computes the same bits; host/model/strand_samples_ref.h is the same
+// code in C++ and the tests compare the two bit for bit.
+//
+// The set is a randomized correlated multi-jittered set (after Kensler 2013, "Correlated
+// multi-jittered sampling"), for any n in [1, kStrandSamplesMax]: with n = m k, m the largest
+// divisor of n not above sqrt(n), sample s = b m + a (column a < m, row b < k) lies in
+//     xi1 stratum a k + sigma(b)   and   xi2 stratum b m + tau(a)   (strata of width 1/n),
+// sigma, tau seeded permutations of [0, k) and [0, m), jittered uniformly inside the stratum.
+// Guaranteed: each of the n strata of xi1 and each of the n strata of xi2 holds exactly one
+// sample (n-rooks), and each cell of the m x k grid holds exactly one sample (multi-jitter;
+// for prime n, m = 1 and this is the n-rooks property alone). Values are 24-bit fixed point,
+// xi = u 2^-24 with u an integer, so they lie in [0, 1) and in their stratum exactly.
+#ifndef FG_STRAND_SAMPLES_GLSL
+#define FG_STRAND_SAMPLES_GLSL
+#include "lobe_layout.h"
+
+// lowbias32 (C. Wellons, hash-prospector): xorshift-multiply rounds, full avalanche.
+uint strand_hash(uint x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+uint strand_hash2(uint a, uint b) { return strand_hash(a ^ strand_hash(b + 0x9e3779b9u)); }
+
+// The top 24 bits as a float in [0, 1): exact.
+float strand_unit_float(uint u) { return float(u >> 8) * (1.0 / 16777216.0); }
+
+// An i.i.d.-looking uniform pair for sample i of stream `seed` (tests, jitter): not stratified.
+vec2 strand_hash_xi(uint seed, uint i) {
+    uint h = strand_hash2(seed, i);
+    return vec2(strand_unit_float(h), strand_unit_float(strand_hash(h ^ 0x5bd1e995u)));
+}
+
+// A seeded permutation of [0, len): a bijection of the smallest power-of-two domain that
+// covers len (xor, odd multiply, xorshift, add: each invertible mod 2^w), cycle-walked into
+// [0, len). The walk ends: i lies on a cycle of the bijection that contains i itself.
+uint strand_permute(uint i, uint len, uint seed) {
+    if (len <= 1u) return 0u;
+    int w = findMSB(len - 1u) + 1;
+    uint mask = (1u << uint(w)) - 1u;
+    uint half_w = uint(w + 1) / 2u;
+    uint k0 = strand_hash(seed);
+    uint k1 = strand_hash(k0);
+    uint x = i;
+    do {
+        x = (x ^ k0) & mask;
+        x = (x * 0xe170893du) & mask;
+        x ^= x >> half_w;
+        x = (x + k1) & mask;
+        x = (x * 0x0929eb3fu) & mask;
+        x ^= (x & mask) >> 1;
+        x = (x * (k0 | 1u)) & mask;
+        x ^= x >> half_w;
+    } while (x >= len);
+    return x;
+}
+
+struct StrandSampleSet {
+    uint seed;
+    uint n; // samples in the set
+    uint m; // columns: the largest divisor of n not above sqrt(n)
+    uint k; // rows: n / m
+};
+
+StrandSampleSet strand_sample_set(uint strand_id, uint stream, uint n) {
+    StrandSampleSet set;
+    set.n = clamp(n, 1u, kStrandSamplesMax);
+    set.seed = strand_hash2(strand_id, stream * 0x68e31da4u + 0x1b873593u);
+    uint r = uint(sqrt(float(set.n)));
+    while (r * r > set.n) --r;
+    while ((r + 1u) * (r + 1u) <= set.n) ++r;
+    uint m = r;
+    while (set.n % m != 0u) --m;
+    set.m = m;
+    set.k = set.n / m;
+    return set;
+}
+
+// 24-bit fixed-point u in stratum j of n (width 2^24 / n): u in [ceil(j 2^24 / n),
+// ceil((j + 1) 2^24 / n)), picked by the 24-bit jitter d. j rB < n^2 <= 2^30: no overflow.
+uint strand_stratum_fixed(uint j, uint n, uint d) {
+    const uint kB = 16777216u; // 2^24
+    uint qB = kB / n, rB = kB % n;
+    uint lo = j * qB + (j * rB + n - 1u) / n;
+    uint hi = (j + 1u) * qB + ((j + 1u) * rB + n - 1u) / n;
+    uint msb, lsb;
+    umulExtended(d, hi - lo, msb, lsb);
+    return lo + ((msb << 8) | (lsb >> 24));
+}
+
+// Sample i (0 <= i < n) as 24-bit fixed point: xi = u * 2^-24.
+uvec2 strand_sample_fixed(StrandSampleSet set, uint i) {
+    uint a = i % set.m, b = i / set.m;
+    uint sx = a * set.k + strand_permute(b, set.k, set.seed ^ 0xa511e9b3u);
+    uint sy = b * set.m + strand_permute(a, set.m, set.seed ^ 0x63d83595u);
+    uint h = strand_hash2(set.seed, i);
+    uint dx = h >> 8;
+    uint dy = strand_hash(h ^ 0x2c1b3c6du) >> 8;
+    return uvec2(strand_stratum_fixed(sx, set.n, dx), strand_stratum_fixed(sy, set.n, dy));
+}
+
+vec2 strand_sample(StrandSampleSet set, uint i) {
+    uvec2 u = strand_sample_fixed(set, i);
+    return vec2(u) * (1.0 / 16777216.0);
+}
+
+#endif
