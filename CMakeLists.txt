@@ -19,10 +19,12 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # Warnings are errors in every build type; the flags live on one interface target so that
 # third-party headers (included as SYSTEM) stay out of it. -Wno-missing-field-initializers: the
 # Vulkan idiom `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};` value-initializes the rest on purpose.
+# -Wno-restrict: GCC 12 at -O3 reports impossible overlaps inside libstdc++'s std::string
+# (GCC bug 105329), a false positive that would break release builds only.
 add_library(furgather_warnings INTERFACE)
 target_compile_options(furgather_warnings INTERFACE
     -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
-    -Wno-missing-field-initializers -Werror)
+    -Wno-missing-field-initializers -Wno-restrict -Werror)
 if(FURGATHER_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)

@@ -1,6 +1,8 @@
 // furgather: the command-line entry point. Each subcommand lives in its own file under cli/;
 // this file only routes and turns exceptions into exit codes (core/error.h).
 #include "cli/devices_command.h"
+#include "cli/inspect_command.h"
+#include "cli/render_command.h"
 #include "core/error.h"
 
 #include <cstdio>
@@ -15,7 +17,11 @@ const char* kUsage =
     "usage: furgather [--device NAME|INDEX] <command> [options]\n"
     "\n"
     "commands:\n"
+    "  render [SCENE]       render a scene (default: the built-in furball) to OpenEXR and PNG;\n"
+    "                       'furgather render --help' lists its options\n"
     "  devices              list Vulkan devices with their limits; * marks the one used\n"
+    "  inspect [SCENE]      what a scene loads to: counts, bounds, dropped items, strand\n"
+    "                       preprocessing, BVH statistics, GPU memory (default: built-in furball)\n"
     "\n"
     "options:\n"
     "  --device NAME|INDEX  run on this device (also FURGATHER_DEVICE); default: the best GPU,\n"
@@ -31,7 +37,7 @@ int run(std::vector<std::string> args) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") {
-            std::fputs(kUsage, stdout);
+            std::fputs(command == "render" ? fg::cli::kRenderUsage : kUsage, stdout);
             return 0;
         }
         if (a == "--version") {
@@ -54,6 +60,14 @@ int run(std::vector<std::string> args) {
     if (command == "devices") {
         if (!rest.empty()) throw fg::UsageError("devices takes no options, got '" + rest[0] + "'");
         return fg::cli::devices_command(stdout);
+    }
+    if (command == "render") return fg::cli::render_command(rest, stdout, stderr);
+    if (command == "inspect") {
+        if (rest.size() > 1 || (rest.size() == 1 && rest[0].starts_with("-")))
+            throw fg::UsageError("inspect takes one scene file, got '" + rest.back() + "'");
+        return fg::cli::inspect_command(
+            rest.empty() ? std::nullopt : std::optional<std::filesystem::path>(rest[0]), stdout,
+            stderr);
     }
     throw fg::UsageError("unknown command '" + command + "'");
 }

@@ -5,6 +5,7 @@
 #include "vk/context.h"
 #include "vk/one_shot.h"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -182,6 +183,27 @@ TexelView& TexelView::operator=(TexelView&& o) noexcept {
     ctx_ = std::exchange(o.ctx_, nullptr);
     view_ = std::exchange(o.view_, VK_NULL_HANDLE);
     return *this;
+}
+
+} // namespace fg::vk
+
+namespace fg::vk {
+
+TexelBuffer TexelBuffer::create(Context& ctx, const void* data, std::size_t bytes, VkFormat format,
+                                const std::string& name, VkBufferUsageFlags extra_usage) {
+    const std::size_t texel = texel_size(format);
+    const std::size_t size = std::max(bytes, texel);
+    TexelBuffer t;
+    t.buffer = Buffer(ctx, size, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | extra_usage,
+                      MemoryUse::Device, name);
+    if (bytes) {
+        t.buffer.upload(data, bytes);
+    } else {
+        const std::vector<char> zero(texel, 0);
+        t.buffer.upload(zero.data(), texel);
+    }
+    t.view = TexelView(ctx, t.buffer, format, name + " view");
+    return t;
 }
 
 } // namespace fg::vk

@@ -78,6 +78,21 @@ private:
     VkBufferView view_ = VK_NULL_HANDLE;
 };
 
+// A read-mostly array behind a uniform texel buffer view: the common case for scene data.
+struct TexelBuffer {
+    Buffer buffer;
+    TexelView view;
+    // Uploads `bytes` (at least one texel: an empty array gets one zero texel, since every
+    // binding must hold a valid view). `extra_usage` adds e.g. STORAGE for buffers a pass writes.
+    static TexelBuffer create(Context& ctx, const void* data, std::size_t bytes, VkFormat format,
+                              const std::string& name, VkBufferUsageFlags extra_usage = 0);
+    template <class T>
+    static TexelBuffer create(Context& ctx, std::span<const T> data, VkFormat format,
+                              const std::string& name, VkBufferUsageFlags extra_usage = 0) {
+        return create(ctx, data.data(), data.size_bytes(), format, name, extra_usage);
+    }
+};
+
 // Bytes per texel of the formats furgather uses for texel buffers.
 uint32_t texel_size(VkFormat format);
 

@@ -30,16 +30,18 @@ void CommandBatch::barrier() {
     VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
     mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                       VK_ACCESS_INDIRECT_COMMAND_READ_BIT |
                        VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT |
                        VK_ACCESS_HOST_READ_BIT;
     constexpr VkPipelineStageFlags stages =
         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
-    vkCmdPipelineBarrier(cmd_.buffer(), stages, stages | VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &mb, 0,
-                         nullptr, 0, nullptr);
+    vkCmdPipelineBarrier(cmd_.buffer(), stages,
+                         stages | VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                         0, 1, &mb, 0, nullptr, 0, nullptr);
 }
 
-void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t push_bytes,
-                            uint32_t gx, uint32_t gy, uint32_t gz, const char* label) {
+VkCommandBuffer CommandBatch::prepare(const DescriptorSet& set, const void* push,
+                                      uint32_t push_bytes) {
     const ComputePipeline& p = set.pipeline();
     if (!set.complete())
         throw DeviceError("pipeline '" + p.name() + "' dispatched with unbound descriptors");
@@ -47,26 +49,53 @@ void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t
         throw DeviceError("pipeline '" + p.name() + "' expects " +
                           std::to_string(p.push_constant_bytes()) + " push-constant bytes, got " +
                           std::to_string(push_bytes));
-    const auto& lim = ctx_.info().limits;
-    if (gx > lim.maxComputeWorkGroupCount[0] || gy > lim.maxComputeWorkGroupCount[1] ||
-        gz > lim.maxComputeWorkGroupCount[2])
-        throw DeviceError("pass '" + p.name() + "' needs more workgroups than the device allows");
-    if (gx == 0 || gy == 0 || gz == 0) return; // nothing to do: the pass is skipped
     VkCommandBuffer cmd = cmd_.buffer();
-    const bool timed = label && queries_ && timings_.size() < max_timed_;
-    const uint32_t q = static_cast<uint32_t>(2 * timings_.size());
-    ctx_.begin_label(cmd, label ? label : p.name().c_str());
-    if (timed) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, q);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.handle());
     VkDescriptorSet ds = set.handle();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &ds, 0, nullptr);
     if (push_bytes)
         vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
-    vkCmdDispatch(cmd, gx, gy, gz);
-    if (timed) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, q + 1);
-    ctx_.end_label(cmd);
+    return cmd;
+}
+
+void CommandBatch::begin_pass(const char* label, const std::string& fallback) {
+    ctx_.begin_label(cmd_.buffer(), label ? label : fallback.c_str());
+    pending_timed_ = label && queries_ && timings_.size() < max_timed_;
+    pending_query_ = static_cast<uint32_t>(2 * timings_.size());
+    if (pending_timed_)
+        vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, pending_query_);
+}
+
+void CommandBatch::end_pass(const char* label) {
+    if (pending_timed_)
+        vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_,
+                            pending_query_ + 1);
+    ctx_.end_label(cmd_.buffer());
     barrier();
     if (label) timings_.push_back({label, 0.0});
+}
+
+void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t push_bytes,
+                            uint32_t gx, uint32_t gy, uint32_t gz, const char* label) {
+    const auto& lim = ctx_.info().limits;
+    if (gx > lim.maxComputeWorkGroupCount[0] || gy > lim.maxComputeWorkGroupCount[1] ||
+        gz > lim.maxComputeWorkGroupCount[2])
+        throw DeviceError("pass '" + set.pipeline().name() +
+                          "' needs more workgroups than the device allows");
+    if (gx == 0 || gy == 0 || gz == 0) return; // nothing to do: the pass is skipped
+    VkCommandBuffer cmd = prepare(set, push, push_bytes);
+    begin_pass(label, set.pipeline().name());
+    vkCmdDispatch(cmd, gx, gy, gz);
+    end_pass(label);
+}
+
+void CommandBatch::dispatch_indirect(const DescriptorSet& set, const void* push,
+                                     uint32_t push_bytes, const Buffer& args, VkDeviceSize offset,
+                                     const char* label) {
+    VkCommandBuffer cmd = prepare(set, push, push_bytes);
+    begin_pass(label, set.pipeline().name());
+    vkCmdDispatchIndirect(cmd, args.handle(), offset);
+    end_pass(label);
 }
 
 void CommandBatch::fill(const Buffer& buffer, uint32_t value) {

@@ -35,6 +35,9 @@ public:
                   uint32_t groups_y = 1, uint32_t groups_z = 1, const char* label = nullptr) {
         dispatch(set, &push, sizeof(Push), groups_x, groups_y, groups_z, label);
     }
+    // Dispatch whose workgroup counts the device wrote: three uint32 at `offset` in `args`.
+    void dispatch_indirect(const DescriptorSet& set, const void* push, uint32_t push_bytes,
+                           const Buffer& args, VkDeviceSize offset, const char* label = nullptr);
     void fill(const Buffer& buffer, uint32_t value);
 
     void submit_and_wait();
@@ -42,6 +45,12 @@ public:
 
 private:
     void barrier();
+    // Checks, binds and pushes; returns the command buffer ready for the dispatch command.
+    VkCommandBuffer prepare(const DescriptorSet& set, const void* push, uint32_t push_bytes);
+    void begin_pass(const char* label, const std::string& fallback);
+    void end_pass(const char* label);
+    uint32_t pending_query_ = 0;
+    bool pending_timed_ = false;
     Context& ctx_;
     OneShot cmd_;
     VkQueryPool queries_ = VK_NULL_HANDLE;

@@ -1,0 +1,243 @@
+#include "cli/render_command.h"
+
+#include "core/error.h"
+#include "image/atomic_file.h"
+#include "image/exr_writer.h"
+#include "image/png_writer.h"
+#include "render/frame_image.h"
+#include "render/renderer.h"
+#include "render/scene_to_render.h"
+#include "scene/default_scene.h"
+#include "scene/overrides.h"
+#include "scene/scene_assets.h"
+#include "scene/scene_json.h"
+#include "vk/context.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string_view>
+
+namespace fg::cli {
+
+const char* const kRenderUsage =
+    "usage: furgather render [SCENE.json] [-o OUT.exr] [--preview OUT.png] [options]\n"
+    "  SCENE.json            default: the built-in furball (scenes/furball.json)\n"
+    "  -o, --output PATH     OpenEXR output (default: render.exr); a frame range writes\n"
+    "                        PATH with the frame number before the extension (out.0001.exr)\n"
+    "  --preview PATH        also a tone-mapped sRGB PNG of the beauty\n"
+    "  --frames A-B          render frames A to B of the camera's animation (default: the scene's)\n"
+    "  --reference           no cache: every hair sample gathers (--reference-rays each lobe)\n"
+    "  --reference-rays N    rays per lobe and sample in reference mode (default 256)\n"
+    "  --skin-rays N         skin gather rays per pixel (default 16)\n"
+    "  --validation          run with the Vulkan validation layers (slow)\n"
+    "  --quiet               no progress or summary on stderr\n"
+    "  render settings, as in the scene file: --spp N, --diffuse-rays N, --specular-rays N,\n"
+    "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
+    "  --cache on|off, --occlusion volumetric|raytraced|none, --lobes cone-shell|kajiya-kay,\n"
+    "  --resolution WxH\n";
+
+namespace {
+
+struct RenderArgs {
+    std::optional<std::filesystem::path> scene;
+    std::filesystem::path output = "render.exr";
+    std::optional<std::filesystem::path> preview;
+    std::optional<std::pair<int, int>> frames;
+    bool reference = false;
+    uint32_t reference_rays = 256;
+    uint32_t skin_rays = 16;
+    bool validation = false;
+    bool quiet = false;
+    std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
+    if (v.empty() || *end || errno || v[0] == '-' || n < lo || n > hi)
+        throw UsageError(flag + ": must be an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got '" + v + "'");
+    return static_cast<uint32_t>(n);
+}
+
+RenderArgs parse(const std::vector<std::string>& args) {
+    RenderArgs r;
+    auto value = [&](std::size_t& i) -> const std::string& {
+        if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
+        return args[++i];
+    };
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "-o" || a == "--output") r.output = value(i);
+        else if (a == "--preview") r.preview = value(i);
+        else if (a == "--quiet") r.quiet = true;
+        else if (a == "--validation") r.validation = true;
+        else if (a == "--reference") r.reference = true;
+        else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
+        else if (a == "--skin-rays") r.skin_rays = parse_count(a, value(i), 0, 65536);
+        else if (a == "--frames") {
+            const std::string& v = value(i);
+            const auto dash = v.find('-', 1);
+            try {
+                std::size_t used = 0;
+                const int a0 = std::stoi(v.substr(0, dash), &used);
+                if (used != (dash == std::string::npos ? v.size() : dash)) throw 0;
+                int b0 = a0;
+                if (dash != std::string::npos) {
+                    b0 = std::stoi(v.substr(dash + 1), &used);
+                    if (used != v.size() - dash - 1) throw 0;
+                }
+                if (b0 < a0) throw 0;
+                r.frames = {a0, b0};
+            } catch (...) {
+                throw UsageError("--frames: expected A-B with A <= B (or one frame N), got '" + v + "'");
+            }
+        } else if (a.starts_with("--")) {
+            const std::string key = a.substr(2);
+            bool known = false;
+            for (std::string_view k : scene::override_keys()) known = known || k == key;
+            if (!known) throw UsageError("render: unknown option '" + a + "'");
+            r.overrides.emplace_back(key, value(i));
+        } else if (!a.starts_with("-") && !r.scene) {
+            r.scene = a;
+        } else {
+            throw UsageError("render: unexpected argument '" + a + "'");
+        }
+    }
+    return r;
+}
+
+std::filesystem::path frame_path(const std::filesystem::path& base, int frame, bool sequence) {
+    if (!sequence) return base;
+    char num[16];
+    std::snprintf(num, sizeof(num), ".%04d", frame);
+    std::filesystem::path p = base;
+    p.replace_filename(base.stem().string() + num + base.extension().string());
+    return p;
+}
+
+void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Context& ctx) {
+    std::fprintf(err, "furgather: frame in %.1f ms wall (host planning %.1f ms)\n", s.wall_ms,
+                 s.plan_ms);
+    double gpu_total = 0.0;
+    for (const auto& p : s.passes) gpu_total += p.milliseconds;
+    for (const auto& p : s.passes)
+        std::fprintf(err, "  %-18s %9.2f ms\n", p.label.c_str(), p.milliseconds);
+    std::fprintf(err, "  %-18s %9.2f ms\n", "all passes", gpu_total);
+    const auto& c = s.counters;
+    std::fprintf(err, "  rays traced        %llu gather, %llu skin shading, %llu skipped "
+                      "(transmittance < 1e-4)\n",
+                 (unsigned long long)c.gather_rays, (unsigned long long)c.skin_shading_rays,
+                 (unsigned long long)c.skipped_rays);
+    std::fprintf(err, "  samples            %llu on hair, %llu on skin\n",
+                 (unsigned long long)c.hair_samples, (unsigned long long)c.skin_samples);
+    std::fprintf(err, "  cache points       %u allocated (%u diffuse, %u specular), %u requested, "
+                      "%llu gathered\n",
+                 s.diffuse_entries + s.specular_entries, s.diffuse_entries, s.specular_entries,
+                 s.requested_entries,
+                 (unsigned long long)(c.diffuse_gathered + c.specular_gathered));
+    std::fprintf(err, "  strands            %u, %u culled (outside the frame)\n", s.strands,
+                 s.culled_strands);
+    std::fprintf(err, "  skipped work       %s%s%s\n", s.skin_pass ? "" : "skin passes (no skin); ",
+                 s.specular ? "" : "specular gathers (no specular rays or Ks = 0); ",
+                 s.gather_pass ? "" : "cache passes (reference mode or no hair)");
+    std::fprintf(err, "  peak device memory %.1f MiB on %s\n",
+                 double(s.peak_device_bytes) / (1024.0 * 1024.0), ctx.info().name.c_str());
+}
+
+image::ExrAttributes attributes_of(const scene::Scene& sc, const render::RenderSetup& setup,
+                                   const render::FrameStats& s, const vk::Context& ctx, int frame,
+                                   bool reference) {
+    image::ExrAttributes a;
+    a.strings["furgather/scene"] = sc.source;
+    a.strings["furgather/device"] = ctx.info().name;
+    a.strings["furgather/mode"] = reference ? "reference" : "cache";
+    a.ints["furgather/frame"] = frame;
+    a.ints["furgather/spp"] = int(setup.quality.spp);
+    a.ints["furgather/diffuseRays"] = int(setup.quality.diffuse_rays);
+    a.ints["furgather/specularRays"] = int(setup.quality.specular_rays);
+    a.floats["furgather/diffuseDensity"] = setup.quality.cache.diffuse_density_px;
+    a.floats["furgather/specularDensity"] = setup.quality.cache.specular_density_px;
+    a.ints["furgather/cache"] = setup.quality.use_cache ? 1 : 0;
+    a.floats["furgather/wallMs"] = float(s.wall_ms);
+    for (const auto& p : s.passes) a.floats["furgather/passMs/" + p.label] = float(p.milliseconds);
+    a.strings["furgather/raysTraced"] = std::to_string(s.counters.gather_rays);
+    return a;
+}
+
+} // namespace
+
+int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FILE* err) {
+    (void)out;
+    const RenderArgs args = parse(argv);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto say = [&](const char* msg) {
+        if (!args.quiet) std::fprintf(err, "furgather: %s\n", msg);
+    };
+
+    scene::Scene sc;
+    if (args.scene) {
+        sc = scene::load_scene(*args.scene);
+    } else {
+        sc = scene::parse_scene_description(scene::default_scene_json(), std::filesystem::current_path(),
+                                            "built-in furball");
+    }
+    for (const auto& [k, v] : args.overrides) scene::apply_override(sc, k, v);
+    int first = sc.camera.first_frame, last = sc.camera.last_frame;
+    if (args.frames) std::tie(first, last) = *args.frames;
+    const bool sequence = last > first;
+    // Refuse an unwritable output before any work.
+    for (int f = first; f <= last; ++f) {
+        image::check_writable(frame_path(args.output, f, sequence));
+        if (args.preview) image::check_writable(frame_path(*args.preview, f, sequence));
+        if (!sequence) break;
+    }
+
+    say("loading and preparing the scene");
+    scene::load_scene_assets(sc);
+    for (const std::string& w : sc.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
+    std::unique_ptr<render::RenderSetup> setup = render::make_render_setup(sc);
+    setup->quality.skin_rays = args.skin_rays;
+    if (args.reference) {
+        setup->quality.use_cache = false;
+        setup->quality.diffuse_rays = args.reference_rays;
+        setup->quality.specular_rays = setup->quality.specular_rays ? args.reference_rays : 0;
+    }
+
+    vk::ContextOptions options;
+    options.validation = args.validation;
+    options.print_device = !args.quiet;
+    vk::Context ctx(options);
+    render::Renderer renderer(ctx, setup->scene, setup->quality);
+
+    const int frames = last - first + 1;
+    for (int f = first; f <= last; ++f) {
+        if (!args.quiet)
+            std::fprintf(err, "furgather: rendering frame %d (%d of %d)\n", f, f - first + 1, frames);
+        render::Frame frame = renderer.render(render::camera_for_frame(sc, f));
+        image::Image img = render::frame_to_image(frame);
+        const auto stats = image::write_exr(frame_path(args.output, f, sequence), img,
+                                            attributes_of(sc, *setup, frame.stats, ctx, f, args.reference));
+        if (stats.clamped)
+            std::fprintf(err, "warning: %zu samples beyond the half-float range were clamped\n",
+                         stats.clamped);
+        if (stats.nan_replaced)
+            std::fprintf(err, "warning: %zu NaN samples were written as 0 (a renderer bug: please report)\n",
+                         stats.nan_replaced);
+        if (args.preview) image::write_png(frame_path(*args.preview, f, sequence), img);
+        if (!args.quiet) print_summary(err, frame.stats, ctx);
+        if (ctx.validation_message_count() > 0)
+            throw DeviceError(std::to_string(ctx.validation_message_count()) +
+                              " Vulkan validation message(s) (see above)");
+    }
+    if (!args.quiet)
+        std::fprintf(err, "furgather: wrote %s%s in %.2f s\n", args.output.c_str(),
+                     sequence ? " (sequence)" : "",
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return 0;
+}
+
+} // namespace fg::cli

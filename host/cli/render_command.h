@@ -1,0 +1,14 @@
+#pragma once
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace fg::cli {
+
+// `furgather render [SCENE] -o OUT.exr [--preview OUT.png] [overrides]`. Returns the exit code;
+// throws fg::UsageError / InputError / DeviceError for main() to report.
+int render_command(const std::vector<std::string>& args, std::FILE* out, std::FILE* err);
+
+extern const char* const kRenderUsage;
+
+} // namespace fg::cli

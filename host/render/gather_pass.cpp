@@ -1,0 +1,30 @@
+// Pass 5 (shaders/passes/gather.comp).
+#include "render/passes.h"
+#include "vk/command_batch.h"
+
+namespace fg::render {
+
+GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
+    : pass_(ctx, "gather", "gather",
+            [&] {
+                auto b = hair_bindings();
+                // The GLSL declares both BVHs; absent ones get dummy views (scene_upload.h)
+                // and specialization constants keep their traversal out of the program.
+                for (auto x : skin_bindings()) b.push_back(x);
+                for (auto x : hair_bvh_bindings()) b.push_back(x);
+                for (auto x : environment_bindings()) b.push_back(x);
+                b.push_back(texel(gpu::kBindingEntryOwner));
+                b.push_back(storage(gpu::kBindingGatherList));
+                b.push_back(storage(gpu::kBindingCacheValues));
+                b.push_back(storage(gpu::kBindingCounters));
+                return b;
+            }(),
+            spec, uint32_t(sizeof(gpu::PassPush))) {}
+
+void GatherPass::record(vk::CommandBatch& batch, const vk::Buffer& gather_list) const {
+    gpu::PassPush push{0, 0, 0, 0};
+    batch.dispatch_indirect(pass_.set(), &push, sizeof(push), gather_list,
+                            gpu::kGatherIndirectOffset, "gather");
+}
+
+} // namespace fg::render

@@ -1,0 +1,41 @@
+#pragma once
+// A render pass on the host: its compute pipeline (specialized for the scene) and its
+// descriptor set, rebound from the ResourceTable whenever the frame's buffers change.
+#include "render/resource_table.h"
+#include "vk/pipeline.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fg::vk {
+class Context;
+}
+
+namespace fg::render {
+
+class Pass {
+public:
+    Pass(vk::Context& ctx, const std::string& name, const std::string& program,
+         std::vector<vk::Binding> bindings, std::vector<uint32_t> specialization,
+         uint32_t push_bytes);
+    void bind(const ResourceTable& table) { table.bind_all(*set_); }
+    const vk::DescriptorSet& set() const { return *set_; }
+    const std::string& name() const { return name_; }
+
+private:
+    std::string name_;
+    std::unique_ptr<vk::ComputePipeline> pipeline_;
+    std::unique_ptr<vk::DescriptorSet> set_;
+};
+
+// Shorthands for binding lists.
+inline vk::Binding texel(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}; }
+inline vk::Binding storage(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}; }
+inline vk::Binding uniform(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}; }
+
+// A multiplier coprime with `groups` near groups * 0.618, for interleaved_group() in the
+// passes: consecutive workgroups (one lavapipe thread's share) land far apart in the data.
+uint32_t interleave_stride(uint32_t groups);
+
+} // namespace fg::render

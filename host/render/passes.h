@@ -1,0 +1,89 @@
+#pragma once
+// The host side of each render pass (shaders/passes/<name>.comp), one class per file:
+// visibility_pass.cpp, request_pass.cpp, compact_pass.cpp, gather_pass.cpp, resolve_pass.cpp.
+// Each knows its bindings and its dispatch size; the Renderer owns the buffers and the order.
+#include "render/pass.h"
+#include "render_layout.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace fg::vk {
+class CommandBatch;
+class Buffer;
+} // namespace fg::vk
+
+namespace fg::render {
+
+using Specialization = std::vector<uint32_t>; // indexed by kSpec* (render_layout.h)
+
+struct FrameShape {
+    uint32_t width = 0, height = 0, spp = 0;
+    uint32_t point_count = 0;
+    uint32_t cache_entries = 0;
+    uint64_t samples() const { return uint64_t(width) * height * spp; }
+};
+
+// Pass 1 and 2: skin camera rays (closest hit), then hair segments rasterized over them.
+class VisibilityPass {
+public:
+    VisibilityPass(vk::Context& ctx, const Specialization& spec, bool has_skin, bool has_hair);
+    void bind(const ResourceTable& table);
+    void record(vk::CommandBatch& batch, const FrameShape& shape, const vk::Buffer& samples) const;
+
+private:
+    std::unique_ptr<Pass> skin_, hair_;
+};
+
+// Pass 3: hair samples mark the cache entries they read.
+class RequestPass {
+public:
+    RequestPass(vk::Context& ctx, const Specialization& spec);
+    void bind(const ResourceTable& table) { pass_.bind(table); }
+    void record(vk::CommandBatch& batch, const FrameShape& shape) const;
+
+private:
+    Pass pass_;
+};
+
+// Pass 4: requested entries -> gather list, and the gather's indirect dispatch size.
+class CompactPass {
+public:
+    CompactPass(vk::Context& ctx);
+    void bind(const ResourceTable& table);
+    void record(vk::CommandBatch& batch, const FrameShape& shape) const;
+
+private:
+    Pass compact_, size_;
+};
+
+// Pass 5: cone-shell gathers for every listed cache entry.
+class GatherPass {
+public:
+    GatherPass(vk::Context& ctx, const Specialization& spec);
+    void bind(const ResourceTable& table) { pass_.bind(table); }
+    void record(vk::CommandBatch& batch, const vk::Buffer& gather_list) const;
+
+private:
+    Pass pass_;
+};
+
+// Pass 6: samples -> pixels (cache interpolation or reference gathers, skin shading, filter).
+class ResolvePass {
+public:
+    ResolvePass(vk::Context& ctx, const Specialization& spec);
+    void bind(const ResourceTable& table) { pass_.bind(table); }
+    void record(vk::CommandBatch& batch, const FrameShape& shape) const;
+
+private:
+    Pass pass_;
+};
+
+// Bindings every pass that reads hair declares.
+std::vector<vk::Binding> hair_bindings();
+// Bindings of the skin BVH and its shading normals, and of the hair BVH.
+std::vector<vk::Binding> skin_bindings();
+std::vector<vk::Binding> hair_bvh_bindings();
+std::vector<vk::Binding> environment_bindings();
+
+} // namespace fg::render

@@ -1,0 +1,75 @@
+#pragma once
+// What the renderer consumes, independent of how a scene was described: GPU-ready hair arrays,
+// the skin, the environment, the materials and the quality settings. The CLI builds it from a
+// scene file (scene_to_render.h); tests build it directly.
+#include "render/cache_plan.h"
+#include "render/camera.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+namespace fg::scene {
+struct Mesh;
+}
+namespace fg::image {
+struct Environment;
+}
+
+namespace fg::render {
+
+enum class LobeModel { ConeShell, KajiyaKay };
+enum class OcclusionMode { None, Volumetric, Raytraced };
+
+struct HairMaterial {
+    glm::vec3 kd{0.50f, 0.36f, 0.24f};
+    glm::vec3 ks{0.20f, 0.20f, 0.20f};
+    float diffuse_th_min = 0.0f;                       // radians
+    float diffuse_th_max = std::numbers::pi_v<float>;  // radians
+    float specular_half_width = 0.26f;                 // radians (15 degrees)
+    float specular_shift = 0.0f;                       // radians
+    bool diffuse_importance = true;
+    bool specular_importance = false;
+    LobeModel model = LobeModel::ConeShell;
+    float kk_exponent = 40.0f;
+};
+
+struct OcclusionSettings {
+    OcclusionMode mode = OcclusionMode::Volumetric;
+    float density = 4.0f; // optical depth of the whole layer at normal incidence
+    bool skin = true;     // gather rays test the skin BVH
+};
+
+struct Quality {
+    uint32_t spp = 4; // a square number
+    uint32_t diffuse_rays = 50;
+    uint32_t specular_rays = 30;
+    uint32_t skin_rays = 16; // per pixel, shared by its skin samples
+    CacheSettings cache;
+    bool use_cache = true; // false or reference: every hair sample gathers itself
+};
+
+// Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").
+struct HairArrays {
+    std::vector<glm::vec4> points;      // P.xyz, radius
+    std::vector<glm::vec4> frames;      // rotation-minimizing frame x.xyz, normalized arc length s
+    std::vector<glm::vec4> tangents;    // unit tangent.xyz, h_O (normalized occlusion height)
+    std::vector<uint32_t> point_strand; // strand of each point
+    std::vector<glm::uvec4> strands;    // first point, point count, seed, 0
+    std::vector<glm::vec4> strand_normals; // N_O.xyz, strand length
+    std::vector<uint32_t> strand_offsets;  // strand i: points[o[i] .. o[i+1])
+    std::size_t strand_count() const { return strands.size(); }
+};
+
+struct RenderScene {
+    const HairArrays* hair = nullptr;       // may be empty (no strands)
+    const scene::Mesh* skin = nullptr;      // null or empty: no skin (its passes are skipped)
+    const image::Environment* environment = nullptr; // required
+    glm::vec3 skin_albedo{0.35f, 0.25f, 0.2f};
+    HairMaterial hair_material;
+    OcclusionSettings occlusion;
+};
+
+} // namespace fg::render

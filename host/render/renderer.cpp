@@ -1,0 +1,291 @@
+#include "render/renderer.h"
+
+#include "core/error.h"
+#include "bindings.h"
+#include "bvh/gpu_bvh.h"
+#include "bvh/segment_bvh.h"
+#include "bvh/triangle_bvh.h"
+#include "environment_bindings.h"
+#include "image/gpu_environment.h"
+#include "render/scene_upload.h"
+#include "scene/mesh.h"
+#include "vk/context.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+namespace fg::render {
+
+struct Renderer::Static {
+    std::vector<BoundTexels> hair;  // the per-point and per-strand arrays
+    std::optional<bvh::GpuBvh> skin_bvh, hair_bvh;
+    vk::TexelBuffer skin_normals;
+    vk::TexelBuffer dummy_rgba, dummy_rg; // for the BVH bindings a scene lacks
+    std::optional<image::GpuEnvironment> environment;
+};
+
+struct Renderer::PerFrame {
+    uint32_t samples = 0, pixels = 0, entries = 0; // capacities
+    vk::Buffer uniforms;
+    vk::TexelBuffer strand_cache, entry_owner;
+    vk::Buffer samples_buffer;
+    vk::TexelView samples_texel;
+    vk::Buffer requests, gather_list, cache_values, pixel_buffer, counters;
+    vk::TexelView cache_texel;
+};
+
+namespace {
+
+uint32_t as_bool(bool b) { return b ? 1u : 0u; }
+
+uint32_t checked_u32(uint64_t v, const char* what) {
+    if (v > 0xffffffffull) throw InputError(std::string(what) + " exceeds 2^32");
+    return static_cast<uint32_t>(v);
+}
+
+} // namespace
+
+Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& quality)
+    : ctx_(ctx), scene_(scene), quality_(quality), static_(std::make_unique<Static>()),
+      frame_(std::make_unique<PerFrame>()) {
+    if (!scene.environment) throw InputError("render: the scene has no environment");
+    if (!scene.hair) throw InputError("render: the scene has no hair arrays");
+    const uint32_t side = static_cast<uint32_t>(std::lround(std::sqrt(double(quality.spp))));
+    if (quality.spp == 0 || side * side != quality.spp || quality.spp > 256)
+        throw InputError("render: samples per pixel must be a square number in [1, 256], got " +
+                         std::to_string(quality.spp));
+    has_skin_ = scene.skin && !scene.skin->triangles.empty();
+    has_hair_ = scene.hair->strand_count() > 0;
+    raytraced_ = scene.occlusion.mode == OcclusionMode::Raytraced && has_hair_;
+    const HairMaterial& m = scene.hair_material;
+    const bool specular = quality.specular_rays > 0 && glm::length(m.ks) > 0.0f;
+
+    spec_.assign(gpu::kSpecCount, 0u);
+    spec_[gpu::kSpecHasSkin] = as_bool(has_skin_);
+    spec_[gpu::kSpecOcclusionMode] =
+        scene.occlusion.mode == OcclusionMode::None || scene.occlusion.density <= 0.0f
+            ? gpu::kOcclusionNone
+            : (raytraced_ ? gpu::kOcclusionRaytraced : gpu::kOcclusionVolumetric);
+    spec_[gpu::kSpecLobeModel] =
+        m.model == LobeModel::KajiyaKay ? gpu::kLobeKajiyaKay : gpu::kLobeConeShell;
+    spec_[gpu::kSpecDiffuseIS] = as_bool(m.diffuse_importance);
+    spec_[gpu::kSpecSpecularIS] = as_bool(m.specular_importance);
+    spec_[gpu::kSpecHasSpecular] = as_bool(specular);
+    spec_[gpu::kSpecSkinOcclusion] = as_bool(has_skin_ && scene.occlusion.skin);
+    spec_[gpu::kSpecReference] = as_bool(!quality.use_cache);
+
+    Static& st = *static_;
+    st.hair = upload_hair(ctx, *scene.hair);
+    for (const BoundTexels& t : st.hair) table_.set(t.binding, t.texels.view);
+    // Every pass that can trace declares both BVHs; a scene without one binds a dummy texel.
+    st.dummy_rgba = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32B32A32_SFLOAT, "no BVH");
+    st.dummy_rg = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32_UINT, "no BVH ids");
+    for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
+                       gpu::kBindingHairNodes, gpu::kBindingHairSegments})
+        table_.set(b, st.dummy_rgba.view);
+    table_.set(gpu::kBindingHairSegmentIds, st.dummy_rg.view);
+    if (has_skin_) {
+        st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene.skin), *scene.skin,
+                                           "skin BVH");
+        st.skin_normals = upload_skin_normals(ctx, *scene.skin);
+        table_.set(gpu::kBindingSkinNodes, st.skin_bvh->nodes);
+        table_.set(gpu::kBindingSkinTriangles, st.skin_bvh->prims);
+        table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);
+    }
+    if (raytraced_) {
+        const scene::Groom groom = groom_of(*scene.hair);
+        st.hair_bvh = bvh::upload_hair_bvh(ctx, bvh::build_segment_bvh(groom), groom, "hair BVH");
+        table_.set(gpu::kBindingHairNodes, st.hair_bvh->nodes);
+        table_.set(gpu::kBindingHairSegments, st.hair_bvh->prims);
+        table_.set(gpu::kBindingHairSegmentIds, st.hair_bvh->ids);
+    }
+    st.environment.emplace(ctx, *scene.environment);
+    spec_[gpu::kSpecEnvironmentKind] = st.environment->params().kind;
+    table_.set(gpu::kBindingEnvironmentMap, st.environment->map());
+
+    visibility_ = std::make_unique<VisibilityPass>(ctx, spec_, has_skin_, has_hair_);
+    if (has_hair_ && quality.use_cache) {
+        request_ = std::make_unique<RequestPass>(ctx, spec_);
+        compact_ = std::make_unique<CompactPass>(ctx);
+        gather_ = std::make_unique<GatherPass>(ctx, spec_);
+    }
+    resolve_ = std::make_unique<ResolvePass>(ctx, spec_);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t entries) {
+    PerFrame& f = *frame_;
+    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    const uint64_t limit = ctx_.info().limits.maxStorageBufferRange;
+    if (uint64_t(samples) * 8 > limit)
+        throw InputError("render: " + std::to_string(samples) + " samples need " +
+                         std::to_string((uint64_t(samples) * 8) >> 20) +
+                         " MiB of visibility records, more than the device's " +
+                         std::to_string(limit >> 20) +
+                         " MiB storage-buffer limit: lower the resolution or the samples per pixel");
+    if (!f.uniforms.valid())
+        f.uniforms = vk::Buffer(ctx_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                vk::MemoryUse::Device, "frame uniforms");
+    if (samples > f.samples) {
+        f.samples_texel = {};
+        f.samples_buffer = vk::Buffer(ctx_, uint64_t(samples) * 8,
+                                      storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                      vk::MemoryUse::Device, "visibility samples");
+        f.samples_texel = vk::TexelView(ctx_, f.samples_buffer, VK_FORMAT_R32G32_UINT,
+                                        "visibility samples texel");
+        f.samples = samples;
+    }
+    if (pixels > f.pixels) {
+        f.pixel_buffer = vk::Buffer(ctx_, uint64_t(pixels) * sizeof(gpu::PixelOut), storage,
+                                    vk::MemoryUse::Device, "pixels");
+        f.pixels = pixels;
+    }
+    entries = std::max(entries, 1u);
+    if (entries > f.entries || !f.requests.valid()) {
+        f.requests = vk::Buffer(ctx_, uint64_t(entries) * 4, storage, vk::MemoryUse::Device,
+                                "cache requests");
+        f.gather_list = vk::Buffer(ctx_, sizeof(gpu::GatherListHeader) + uint64_t(entries) * 4,
+                                   storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                                   vk::MemoryUse::Device, "gather list");
+        f.cache_texel = {};
+        f.cache_values = vk::Buffer(ctx_, uint64_t(entries) * 16,
+                                    storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                    vk::MemoryUse::Device, "cache values");
+        f.cache_texel = vk::TexelView(ctx_, f.cache_values, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                      "cache values texel");
+        f.entries = entries;
+    }
+    if (!f.counters.valid())
+        f.counters = vk::Buffer(ctx_, sizeof(gpu::RenderCounters), storage, vk::MemoryUse::Device,
+                                "render counters");
+}
+
+gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_entries,
+                                           uint32_t entries) const {
+    const HairMaterial& m = scene_.hair_material;
+    gpu::FrameUniforms u{};
+    u.eye = c.eye;
+    u.tan_half_fov = c.tan_half_fov;
+    u.forward = c.forward;
+    u.aspect = c.aspect;
+    u.right = c.right;
+    u.up = c.up;
+    u.spp = quality_.spp;
+    u.resolution = {c.width, c.height};
+    u.strand_count = checked_u32(scene_.hair->strand_count(), "strand count");
+    u.point_count = checked_u32(scene_.hair->points.size(), "point count");
+    u.kd = m.kd;
+    u.ks = m.ks;
+    u.diffuse_th_min = m.diffuse_th_min;
+    u.diffuse_th_max = m.diffuse_th_max;
+    u.specular_half_width = m.specular_half_width;
+    u.specular_shift = m.specular_shift;
+    u.kk_exponent = m.kk_exponent;
+    u.diffuse_rays = quality_.diffuse_rays;
+    u.specular_rays = spec_[gpu::kSpecHasSpecular] ? quality_.specular_rays : 0u;
+    u.skin_rays = quality_.skin_rays;
+    u.density = scene_.occlusion.density;
+    u.cache_entries = entries;
+    u.skin_albedo = scene_.skin_albedo;
+    u.diffuse_entries = diffuse_entries;
+    u.environment = static_->environment->params();
+    return u;
+}
+
+Frame Renderer::render(const CameraDesc& desc) {
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    const Camera camera = Camera::from(desc);
+    // Near plane: a millionth of the distance to the target keeps it scale-invariant.
+    const float near_depth = 1e-6f * glm::length(desc.target - desc.eye);
+
+    const HairArrays& hair = *scene_.hair;
+    CachePlan plan;
+    if (has_hair_ && quality_.use_cache) {
+        CacheSettings cs = quality_.cache;
+        cs.specular = spec_[gpu::kSpecHasSpecular] != 0;
+        plan = plan_cache({hair.points, hair.strand_offsets}, camera, near_depth, cs);
+    } else {
+        plan.strands.assign(std::max<std::size_t>(hair.strand_count(), 1),
+                            {gpu::kNoTile, gpu::kNoTile, 0u, 0u});
+    }
+    const uint32_t entries = plan.diffuse_entries + plan.specular_entries;
+    const uint64_t samples64 = uint64_t(camera.width) * camera.height * quality_.spp;
+    const uint32_t samples = checked_u32(samples64, "samples");
+    const uint32_t pixels = camera.width * camera.height;
+    ensure_frame_buffers(samples, pixels, entries);
+    PerFrame& f = *frame_;
+
+    gpu::FrameUniforms u = make_uniforms(camera, plan.diffuse_entries, entries);
+    u.near_depth = near_depth;
+    f.uniforms.upload(&u, sizeof(u));
+    f.strand_cache = vk::TexelBuffer::create(ctx_, std::span<const gpu::StrandCacheTexel>(plan.strands),
+                                             VK_FORMAT_R32G32B32A32_UINT, "strand cache");
+    f.entry_owner = vk::TexelBuffer::create(ctx_, std::span<const uint32_t>(plan.entry_owner),
+                                            VK_FORMAT_R32_UINT, "cache entry owner");
+
+    table_.set(gpu::kBindingFrame, f.uniforms);
+    table_.set(gpu::kBindingStrandCache, f.strand_cache.view);
+    table_.set(gpu::kBindingEntryOwner, f.entry_owner.view);
+    table_.set(gpu::kBindingSamples, f.samples_buffer);
+    table_.set(gpu::kBindingSamplesTexel, f.samples_texel);
+    table_.set(gpu::kBindingRequests, f.requests);
+    table_.set(gpu::kBindingGatherList, f.gather_list);
+    table_.set(gpu::kBindingCacheValues, f.cache_values);
+    table_.set(gpu::kBindingCacheTexel, f.cache_texel);
+    table_.set(gpu::kBindingPixels, f.pixel_buffer);
+    table_.set(gpu::kBindingCounters, f.counters);
+    visibility_->bind(table_);
+    if (request_) {
+        request_->bind(table_);
+        compact_->bind(table_);
+        gather_->bind(table_);
+    }
+    resolve_->bind(table_);
+    const auto t1 = clock::now();
+
+    FrameShape shape{camera.width, camera.height, quality_.spp, u.point_count, entries};
+    vk::CommandBatch batch(ctx_, "frame");
+    batch.fill(f.counters, 0u);
+    visibility_->record(batch, shape, f.samples_buffer);
+    const bool gathers = request_ && entries > 0;
+    if (gathers) {
+        batch.fill(f.requests, 0u);
+        batch.fill(f.gather_list, 0u);
+        request_->record(batch, shape);
+        compact_->record(batch, shape);
+        gather_->record(batch, f.gather_list);
+    }
+    resolve_->record(batch, shape);
+    batch.submit_and_wait();
+
+    Frame out;
+    out.width = camera.width;
+    out.height = camera.height;
+    out.pixels.resize(pixels);
+    f.pixel_buffer.download(out.pixels.data(), uint64_t(pixels) * sizeof(gpu::PixelOut));
+    FrameStats& s = out.stats;
+    s.passes = batch.timings();
+    f.counters.download(&s.counters, sizeof(s.counters));
+    if (gathers) {
+        gpu::GatherListHeader header{};
+        f.gather_list.download(&header, sizeof(header));
+        s.requested_entries = header.count;
+    }
+    s.strands = static_cast<uint32_t>(hair.strand_count());
+    s.culled_strands = plan.culled_strands;
+    s.diffuse_entries = plan.diffuse_entries;
+    s.specular_entries = plan.specular_entries;
+    s.peak_device_bytes = ctx_.peak_allocated_bytes();
+    s.skin_pass = has_skin_;
+    s.gather_pass = gathers;
+    s.specular = spec_[gpu::kSpecHasSpecular] != 0;
+    s.plan_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    s.wall_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    return out;
+}
+
+} // namespace fg::render

@@ -1,0 +1,23 @@
+// Pass 3 (shaders/passes/request.comp).
+#include "render/passes.h"
+#include "vk/command_batch.h"
+
+namespace fg::render {
+
+RequestPass::RequestPass(vk::Context& ctx, const Specialization& spec)
+    : pass_(ctx, "request", "request",
+            [] {
+                auto b = hair_bindings();
+                b.push_back(texel(gpu::kBindingSamplesTexel));
+                b.push_back(storage(gpu::kBindingRequests));
+                return b;
+            }(),
+            spec, uint32_t(sizeof(gpu::PassPush))) {}
+
+void RequestPass::record(vk::CommandBatch& batch, const FrameShape& shape) const {
+    const uint32_t groups = vk::group_count(shape.samples(), gpu::kRenderGroupSize);
+    gpu::PassPush push{0, uint32_t(shape.samples()), interleave_stride(groups), 0};
+    batch.dispatch(pass_.set(), push, groups, 1, 1, "request");
+}
+
+} // namespace fg::render

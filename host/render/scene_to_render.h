@@ -1,0 +1,33 @@
+#pragma once
+// From a loaded scene (scene/scene.h) to what the renderer consumes (render_input.h): hair
+// prepared and laid out for the GPU, skins merged into one mesh, the environment loaded.
+#include "image/environment.h"
+#include "render/render_input.h"
+#include "scene/mesh.h"
+#include "scene/scene.h"
+#include "scene/strand_prep.h"
+
+#include <memory>
+
+namespace fg::render {
+
+struct RenderSetup {
+    HairArrays hair;
+    scene::Mesh skin; // every skin of the scene in one mesh
+    image::Environment environment;
+    RenderScene scene; // points into the members above
+    Quality quality;
+    scene::PrepStats prep;
+    float layer_thickness = 0.0f;
+};
+
+// Needs scene::load_scene_assets() first. Returned by pointer: RenderScene points into it.
+std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& scene);
+
+// The GPU layout of prepared hair.
+HairArrays hair_arrays(const scene::PreparedHair& prepared);
+
+// The camera of `frame` (the scene's frame numbers; a still camera ignores it).
+CameraDesc camera_for_frame(const scene::Scene& scene, int frame);
+
+} // namespace fg::render

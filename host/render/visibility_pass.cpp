@@ -1,0 +1,47 @@
+// Passes 1 and 2 (shaders/passes/visibility_skin.comp, visibility_hair.comp).
+#include "bindings.h"
+#include "render/passes.h"
+#include "vk/buffer.h"
+#include "vk/command_batch.h"
+
+namespace fg::render {
+
+VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, bool has_skin,
+                               bool has_hair) {
+    if (has_skin) {
+        auto b = hair_bindings();
+        for (auto x : skin_bindings()) b.push_back(x);
+        b.push_back(storage(gpu::kBindingSamples));
+        skin_ = std::make_unique<Pass>(ctx, "visibility (skin)", "visibility_skin", b, spec,
+                                       uint32_t(sizeof(gpu::PassPush)));
+    }
+    if (has_hair) {
+        auto b = hair_bindings();
+        b.push_back(storage(gpu::kBindingSamples));
+        hair_ = std::make_unique<Pass>(ctx, "visibility (hair)", "visibility_hair", b, spec,
+                                       uint32_t(sizeof(gpu::PassPush)));
+    }
+}
+
+void VisibilityPass::bind(const ResourceTable& table) {
+    if (skin_) skin_->bind(table);
+    if (hair_) hair_->bind(table);
+}
+
+void VisibilityPass::record(vk::CommandBatch& batch, const FrameShape& shape,
+                            const vk::Buffer& samples) const {
+    // Empty records first; the skin pass overwrites every sample, so it needs no clear.
+    if (!skin_) batch.fill(samples, 0xffffffffu);
+    if (skin_) {
+        const uint32_t groups = vk::group_count(shape.samples(), gpu::kRenderGroupSize);
+        gpu::PassPush push{0, uint32_t(shape.samples()), interleave_stride(groups), 0};
+        batch.dispatch(skin_->set(), push, groups, 1, 1, "visibility skin");
+    }
+    if (hair_ && shape.point_count > 1) {
+        const uint32_t groups = vk::group_count(shape.point_count, gpu::kRenderGroupSize);
+        gpu::PassPush push{0, shape.point_count, interleave_stride(groups), 0};
+        batch.dispatch(hair_->set(), push, groups, 1, 1, "visibility hair");
+    }
+}
+
+} // namespace fg::render

@@ -1,0 +1,43 @@
+#version 460
+// Pass 5: gather. One invocation per requested cache entry: its shading point at s = k / N on
+// the strand, then the diffuse or the specular cone-shell gather (hair_gather.glsl). Lanes of a
+// subgroup hold neighbouring entries of one strand, so ray i of every lane leaves nearly the
+// same place in nearly the same direction: coherent traversal on 8-wide lavapipe and on GPUs.
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+#include "render_common.glsl"
+#include "hair_point.glsl"
+#include "hair_gather.glsl"
+
+layout(local_size_x = kRenderGroupSize) in;
+layout(set = 0, binding = kBindingEntryOwner) uniform usamplerBuffer entry_owner;
+layout(scalar, set = 0, binding = kBindingGatherList) readonly buffer GatherList {
+    GatherListHeader header;
+    uint entries[];
+};
+layout(scalar, set = 0, binding = kBindingCacheValues) writeonly buffer CacheValues { vec4 cache_values[]; };
+layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
+layout(push_constant, scalar) uniform Push { PassPush push; };
+
+void main() {
+    uint slot = gl_GlobalInvocationID.x;
+    if (slot >= header.count) return;
+    uint e = entries[slot];
+    uint strand = texelFetch(entry_owner, int(e)).x;
+    StrandCache c = strand_cache_of(strand);
+    bool specular = e >= frame.diffuse_entries;
+    uint tile = specular ? c.specular_tile : c.diffuse_tile;
+    uint n = specular ? c.n_s : c.n_d;
+    HairPoint hp = hair_point_at_s(strand, float(e - tile) / float(n));
+    uint traced = 0u, skipped = 0u;
+    vec3 value = specular
+        ? gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, traced, skipped)
+        : gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
+    cache_values[e] = vec4(value, 1.0);
+    atomicAdd(counters.gather_rays, uint64_t(traced));
+    atomicAdd(counters.skipped_rays, uint64_t(skipped));
+    if (specular) atomicAdd(counters.specular_gathered, 1ul);
+    else atomicAdd(counters.diffuse_gathered, 1ul);
+}

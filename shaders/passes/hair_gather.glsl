@@ -1,0 +1,93 @@
+// The cone-shell gathers of one hair shading point (DESIGN.md 1.2-1.5): the strand's canonical
+// samples rotated into the point's frame, each ray weighted by its lobe, attenuated by the
+// volumetric hair transmittance, tested against the skin BVH (and the hair BVH in ray-traced
+// mode), and lit by the environment. Self-normalized estimator sum q L V T / sum q: exact in a
+// furnace, consistent otherwise (lib/cone_shell.glsl). Needs render_common.glsl, hair_point.glsl.
+#ifndef FG_HAIR_GATHER_GLSL
+#define FG_HAIR_GATHER_GLSL
+
+#define FG_ENVIRONMENT_PARAMS frame.environment
+#define FG_ENVIRONMENT_KIND ENVIRONMENT_KIND
+layout(constant_id = kSpecEnvironmentKind) const uint ENVIRONMENT_KIND = kEnvironmentSky;
+#include "lib/environment.glsl"
+#include "lib/lobes.glsl"
+#include "lib/volumetric_occlusion.glsl"
+#include "lib/bvh_skin.glsl"
+#include "lib/bvh_hair.glsl"
+
+// Below this volumetric transmittance a ray's contribution (at most T times the brightest
+// radiance) is negligible: it is not traced and counts as blocked. Bias < 1e-4 of the lobe.
+const float kSkipTransmittance = 1e-4;
+
+// Radiance reaching a hair point from world direction w, with every occluder the scene asks
+// for. `traced` counts rays that went through a BVH, `skipped` those the layer made pointless.
+vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, inout uint traced, inout uint skipped) {
+    float transmittance = 1.0;
+    if (OCCLUSION_MODE == kOcclusionVolumetric) {
+        transmittance = volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density);
+        if (transmittance < kSkipTransmittance) {
+            ++skipped;
+            return vec3(0.0);
+        }
+    }
+    if (SKIN_OCCLUSION || OCCLUSION_MODE == kOcclusionRaytraced) ++traced;
+    if (SKIN_OCCLUSION && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
+    if (OCCLUSION_MODE == kOcclusionRaytraced && hair_any_hit(origin, w, kRayInfinity, hp.strand))
+        return vec3(0.0);
+    return transmittance * environment_radiance(w);
+}
+
+HairFrame hair_frame(HairPoint hp) {
+    HairFrame f;
+    f.t = hp.t;
+    f.x = hp.x;
+    f.y = hp.y;
+    return f;
+}
+
+// Sum of q L V T and of q over `rays` samples of a lobe (or of Kajiya-Kay's).
+vec3 gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, inout uint traced,
+                 inout uint skipped) {
+    if (rays == 0u) return vec3(0.0);
+    HairFrame f = hair_frame(hp);
+    // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
+    // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
+    vec3 origin = offset_ray_origin(hp.p, hp.n_o);
+    StrandSampleSet set = strand_sample_set(hp.seed,
+        lobe == kLobeDiffuse ? kStrandStreamDiffuse : kStrandStreamSpecular, rays);
+    vec3 sum = vec3(0.0);
+    float sum_q = 0.0;
+    if (LOBE_MODEL == kLobeKajiyaKay) {
+        for (uint i = 0u; i < rays; ++i) {
+            vec3 d = kajiya_kay_sample(strand_sample(set, i));
+            float q = lobe == kLobeDiffuse ? kajiya_kay_diffuse_weight(d)
+                                           : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
+            sum_q += q;
+            if (q > 0.0) sum += q * hair_incident(hp, origin, frame_to_world(f, d), traced, skipped);
+        }
+    } else {
+        ConeShell shell = lobe == kLobeDiffuse
+            ? cone_shell_make(frame.diffuse_th_min, frame.diffuse_th_max)
+            : cone_shell_specular(view_local, frame.specular_shift, frame.specular_half_width);
+        ConeShellLobe l = cone_shell_lobe(shell, lobe, lobe == kLobeDiffuse ? DIFFUSE_IS : SPECULAR_IS);
+        for (uint i = 0u; i < rays; ++i) {
+            LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
+            sum_q += ls.weight;
+            if (ls.weight > 0.0)
+                sum += ls.weight * hair_incident(hp, origin, frame_to_world(f, ls.dir), traced, skipped);
+        }
+    }
+    return sum_q > 0.0 ? sum / sum_q : vec3(0.0);
+}
+
+vec3 gather_diffuse(HairPoint hp, uint rays, inout uint traced, inout uint skipped) {
+    return gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, traced, skipped);
+}
+
+// to_eye: unit direction from the point to the camera (world).
+vec3 gather_specular(HairPoint hp, vec3 to_eye, uint rays, inout uint traced, inout uint skipped) {
+    return gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, traced,
+                       skipped);
+}
+
+#endif

@@ -1,0 +1,194 @@
+// Declarations and helpers every render pass shares: the frame uniforms, the hair texel
+// buffers, the camera, the per-pixel sample pattern and the visibility record. Include after
+// #version and the extensions (GL_EXT_scalar_block_layout, GL_GOOGLE_include_directive,
+// GL_EXT_shader_explicit_arithmetic_types_int64).
+#ifndef FG_RENDER_COMMON_GLSL
+#define FG_RENDER_COMMON_GLSL
+#include "render_layout.h"
+
+layout(constant_id = kSpecHasSkin) const bool HAS_SKIN = false;
+layout(constant_id = kSpecOcclusionMode) const uint OCCLUSION_MODE = kOcclusionVolumetric;
+layout(constant_id = kSpecLobeModel) const uint LOBE_MODEL = kLobeConeShell;
+layout(constant_id = kSpecDiffuseIS) const bool DIFFUSE_IS = true;
+layout(constant_id = kSpecSpecularIS) const bool SPECULAR_IS = false;
+layout(constant_id = kSpecHasSpecular) const bool HAS_SPECULAR = true;
+layout(constant_id = kSpecSkinOcclusion) const bool SKIN_OCCLUSION = true;
+layout(constant_id = kSpecReference) const bool REFERENCE = false;
+
+layout(scalar, set = 0, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
+layout(set = 0, binding = kBindingHairPoints) uniform samplerBuffer hair_points;
+layout(set = 0, binding = kBindingHairFrames) uniform samplerBuffer hair_frames;
+layout(set = 0, binding = kBindingHairTangents) uniform samplerBuffer hair_tangents;
+layout(set = 0, binding = kBindingPointStrand) uniform usamplerBuffer point_strand;
+layout(set = 0, binding = kBindingStrands) uniform usamplerBuffer strands;
+layout(set = 0, binding = kBindingStrandNormals) uniform samplerBuffer strand_normals;
+layout(set = 0, binding = kBindingStrandCache) uniform usamplerBuffer strand_cache;
+
+const float kPi = 3.14159265358979323846;
+const uint64_t kEmptyRecord = 0xffffffffffffffffUL;
+
+// ---- camera -------------------------------------------------------------------------------
+
+vec3 camera_ray(vec2 pixel) {
+    vec2 ndc = vec2(2.0 * pixel.x / float(frame.resolution.x) - 1.0,
+                    1.0 - 2.0 * pixel.y / float(frame.resolution.y));
+    return normalize(frame.forward + ndc.x * frame.tan_half_fov * frame.aspect * frame.right +
+                     ndc.y * frame.tan_half_fov * frame.up);
+}
+
+// xy: pixel coordinates, z: view depth. Only for points in front of the near plane.
+vec3 project(vec3 p) {
+    vec3 v = p - frame.eye;
+    float z = dot(v, frame.forward);
+    float x = dot(v, frame.right) / (z * frame.tan_half_fov * frame.aspect);
+    float y = dot(v, frame.up) / (z * frame.tan_half_fov);
+    return vec3((x + 1.0) * 0.5 * float(frame.resolution.x), (1.0 - y) * 0.5 * float(frame.resolution.y), z);
+}
+
+float pixels_per_unit(float depth) {
+    return 0.5 * float(frame.resolution.y) / (frame.tan_half_fov * depth);
+}
+
+// ---- sample pattern -----------------------------------------------------------------------
+
+uint hash_u32(uint x) { // lowbias32 (Wellons): a full-avalanche 32-bit integer hash
+    x ^= x >> 16; x *= 0x7feb352du;
+    x ^= x >> 15; x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+float u32_to_unit(uint u) { return float(u >> 8) * (1.0 / 16777216.0); }
+
+// Sample k of a pixel: stratified on a sqrt(spp) x sqrt(spp) grid, jittered by a hash of the
+// pixel and k only, so the pattern is the same in every frame and on every device.
+vec2 sample_position(uvec2 pixel, uint k) {
+    uint side = uint(sqrt(float(frame.spp)) + 0.5);
+    uint h = hash_u32(pixel.x * 0x9e3779b9u ^ hash_u32(pixel.y ^ (k << 20)));
+    vec2 jitter = vec2(u32_to_unit(h), u32_to_unit(hash_u32(h)));
+    vec2 cell = vec2(float(k % side), float(k / side));
+    return vec2(pixel) + (cell + jitter) / float(side);
+}
+
+uint sample_index(uvec2 pixel, uint k) {
+    return (pixel.y * frame.resolution.x + pixel.x) * frame.spp + k;
+}
+
+// ---- visibility records --------------------------------------------------------------------
+
+uint64_t make_record(float depth, uint primitive) {
+    return (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(primitive);
+}
+float record_depth(uvec2 r) { return uintBitsToFloat(r.y); } // r = (low, high) words
+uint record_primitive(uvec2 r) { return r.x; }
+
+// ---- hair ---------------------------------------------------------------------------------
+
+// Hair segment (point i, i + 1) clipped to the near plane: world endpoints with radius in w and
+// the parameter range [t0, t1] of the original segment they span. False when wholly behind.
+bool clipped_segment(uint i, out vec4 a, out vec4 b, out float t0, out float t1) {
+    a = texelFetch(hair_points, int(i));
+    b = texelFetch(hair_points, int(i + 1));
+    float za = dot(a.xyz - frame.eye, frame.forward);
+    float zb = dot(b.xyz - frame.eye, frame.forward);
+    float near = frame.near_depth;
+    t0 = 0.0;
+    t1 = 1.0;
+    if (za <= near && zb <= near) return false;
+    if (za <= near) t0 = (near - za) / (zb - za);
+    if (zb <= near) t1 = (near - za) / (zb - za);
+    vec4 a0 = a;
+    a = mix(a0, b, t0);
+    b = mix(a0, b, t1);
+    return true;
+}
+
+// A hair segment in screen space: projected ends (pixels, view depth), world radii, and the
+// parameter range of the original segment after near clipping.
+struct ScreenSegment {
+    vec3 pa, pb;
+    float ra, rb;
+    float t0, t1;
+};
+
+bool screen_segment(uint i, out ScreenSegment seg) {
+    vec4 a, b;
+    if (!clipped_segment(i, a, b, seg.t0, seg.t1)) return false;
+    seg.pa = project(a.xyz);
+    seg.pb = project(b.xyz);
+    seg.pa.z = max(seg.pa.z, frame.near_depth);
+    seg.pb.z = max(seg.pb.z, frame.near_depth);
+    seg.ra = a.w;
+    seg.rb = b.w;
+    return true;
+}
+
+// Where a sample meets a screen segment: the closest point of the 2D projection, made
+// perspective-correct. Returns (t along the original segment, squared pixel distance to the
+// centreline, projected radius in pixels there, view depth). The raster and the resolve call
+// this same function, so they agree on every hit bit for bit.
+vec4 segment_sample(ScreenSegment seg, vec2 sample_px) {
+    vec2 d = seg.pb.xy - seg.pa.xy;
+    float len2 = dot(d, d);
+    float ts = len2 > 0.0 ? clamp(dot(sample_px - seg.pa.xy, d) / len2, 0.0, 1.0) : 0.0;
+    vec2 c = seg.pa.xy + ts * d;
+    float inv_z = mix(1.0 / seg.pa.z, 1.0 / seg.pb.z, ts); // 1/z is linear in screen space
+    float tw = clamp((ts / seg.pb.z) / inv_z, 0.0, 1.0);
+    float depth = 1.0 / inv_z;
+    float radius_px = mix(seg.ra, seg.rb, tw) * pixels_per_unit(depth);
+    vec2 off = sample_px - c;
+    return vec4(mix(seg.t0, seg.t1, tw), dot(off, off), radius_px, depth);
+}
+
+// Workgroups of a dispatch are split statically across lavapipe's threads; visiting them in a
+// strided order spreads uneven work (front vs back of the fur) over every thread.
+uint interleaved_group(uint group, uint group_count, uint stride) {
+    return uint((uint64_t(group) * uint64_t(stride)) % uint64_t(group_count));
+}
+
+// Normalized arc length of a point on segment (i, i + 1) at parameter t.
+float hair_s(uint i, float t) {
+    return mix(texelFetch(hair_frames, int(i)).w, texelFetch(hair_frames, int(i + 1)).w, t);
+}
+
+struct StrandCache {
+    uint diffuse_tile, specular_tile;
+    uint n_d, n_s;
+    float f_d, f_s;
+};
+
+StrandCache strand_cache_of(uint strand) {
+    uvec4 t = texelFetch(strand_cache, int(strand));
+    StrandCache c;
+    c.diffuse_tile = t.x;
+    c.specular_tile = t.y;
+    c.n_d = t.z & 0xffffu;
+    c.n_s = t.z >> 16;
+    vec2 f = unpackUnorm2x16(t.w);
+    c.f_d = f.x;
+    c.f_s = f.y;
+    return c;
+}
+
+// The two entries (level N indices) that bracket s at level N and at level N/2, and the
+// weights: value = (1 - f) * lerp at N/2 + f * lerp at N (DESIGN.md 1.6).
+struct CacheTaps {
+    uint k[4];  // level N (k0, k0 + 1), level N/2 as level-N indices (2 j0, 2 j0 + 2)
+    float w[4];
+};
+
+CacheTaps cache_taps(float s, uint n, float f) {
+    CacheTaps taps;
+    float x = clamp(s, 0.0, 1.0) * float(n);
+    uint k0 = min(uint(x), n - 1u);
+    float a = x - float(k0);
+    float xh = clamp(s, 0.0, 1.0) * float(n / 2u);
+    uint j0 = min(uint(xh), n / 2u - 1u);
+    float b = xh - float(j0);
+    taps.k[0] = k0;          taps.w[0] = f * (1.0 - a);
+    taps.k[1] = k0 + 1u;     taps.w[1] = f * a;
+    taps.k[2] = 2u * j0;     taps.w[2] = (1.0 - f) * (1.0 - b);
+    taps.k[3] = 2u * j0 + 2u; taps.w[3] = (1.0 - f) * b;
+    return taps;
+}
+
+#endif

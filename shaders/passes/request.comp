@@ -1,0 +1,39 @@
+#version 460
+// Pass 3: cache requests. Each hair sample marks the cache entries its resolve will read: the
+// two points bracketing it at level N and the two at level N/2, for the diffuse and the
+// specular cache. Only these entries are ever gathered (populated on demand).
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#include "render_common.glsl"
+
+layout(local_size_x = kRenderGroupSize) in;
+layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
+layout(scalar, set = 0, binding = kBindingRequests) buffer Requests { uint requests[]; };
+layout(push_constant, scalar) uniform Push { PassPush push; };
+
+void mark(uint tile, float s, uint n, float f) {
+    CacheTaps taps = cache_taps(s, n, f);
+    for (int j = 0; j < 4; ++j)
+        if (taps.w[j] > 0.0) atomicOr(requests[tile + taps.k[j]], 1u);
+}
+
+void main() {
+    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
+    uint index = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    if (index >= push.item_count) return;
+    uvec2 record = texelFetch(sample_records, int(index)).xy;
+    uint primitive = record_primitive(record);
+    if (primitive == kPrimitiveNone || (primitive & kPrimitiveSkinBit) != 0u) return;
+    uint k = index % frame.spp;
+    uint pixel_index = index / frame.spp;
+    uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+    ScreenSegment seg;
+    if (!screen_segment(primitive, seg)) return;
+    vec4 hit = segment_sample(seg, sample_position(pixel, k));
+    float s = hair_s(primitive, hit.x);
+    StrandCache c = strand_cache_of(texelFetch(point_strand, int(primitive)).x);
+    if (c.diffuse_tile == kNoTile) return; // cannot happen for a visible strand; stay safe
+    mark(c.diffuse_tile, s, c.n_d, c.f_d);
+    if (HAS_SPECULAR && c.specular_tile != kNoTile) mark(c.specular_tile, s, c.n_s, c.f_s);
+}

@@ -1,0 +1,108 @@
+#version 460
+// Pass 6: resolve. Per pixel, each sample becomes radiance: background from the environment,
+// skin from its own gathers, hair from the shading cache (two levels blended, DESIGN.md 1.6)
+// or, in reference mode, from gathers at the sample itself. A box filter over the pixel's
+// samples, summed in a fixed order: the image is the same bit for bit on any thread count.
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+#include "render_common.glsl"
+#include "hair_point.glsl"
+#include "hair_gather.glsl"
+#include "skin_shading.glsl"
+
+layout(local_size_x = kRenderGroupSize) in;
+layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
+layout(set = 0, binding = kBindingCacheTexel) uniform samplerBuffer cache_values;
+layout(scalar, set = 0, binding = kBindingPixels) writeonly buffer Pixels { PixelOut pixels[]; };
+layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
+layout(push_constant, scalar) uniform Push { PassPush push; };
+
+// Value of a strand's cache at s: lerp(C_{N/2}(s), C_N(s), f), each linear along the strand.
+vec3 cache_lookup(uint tile, float s, uint n, float f) {
+    CacheTaps taps = cache_taps(s, n, f);
+    vec3 v = vec3(0.0);
+    for (int j = 0; j < 4; ++j)
+        if (taps.w[j] > 0.0) v += taps.w[j] * texelFetch(cache_values, int(tile + taps.k[j])).rgb;
+    return v;
+}
+
+void main() {
+    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
+    uint index = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    if (index >= push.item_count) return;
+    uvec2 pixel = uvec2(index % frame.resolution.x, index / frame.resolution.x);
+
+    vec3 beauty = vec3(0.0), diffuse = vec3(0.0), specular = vec3(0.0);
+    float depth = uintBitsToFloat(0x7f800000u); // +inf: nothing hit
+    uint covered = 0u, on_hair = 0u, on_skin = 0u;
+    uint side = uint(sqrt(float(frame.spp)) + 0.5);
+    uint centre = (side / 2u) * side + side / 2u;
+    uint strand_id = 0xffffffffu;
+    uint64_t rays = 0ul, skipped_rays = 0ul, skin_rays = 0ul;
+
+    for (uint k = 0u; k < frame.spp; ++k) {
+        vec2 sp = sample_position(pixel, k);
+        vec3 dir = camera_ray(sp);
+        uvec2 record = texelFetch(sample_records, int(sample_index(pixel, k))).xy;
+        uint primitive = record_primitive(record);
+        if (primitive == kPrimitiveNone) {
+            beauty += environment_radiance(dir);
+            continue;
+        }
+        ++covered;
+        float z = record_depth(record);
+        depth = min(depth, z);
+        if ((primitive & kPrimitiveSkinBit) != 0u) {
+            ++on_skin;
+            vec3 c = shade_skin(primitive & ~kPrimitiveSkinBit, dir, z, pixel, k, skin_rays);
+            beauty += c;
+            diffuse += c;
+            continue;
+        }
+        ++on_hair;
+        ScreenSegment seg;
+        vec4 hit = screen_segment(primitive, seg) ? segment_sample(seg, sp) : vec4(0.0);
+        uint strand = texelFetch(point_strand, int(primitive)).x;
+        if (k == centre) strand_id = strand;
+        vec3 ld, ls;
+        if (REFERENCE) {
+            HairPoint hp = hair_point_at(strand, primitive, hit.x);
+            uint traced = 0u, skipped = 0u;
+            ld = gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
+            ls = HAS_SPECULAR ? gather_specular(hp, normalize(frame.eye - hp.p),
+                                                frame.specular_rays, traced, skipped)
+                              : vec3(0.0);
+            rays += uint64_t(traced);
+            skipped_rays += uint64_t(skipped);
+        } else {
+            float s = hair_s(primitive, hit.x);
+            StrandCache c = strand_cache_of(strand);
+            ld = c.diffuse_tile != kNoTile ? cache_lookup(c.diffuse_tile, s, c.n_d, c.f_d) : vec3(0.0);
+            ls = (HAS_SPECULAR && c.specular_tile != kNoTile)
+                     ? cache_lookup(c.specular_tile, s, c.n_s, c.f_s) : vec3(0.0);
+        }
+        vec3 d = frame.kd * ld, sp_c = frame.ks * ls;
+        beauty += d + sp_c;
+        diffuse += d;
+        specular += sp_c;
+    }
+
+    float inv = 1.0 / float(frame.spp);
+    PixelOut o;
+    o.beauty = vec4(beauty * inv, float(covered) * inv);
+    o.diffuse = diffuse * inv;
+    o.specular = specular * inv;
+    o.depth = depth;
+    o.strand = strand_id;
+    o.hair_coverage = float(on_hair) * inv;
+    o.cache_points = 0u;
+    pixels[index] = o;
+
+    if (on_hair > 0u) atomicAdd(counters.hair_samples, uint64_t(on_hair));
+    if (on_skin > 0u) atomicAdd(counters.skin_samples, uint64_t(on_skin));
+    if (rays > 0ul) atomicAdd(counters.gather_rays, rays);
+    if (skipped_rays > 0ul) atomicAdd(counters.skipped_rays, skipped_rays);
+    if (skin_rays > 0ul) atomicAdd(counters.skin_shading_rays, skin_rays);
+}

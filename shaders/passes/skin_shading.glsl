@@ -1,0 +1,61 @@
+// Skin seen by the camera: Lambertian, lit by its own gathers (cosine-weighted over the
+// shading normal's hemisphere), each ray tested against the skin BVH and dimmed by the fur
+// above it: the volumetric layer from height 0 (or the hair BVH in ray-traced mode). Needs
+// hair_gather.glsl (occlusion and environment).
+#ifndef FG_SKIN_SHADING_GLSL
+#define FG_SKIN_SHADING_GLSL
+
+// Per skin triangle, 4 RGBA32F texels: vertex normals n0, n1, n2, and the geometric normal.
+layout(set = 0, binding = kBindingSkinNormals) uniform samplerBuffer skin_normals;
+
+// An orthonormal basis around unit n (Duff et al. 2017, branchless).
+void basis_around(vec3 n, out vec3 b1, out vec3 b2) {
+    float sign_z = n.z >= 0.0 ? 1.0 : -1.0;
+    float a = -1.0 / (sign_z + n.z);
+    float b = n.x * n.y * a;
+    b1 = vec3(1.0 + sign_z * n.x * n.x * a, sign_z * b, -sign_z * n.x);
+    b2 = vec3(b, sign_z + n.y * n.y * a, -n.y);
+}
+
+// Radiance toward the camera of skin sample k of `pixel`, seen along camera ray `dir`.
+vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout uint64_t rays) {
+    if (!HAS_SKIN) return vec3(0.0);
+    // The record keeps depth and triangle only: re-intersect for the hit point's barycentrics.
+    SkinHit hit = skin_closest_hit(frame.eye, dir, kRayInfinity);
+    if (hit.triangle == kBvhNoHit) return vec3(0.0);
+    int base = int(hit.triangle) * 4;
+    vec3 n0 = texelFetch(skin_normals, base).xyz, n1 = texelFetch(skin_normals, base + 1).xyz;
+    vec3 n2 = texelFetch(skin_normals, base + 2).xyz, ng = texelFetch(skin_normals, base + 3).xyz;
+    vec3 n = normalize((1.0 - hit.barycentric.x - hit.barycentric.y) * n0 +
+                       hit.barycentric.x * n1 + hit.barycentric.y * n2);
+    // Seen from behind (an open mesh or a camera inside it): shade the side facing the camera.
+    if (dot(ng, dir) > 0.0) { ng = -ng; n = -n; }
+    if (dot(n, dir) > 0.0) n = ng;
+    vec3 p = frame.eye + hit.t * dir;
+    vec3 origin = offset_ray_origin(p, ng);
+    vec3 b1, b2;
+    basis_around(n, b1, b2);
+    HairPoint root; // the skin point as the bottom of the fur layer
+    root.p = p;
+    root.n_o = n;
+    root.h = 0.0;
+    root.strand = kBvhNoHit;
+    uint count = max(1u, frame.skin_rays / frame.spp);
+    vec3 sum = vec3(0.0);
+    uint traced = 0u, skipped = 0u;
+    for (uint j = 0u; j < count; ++j) {
+        uint hsh = hash_u32(hash_u32(pixel.x + (pixel.y << 16)) ^ (k * 0x9e3779b9u) ^ (j << 24));
+        // Stratified in the first dimension over the pixel's rays.
+        float u1 = (float(j) + u32_to_unit(hsh)) / float(count);
+        float u2 = u32_to_unit(hash_u32(hsh));
+        float r = sqrt(u1), phi = 2.0 * kPi * u2;
+        vec3 w = r * cos(phi) * b1 + r * sin(phi) * b2 + sqrt(max(0.0, 1.0 - u1)) * n;
+        if (dot(w, ng) <= 0.0) continue; // below the true surface: the skin itself blocks it
+        sum += hair_incident(root, origin, w, traced, skipped);
+    }
+    rays += uint64_t(traced);
+    // Cosine-weighted estimate of E / pi; times the albedo.
+    return frame.skin_albedo * sum / float(count);
+}
+
+#endif

@@ -1,0 +1,26 @@
+#version 460
+// Pass 1: skin visibility. One camera ray per sample against the skin BVH (closest hit); the
+// record it writes (or the empty record) initializes the sample for the hair raster after it.
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#include "render_common.glsl"
+#include "lib/bvh_skin.glsl"
+
+layout(local_size_x = kRenderGroupSize) in;
+layout(scalar, set = 0, binding = kBindingSamples) writeonly buffer Samples { uint64_t samples[]; };
+layout(push_constant, scalar) uniform Push { PassPush push; };
+
+void main() {
+    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
+    uint index = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    if (index >= push.item_count) return;
+    uint k = index % frame.spp;
+    uint pixel_index = index / frame.spp;
+    uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+    vec3 dir = camera_ray(sample_position(pixel, k));
+    SkinHit hit = skin_closest_hit(frame.eye, dir, kRayInfinity);
+    float depth = hit.t * dot(dir, frame.forward);
+    samples[index] = hit.triangle == kBvhNoHit || !(depth > frame.near_depth)
+        ? kEmptyRecord : make_record(depth, hit.triangle | kPrimitiveSkinBit);
+}

@@ -1,0 +1,167 @@
+// The render pipeline's data layout, shared by the host (host/render/) and the passes
+// (shaders/passes/). Pipeline overview, one dispatch per pass, all in one command batch:
+//
+//   host      strand prep (frames, N_O, h_O), per-strand cache levels and tiles (cache_plan)
+//   1 visibility_skin   camera rays vs the skin BVH, closest hit   -> samples (u64 per sample)
+//   2 visibility_hair   hair segments rasterized, 64-bit atomicMin -> samples
+//   3 request           each hair sample marks the cache points it reads -> requests
+//   4 compact           requested cache points -> gather list + indirect dispatch size
+//   5 gather            cone-shell gathers per listed point        -> cache values
+//   6 resolve           cache interpolation (two levels), skin shading, pixel filter -> image
+//
+// A sample's visibility record packs view depth (float bits, positive so ordered as uint) in
+// the high word and the primitive in the low word, so atomicMin keeps the nearest hit and breaks
+// ties by primitive id: the result does not depend on the order threads run in.
+#ifndef FG_RENDER_LAYOUT_H
+#define FG_RENDER_LAYOUT_H
+#include "environment_layout.h"
+#include "host_device.h"
+
+FG_BEGIN_NAMESPACE
+
+FG_CONST uint kRenderGroupSize = 64;
+
+// Low word of a visibility record.
+FG_CONST uint kPrimitiveSkinBit = 0x80000000u; // set: skin triangle index; clear: hair point index
+FG_CONST uint kPrimitiveNone = 0xffffffffu;    // with depth bits 0xffffffff: nothing was hit
+
+// Cache entries of a culled strand (off screen, or no sample needs it).
+FG_CONST uint kNoTile = 0xffffffffu;
+
+// Bindings of the render passes (set 0). One table for every pass; a pass declares the subset
+// it uses. The BVH and environment bindings live in bindings.h beside this file.
+FG_CONST uint kBindingFrame = 16;          // uniform FrameUniforms
+FG_CONST uint kBindingHairPoints = 17;     // texel RGBA32F per point: P.xyz, radius
+FG_CONST uint kBindingHairFrames = 18;     // texel RGBA32F per point: frame x.xyz, s
+FG_CONST uint kBindingHairTangents = 19;   // texel RGBA32F per point: tangent.xyz, h_O
+FG_CONST uint kBindingPointStrand = 20;    // texel R32UI per point: its strand
+FG_CONST uint kBindingStrands = 21;        // texel RGBA32UI per strand: first point, count, seed, 0
+FG_CONST uint kBindingStrandNormals = 22;  // texel RGBA32F per strand: N_O.xyz, length
+FG_CONST uint kBindingStrandCache = 23;    // texel RGBA32UI per strand: StrandCacheTexel
+FG_CONST uint kBindingEntryOwner = 24;     // texel R32UI per cache entry: its strand
+FG_CONST uint kBindingSamples = 25;        // storage uint64 per sample: visibility record
+FG_CONST uint kBindingSamplesTexel = 26;   // the same buffer as texel RG32UI (fast reads)
+FG_CONST uint kBindingRequests = 27;       // storage uint per cache entry: 1 = requested
+FG_CONST uint kBindingGatherList = 28;     // storage GatherListHeader + entry indices
+FG_CONST uint kBindingCacheValues = 29;    // storage vec4 per cache entry (gather writes)
+FG_CONST uint kBindingCacheTexel = 30;     // the same buffer as texel RGBA32F (resolve reads)
+FG_CONST uint kBindingPixels = 31;         // storage PixelOut per pixel
+FG_CONST uint kBindingSkinNormals = 32;    // texel RGBA32F, 3 per skin triangle: vertex normals
+
+// Lobe model and occlusion mode, specialization constants of the gather and resolve passes.
+FG_CONST uint kLobeConeShell = 0;
+FG_CONST uint kLobeKajiyaKay = 1;
+FG_CONST uint kOcclusionNone = 0;
+FG_CONST uint kOcclusionVolumetric = 1;
+FG_CONST uint kOcclusionRaytraced = 2;
+
+// Specialization constant ids shared by all passes (each pass uses a subset).
+FG_CONST uint kSpecHasSkin = 0;          // bool: a skin BVH is bound and traced
+FG_CONST uint kSpecOcclusionMode = 1;    // kOcclusion*
+FG_CONST uint kSpecLobeModel = 2;        // kLobe*
+FG_CONST uint kSpecDiffuseIS = 3;        // bool: raised-triangular sampling of the diffuse lobe
+FG_CONST uint kSpecSpecularIS = 4;       // bool: same for the specular lobe
+FG_CONST uint kSpecHasSpecular = 5;      // bool: specular rays > 0 and Ks != 0
+FG_CONST uint kSpecSkinOcclusion = 6;    // bool: gather rays test the skin BVH
+FG_CONST uint kSpecEnvironmentKind = 7;  // environment kind (environment_layout.h)
+FG_CONST uint kSpecReference = 8;        // bool: no cache, every sample gathers
+FG_CONST uint kSpecCount = 9;
+
+// Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
+// scalar layout; vec3 + scalar pairs keep it naturally packed.
+struct FrameUniforms {
+    vec3 eye;
+    float tan_half_fov;     // tan(vertical fov / 2)
+    vec3 forward;           // unit, camera looks along it
+    float aspect;           // width / height
+    vec3 right;             // unit
+    float near_depth;       // hair closer than this (view depth) is clipped
+    vec3 up;                // unit
+    uint spp;               // samples per pixel (a square number: sqrt(spp)^2 strata)
+    uvec2 resolution;
+    uint strand_count;
+    uint point_count;
+
+    vec3 kd;
+    float diffuse_th_min;   // radians
+    vec3 ks;
+    float diffuse_th_max;
+    float specular_half_width; // radians
+    float specular_shift;      // radians, added to the mirror cone's angle
+    float kk_exponent;         // Kajiya-Kay specular cos^n
+    uint diffuse_rays;
+    uint specular_rays;
+    uint skin_rays;
+    float density;             // optical depth of the whole fur layer at normal incidence
+    uint cache_entries;        // diffuse + specular entries in the cache pool
+    vec3 skin_albedo;
+    uint diffuse_entries;      // entries below this are diffuse, the rest specular
+    EnvironmentParams environment;
+};
+FG_CHECK_SIZE(FrameUniforms, 240);
+FG_CHECK_OFFSET(FrameUniforms, environment, 160);
+FG_CHECK_OFFSET(FrameUniforms, kd, 80);
+
+// Per strand, camera dependent, written by the host each frame (cache_plan): RGBA32UI texel.
+//   x: first diffuse entry (kNoTile when culled), y: first specular entry,
+//   z: N_d | N_s << 16 (power-of-two level N; entries are k = 0..N),
+//   w: packUnorm2x16(f_d, f_s) (fraction between levels N/2 and N)
+struct StrandCacheTexel {
+    uint diffuse_tile;
+    uint specular_tile;
+    uint levels;
+    uint fractions;
+};
+FG_CHECK_SIZE(StrandCacheTexel, 16);
+
+// Per strand, static: RGBA32UI texel. x: first point, y: point count, z: seed, w: 0.
+// And RGBA32F: N_O.xyz, strand length.
+// Per point, static, RGBA32F texels: (P.xyz, radius), (frame x.xyz, s), (tangent.xyz, h_O).
+
+// The gather list: a count, then entry indices. Storage buffer.
+struct GatherListHeader {
+    uint count;
+    uint groups_x; // indirect dispatch: ceil(count / kRenderGroupSize), 1, 1
+    uint groups_y;
+    uint groups_z;
+};
+FG_CHECK_SIZE(GatherListHeader, 16);
+FG_CONST uint kGatherIndirectOffset = 4; // bytes: groups_x
+
+// What the passes did, counted on the device (storage buffer, 64-bit atomicAdd once per
+// invocation, so a film-resolution reference render cannot overflow them).
+struct RenderCounters {
+    uint64_t gather_rays;       // rays traced by the gather pass (by resolve in reference mode)
+    uint64_t skipped_rays;      // rays whose volumetric transmittance made tracing pointless
+    uint64_t skin_shading_rays; // rays of the skin's own gathers
+    uint64_t hair_samples;      // samples that hit hair
+    uint64_t skin_samples;      // samples that hit skin
+    uint64_t diffuse_gathered;  // cache entries gathered
+    uint64_t specular_gathered;
+    uint64_t pad;
+};
+FG_CHECK_SIZE(RenderCounters, 64);
+FG_CONST uint kBindingCounters = 33; // storage RenderCounters
+
+// One output pixel, all channels: storage buffer written by resolve.
+struct PixelOut {
+    vec4 beauty;       // RGB radiance, A coverage (fraction of samples that hit something)
+    vec3 diffuse;      // Kd * L_d of hair (and skin diffuse)
+    float depth;       // nearest view depth; +inf when empty
+    vec3 specular;     // Ks * L_s
+    uint strand;       // strand id at the pixel centre sample, 0xffffffff when none
+    float hair_coverage; // fraction of samples on hair
+    uint cache_points;  // cache points the pixel's samples read (for the cache heat map)
+};
+FG_CHECK_SIZE(PixelOut, 56);
+
+struct PassPush {
+    uint first_item;   // dispatch offset (large dispatches are split)
+    uint item_count;
+    uint pass_arg0;
+    uint pass_arg1;
+};
+FG_CHECK_SIZE(PassPush, 16);
+
+FG_END_NAMESPACE
+#endif
