@@ -8,6 +8,11 @@ add_library(furgather_core STATIC
     vk/command_batch.cpp
     vk/spirv_registry.cpp
     cli/devices_command.cpp
+    scene/file_bytes.cpp
+    scene/groom_builder.cpp
+    scene/tfx_reader.cpp
+    scene/hair_reader.cpp
+    scene/hair_writer.cpp
     model/cone_shell_ref.cpp
     model/raised_triangular_ref.cpp
     model/kajiya_kay_ref.cpp

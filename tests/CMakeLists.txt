@@ -13,6 +13,8 @@ add_executable(furgather_tests
     test_main.cpp
     gpu.cpp
     cli_test.cpp
+    scene/tfx_reader_test.cpp
+    scene/hair_format_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
     model/raised_triangular_test.cpp
