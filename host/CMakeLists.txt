@@ -13,6 +13,9 @@ add_library(furgather_core STATIC
     scene/tfx_reader.cpp
     scene/hair_reader.cpp
     scene/hair_writer.cpp
+    scene/stable_math.cpp
+    scene/procedural_skin.cpp
+    scene/procedural_groom.cpp
     model/cone_shell_ref.cpp
     model/raised_triangular_ref.cpp
     model/kajiya_kay_ref.cpp
@@ -37,6 +40,9 @@ target_link_libraries(furgather_core PRIVATE OpenEXR::OpenEXR PNG::PNG)
 target_compile_definitions(furgather_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE
     FURGATHER_VERSION="${PROJECT_VERSION}")
 furgather_embed_shaders(furgather_core PRODUCT)
+# The procedural groom must give the same bytes on every machine: no fused multiply-adds.
+set_source_files_properties(scene/procedural_groom.cpp scene/stable_math.cpp
+    PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 add_executable(furgather cli/main.cpp)
 target_link_libraries(furgather PRIVATE furgather_core furgather_warnings)

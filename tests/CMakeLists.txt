@@ -15,6 +15,7 @@ add_executable(furgather_tests
     cli_test.cpp
     scene/tfx_reader_test.cpp
     scene/hair_format_test.cpp
+    scene/procedural_groom_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
     model/raised_triangular_test.cpp
