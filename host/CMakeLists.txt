@@ -16,6 +16,15 @@ add_library(furgather_core STATIC
     scene/stable_math.cpp
     scene/procedural_skin.cpp
     scene/procedural_groom.cpp
+    scene/transform.cpp
+    scene/closest_name.cpp
+    scene/json_fields.cpp
+    scene/scene_json.cpp
+    scene/scene_assets.cpp
+    scene/camera_motion.cpp
+    scene/overrides.cpp
+    scene/default_scene.cpp
+    "${CMAKE_CURRENT_BINARY_DIR}/furball_json.cpp"
     model/cone_shell_ref.cpp
     model/raised_triangular_ref.cpp
     model/kajiya_kay_ref.cpp
@@ -43,6 +52,12 @@ furgather_embed_shaders(furgather_core PRODUCT)
 # The procedural groom must give the same bytes on every machine: no fused multiply-adds.
 set_source_files_properties(scene/procedural_groom.cpp scene/stable_math.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+target_link_libraries(furgather_core PUBLIC nlohmann_json::nlohmann_json)
+# The built-in furball (scene/default_scene.h) is scenes/furball.json embedded as text; editing
+# the file re-runs CMake.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenes/furball.json")
+file(READ "${PROJECT_SOURCE_DIR}/scenes/furball.json" FURGATHER_FURBALL_JSON)
+configure_file(scene/furball_json.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/furball_json.cpp" @ONLY)
 
 add_executable(furgather cli/main.cpp)
 target_link_libraries(furgather PRIVATE furgather_core furgather_warnings)

@@ -16,6 +16,9 @@ add_executable(furgather_tests
     scene/tfx_reader_test.cpp
     scene/hair_format_test.cpp
     scene/procedural_groom_test.cpp
+    scene/scene_json_test.cpp
+    scene/overrides_test.cpp
+    scene/camera_motion_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
     model/raised_triangular_test.cpp

@@ -1,0 +1,74 @@
+// Command-line overrides of the render settings: each key sets its field, with the scene file's
+// limits, and errors name the flag.
+#include "scene/overrides.h"
+#include "scene_test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace fg::test {
+namespace {
+
+using namespace fg::scene;
+
+TEST(Overrides, EachKeySetsItsSetting) {
+    Scene s;
+    apply_override(s, "spp", "16");
+    apply_override(s, "diffuse-rays", "0");
+    apply_override(s, "specular-rays", "12");
+    apply_override(s, "diffuse-density", "2.5");
+    apply_override(s, "specular-density", "0.75");
+    apply_override(s, "max-points", "256");
+    apply_override(s, "min-points", "8");
+    apply_override(s, "cache", "off");
+    apply_override(s, "occlusion", "raytraced");
+    apply_override(s, "lobes", "kajiya-kay");
+    apply_override(s, "resolution", "1920x1080");
+    EXPECT_EQ(s.render.spp, 16u);
+    EXPECT_EQ(s.render.diffuse_rays, 0u);
+    EXPECT_EQ(s.render.specular_rays, 12u);
+    EXPECT_EQ(s.render.diffuse_density, 2.5f);
+    EXPECT_EQ(s.render.specular_density, 0.75f);
+    EXPECT_EQ(s.render.min_points, 8u);
+    EXPECT_EQ(s.render.max_points, 256u);
+    EXPECT_FALSE(s.render.cache);
+    EXPECT_EQ(s.occlusion.mode, OcclusionMode::Raytraced);
+    EXPECT_EQ(s.hair.model, LobeModel::KajiyaKay);
+    EXPECT_EQ(s.camera.resolution, glm::uvec2(1920, 1080));
+    apply_override(s, "cache", "on");
+    apply_override(s, "occlusion", "none");
+    apply_override(s, "lobes", "cone-shell");
+    EXPECT_TRUE(s.render.cache);
+    EXPECT_EQ(s.occlusion.mode, OcclusionMode::None);
+    EXPECT_EQ(s.hair.model, LobeModel::ConeShell);
+    EXPECT_EQ(override_keys().size(), 11u);
+}
+
+TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
+    Scene s;
+    auto bad = [&](const char* key, const char* value, std::initializer_list<std::string> parts) {
+        return throws_input_error([&] { apply_override(s, key, value); }, parts);
+    };
+    EXPECT_TRUE(bad("spp", "0", {"--spp: must be an integer in [1, 65536], got '0'"}));
+    EXPECT_TRUE(bad("spp", "4x", {"--spp", "got '4x'"}));
+    EXPECT_TRUE(bad("spp", "", {"--spp"}));
+    EXPECT_TRUE(bad("diffuse-rays", "-3", {"--diffuse-rays"}));
+    EXPECT_TRUE(bad("diffuse-rays", "99999", {"--diffuse-rays", "4096"}));
+    EXPECT_TRUE(bad("diffuse-density", "nan", {"--diffuse-density: must be a number in (0, 100000]"}));
+    EXPECT_TRUE(bad("specular-density", "0", {"--specular-density"}));
+    EXPECT_TRUE(bad("min-points", "100", {"--min-points: must not exceed max-points (64)"}));
+    EXPECT_TRUE(bad("max-points", "1", {"--max-points: must not be below min-points (2)"}));
+    EXPECT_TRUE(bad("cache", "maybe", {"--cache: must be on or off, got 'maybe'"}));
+    EXPECT_TRUE(bad("occlusion", "fast", {"--occlusion: must be volumetric, raytraced or none"}));
+    EXPECT_TRUE(bad("lobes", "phong", {"--lobes"}));
+    EXPECT_TRUE(bad("resolution", "640", {"--resolution: must be WIDTHxHEIGHT"}));
+    EXPECT_TRUE(bad("resolution", "0x480", {"--resolution"}));
+    EXPECT_TRUE(bad("resolution", "640x16385", {"--resolution"}));
+    EXPECT_TRUE(bad("resolution", "640x480x2", {"--resolution"}));
+    EXPECT_TRUE(bad("sp", "4", {"--sp: unknown render setting; did you mean 'spp'?"}));
+    // Nothing changed on failure.
+    EXPECT_EQ(s.render.spp, 4u);
+    EXPECT_EQ(s.camera.resolution, glm::uvec2(640, 480));
+}
+
+} // namespace
+} // namespace fg::test
