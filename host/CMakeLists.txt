@@ -24,6 +24,8 @@ add_library(furgather_core STATIC
     scene/camera_motion.cpp
     scene/overrides.cpp
     scene/default_scene.cpp
+    scene/catmull_rom.cpp
+    scene/strand_prep.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/furball_json.cpp"
     model/cone_shell_ref.cpp
     model/raised_triangular_ref.cpp

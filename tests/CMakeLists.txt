@@ -19,6 +19,7 @@ add_executable(furgather_tests
     scene/scene_json_test.cpp
     scene/overrides_test.cpp
     scene/camera_motion_test.cpp
+    scene/strand_prep_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
     model/raised_triangular_test.cpp

@@ -1,0 +1,197 @@
+#include "scene/strand_prep.h"
+
+#include "bvh/closest_point.h"
+#include "bvh/triangle_bvh.h"
+#include "core/error.h"
+#include "model/frame_ref.h"
+#include "scene/catmull_rom.h"
+#include "scene/stable_random.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace fg::scene {
+namespace {
+
+glm::dvec3 any_perpendicular(const glm::dvec3& t) {
+    // The axis least aligned with t, made perpendicular: deterministic and never degenerate.
+    const glm::dvec3 a = std::fabs(t.x) <= std::fabs(t.y) && std::fabs(t.x) <= std::fabs(t.z)
+                             ? glm::dvec3(1, 0, 0)
+                         : std::fabs(t.y) <= std::fabs(t.z) ? glm::dvec3(0, 1, 0)
+                                                            : glm::dvec3(0, 0, 1);
+    return glm::normalize(a - glm::dot(a, t) * t);
+}
+
+// `v` made perpendicular to the unit `t`, or nullopt-like zero when (nearly) parallel.
+glm::dvec3 perpendicular_part(const glm::dvec3& v, const glm::dvec3& t) {
+    const glm::dvec3 p = v - glm::dot(v, t) * t;
+    const double len = glm::length(p);
+    return len > 1e-9 * glm::length(v) && len > 0 ? p / len : glm::dvec3(0.0);
+}
+
+struct SkinAtRoot {
+    glm::dvec3 normal;
+    glm::dvec3 tangent; // surface tangent (first triangle edge in the tangent plane)
+    double distance;
+};
+
+SkinAtRoot skin_at(const Mesh& skin, const bvh::Bvh& bvh, glm::vec3 root) {
+    const bvh::SurfacePoint sp = bvh::closest_point(bvh, skin, root);
+    const glm::uvec3 t = skin.triangles[sp.triangle];
+    const glm::dvec3 p0 = skin.positions[t.x], p1 = skin.positions[t.y], p2 = skin.positions[t.z];
+    glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
+    if (skin.normals.size() == skin.positions.size()) {
+        const glm::dvec3 b = sp.barycentric;
+        const glm::dvec3 interp = b.x * glm::dvec3(skin.normals[t.x]) +
+                                  b.y * glm::dvec3(skin.normals[t.y]) +
+                                  b.z * glm::dvec3(skin.normals[t.z]);
+        if (glm::dot(interp, interp) > 1e-12) n = interp;
+    }
+    n = glm::normalize(n);
+    glm::dvec3 e = perpendicular_part(p1 - p0, n);
+    if (glm::dot(e, e) == 0.0) e = any_perpendicular(n);
+    return {n, e, static_cast<double>(sp.distance)};
+}
+
+double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return 0;
+    const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
+
+} // namespace
+
+PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& occlusion,
+                          const PrepOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    PreparedHair out;
+    out.hair.source = "prepared hair";
+    out.hair.strand_offsets.push_back(0);
+    std::vector<double> raw_heights; // per point, unnormalized
+    std::vector<double> strand_reach; // per strand: greatest height along N_O
+    std::vector<glm::vec3> refined;
+    std::vector<float> refined_radii;
+    std::vector<glm::dvec3> dpoints;
+    double root_distance_sum = 0;
+
+    for (std::size_t gi = 0; gi < inputs.size(); ++gi) {
+        const HairInput& in = inputs[gi];
+        const Groom& g = *in.groom;
+        if (in.skin && !in.skin_bvh) throw std::invalid_argument("prepare_hair: a skin needs its BVH");
+        out.stats.points_in += g.points.size();
+        for (std::size_t s = 0; s < g.strand_count(); ++s) {
+            const uint32_t a = g.strand_offsets[s], b = g.strand_offsets[s + 1];
+            const std::size_t n = b - a;
+            std::span<const glm::vec3> pts(g.points.data() + a, n);
+            std::span<const float> rad(g.radii.data() + a, n);
+            if (n < options.min_points && n >= 2) {
+                const std::size_t pieces = (options.min_points - 1 + n - 2) / (n - 1);
+                catmull_rom_refine(pts, rad, pieces, refined, refined_radii);
+                pts = refined;
+                rad = refined_radii;
+                ++out.stats.refined_strands;
+            }
+            if (out.hair.points.size() + pts.size() > std::numeric_limits<uint32_t>::max())
+                throw InputError("prepared hair: more than 2^32 points in the scene");
+
+            dpoints.assign(pts.begin(), pts.end());
+            const glm::dvec3 root = dpoints[0];
+            const glm::dvec3 t0 = glm::normalize(dpoints[1] - dpoints[0]);
+
+            // N_O and the surface tangent that starts the frame.
+            glm::dvec3 n_o = t0, surface_tangent(0.0);
+            if (in.skin) {
+                const SkinAtRoot at = skin_at(*in.skin, *in.skin_bvh, pts[0]);
+                surface_tangent = at.tangent;
+                if (occlusion.normal == OcclusionNormal::Skin) n_o = at.normal;
+                root_distance_sum += at.distance;
+                out.stats.max_root_distance = std::max(out.stats.max_root_distance, at.distance);
+                ++out.stats.roots_on_skin;
+            }
+            if (occlusion.normal == OcclusionNormal::Fixed) n_o = glm::dvec3(occlusion.fixed_normal);
+            if (occlusion.normal == OcclusionNormal::RootTangent) n_o = t0;
+
+            glm::dvec3 x0 = perpendicular_part(surface_tangent, t0);
+            if (glm::dot(x0, x0) == 0.0) x0 = any_perpendicular(t0);
+            const std::vector<model::Frame> frames = model::rotation_minimizing_frames(dpoints, x0);
+
+            double length = 0;
+            std::vector<double> arc(pts.size(), 0.0);
+            for (std::size_t i = 1; i < pts.size(); ++i)
+                arc[i] = length += glm::length(dpoints[i] - dpoints[i - 1]);
+            double reach = 0;
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                out.hair.points.push_back(pts[i]);
+                out.hair.radii.push_back(rad[i]);
+                out.tangents.push_back(glm::vec3(frames[i].t));
+                out.frame_x.push_back(glm::vec3(frames[i].x));
+                out.arc.push_back(static_cast<float>(length > 0 ? arc[i] / length : 0.0));
+                const double h = glm::dot(dpoints[i] - root, n_o);
+                raw_heights.push_back(h);
+                reach = std::max(reach, h);
+            }
+            strand_reach.push_back(reach);
+            out.hair.strand_offsets.push_back(static_cast<uint32_t>(out.hair.points.size()));
+            out.occlusion_normals.push_back(glm::vec3(n_o));
+            out.lengths.push_back(static_cast<float>(length));
+            out.seeds.push_back(strand_seed(in.seed, s));
+            out.groom_of_strand.push_back(static_cast<uint32_t>(gi));
+        }
+    }
+
+    double thickness = 0;
+    if (occlusion.thickness) {
+        thickness = *occlusion.thickness;
+    } else {
+        out.thickness_derived = true;
+        thickness = percentile(strand_reach, options.thickness_percentile);
+        // Strands lying flat (or growing into the skin) reach no height: fall back to length.
+        if (!(thickness > 0)) {
+            std::vector<double> lengths(out.lengths.begin(), out.lengths.end());
+            thickness = percentile(lengths, options.thickness_percentile);
+        }
+        if (!(thickness > 0)) thickness = 1;
+    }
+    out.layer_thickness = static_cast<float>(thickness);
+    out.heights.reserve(raw_heights.size());
+    for (double h : raw_heights) out.heights.push_back(static_cast<float>(h / thickness));
+
+    out.stats.strands = out.hair.strand_count();
+    out.stats.points_out = out.hair.points.size();
+    out.stats.mean_root_distance =
+        out.stats.roots_on_skin ? root_distance_sum / static_cast<double>(out.stats.roots_on_skin) : 0.0;
+    out.stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+PreparedHair prepare_hair(const Scene& scene, const PrepOptions& options,
+                          const std::vector<bvh::Bvh>* skin_bvhs) {
+    if (!scene.assets_loaded) throw std::logic_error("prepare_hair: load_scene_assets first");
+    std::vector<bvh::Bvh> built;
+    if (!skin_bvhs) {
+        built.resize(scene.meshes.size());
+        for (const GroomSpec& g : scene.grooms)
+            if (g.skin && built[*g.skin].empty())
+                built[*g.skin] = bvh::build_triangle_bvh(scene.meshes[*g.skin]);
+        skin_bvhs = &built;
+    }
+    std::vector<HairInput> inputs;
+    for (std::size_t i = 0; i < scene.grooms.size(); ++i) {
+        const GroomSpec& g = scene.grooms[i];
+        HairInput in;
+        in.groom = &scene.groom_data.at(i);
+        in.seed = g.seed;
+        if (g.skin) {
+            in.skin = &scene.meshes.at(*g.skin);
+            in.skin_bvh = &skin_bvhs->at(*g.skin);
+        }
+        inputs.push_back(in);
+    }
+    return prepare_hair(inputs, scene.occlusion, options);
+}
+
+} // namespace fg::scene

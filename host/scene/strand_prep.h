@@ -1,0 +1,75 @@
+#pragma once
+// Per-strand data the renderer derives from the loaded grooms (DESIGN.md 1.1, 1.5, 1.6):
+// - control points, refined where sparse: a strand with fewer than PrepOptions::min_points
+//   points has each segment split into ceil((min_points - 1) / (n - 1)) pieces on a centripetal
+//   Catmull-Rom spline through its points (the originals are kept, so ends stay exact);
+// - a rotation-minimizing frame per point (fg::model::rotation_minimizing_frames), whose first
+//   x is the skin's surface tangent at the root;
+// - the occlusion normal N_O: the interpolated skin normal at the skin point closest to the root
+//   (or the scene's override, or the root tangent when the groom has no skin);
+// - h_O = dot(P - P_root, N_O) / layer thickness per point; the thickness is the scene's, or the
+//   95th percentile over strands of the greatest height a strand reaches along N_O;
+// - the strand's length and its sample seed (strand_seed(groom seed, strand index)).
+#include "scene/groom.h"
+#include "scene/mesh.h"
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace fg::bvh {
+struct Bvh;
+}
+
+namespace fg::scene {
+
+struct PrepOptions {
+    uint32_t min_points = 8;     // refine strands with fewer control points than this
+    double thickness_percentile = 0.95;
+};
+
+struct PrepStats {
+    std::size_t strands = 0;
+    std::size_t points_in = 0, points_out = 0;
+    std::size_t refined_strands = 0;
+    std::size_t roots_on_skin = 0;      // N_O from a skin's closest point
+    double mean_root_distance = 0;      // root to its skin, scene units (over roots_on_skin)
+    double max_root_distance = 0;
+    double seconds = 0;
+};
+
+struct PreparedHair {
+    Groom hair;                            // refined points, radii, offsets; every groom in order
+    std::vector<glm::vec3> tangents;       // per point: the frame's z (unit, root to tip)
+    std::vector<glm::vec3> frame_x;        // per point: the frame's x (y = cross(t, x))
+    std::vector<float> arc;                // per point: normalized arc length s in [0, 1]
+    std::vector<float> heights;            // per point: h_O, normalized by layer_thickness
+    std::vector<glm::vec3> occlusion_normals; // per strand: N_O (unit)
+    std::vector<float> lengths;            // per strand, scene units
+    std::vector<uint32_t> seeds;           // per strand
+    std::vector<uint32_t> groom_of_strand; // per strand: index into the inputs
+    float layer_thickness = 0;             // scene units
+    bool thickness_derived = false;
+    PrepStats stats;
+};
+
+struct HairInput {
+    const Groom* groom = nullptr;
+    const Mesh* skin = nullptr;       // null: no skin (N_O from the override or root tangent)
+    const bvh::Bvh* skin_bvh = nullptr; // required with a skin
+    uint64_t seed = 1;
+};
+
+PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& occlusion,
+                          const PrepOptions& options = {});
+
+// The scene's grooms on their skins; builds the skin BVHs it needs unless `skin_bvhs` (one per
+// Scene::meshes entry) is given. Needs load_scene_assets() first.
+PreparedHair prepare_hair(const Scene& scene, const PrepOptions& options = {},
+                          const std::vector<bvh::Bvh>* skin_bvhs = nullptr);
+
+} // namespace fg::scene
