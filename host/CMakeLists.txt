@@ -8,6 +8,7 @@ add_library(furgather_core STATIC
     vk/command_batch.cpp
     vk/spirv_registry.cpp
     cli/devices_command.cpp
+    cli/inspect_command.cpp
     scene/file_bytes.cpp
     scene/groom_builder.cpp
     scene/tfx_reader.cpp

@@ -1,5 +1,7 @@
 // The furgather executable as a user meets it: help, version, devices, and the exit codes of
 // bad usage.
+#include "cli_run.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,13 +11,7 @@
 
 namespace fg::test {
 
-struct RunResult {
-    int exit_code;
-    std::string output; // stdout and stderr together
-};
-
-// Runs furgather with `args` (shell words), optionally behind a prefix such as "env X=Y".
-RunResult run_furgather(const std::string& args, const std::string& prefix = "") {
+RunResult run_furgather(const std::string& args, const std::string& prefix) {
     const std::string cmd = prefix + " " + std::string(FURGATHER_EXE) + " " + args + " 2>&1";
     RunResult r{-1, {}};
     FILE* p = popen(cmd.c_str(), "r");
