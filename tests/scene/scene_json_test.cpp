@@ -249,6 +249,19 @@ TEST(SceneJson, WrongTypesAndRangesNameThePath) {
     EXPECT_TRUE(bad(minimal(R"("render": [])"), {"render: must be an object, got an array"}));
 }
 
+TEST(SceneJson, OcclusionAndEnvironmentForms) {
+    const Scene a = describe(minimal(R"("occlusion": {"thickness": "auto", "normal_override": "from_root_tangent"},
+                                         "environment": {"type": "constant", "color": [2, 1, 0.5]})"));
+    EXPECT_FALSE(a.occlusion.thickness.has_value());
+    EXPECT_EQ(a.occlusion.normal, OcclusionNormal::RootTangent);
+    EXPECT_EQ(a.environment.kind, EnvironmentKind::Constant);
+    EXPECT_EQ(a.environment.color, glm::vec3(2, 1, 0.5f));
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"thickness": "automatic"})"), {"occlusion.thickness: must be one of 'auto'"}));
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"normal_override": "from_root"})"),
+                    {"occlusion.normal_override: must be one of 'from_root_tangent', got 'from_root'"}));
+    EXPECT_TRUE(bad(minimal(R"("environment": {"type": "sky", "color": [1, 1, 1]})"), {"environment.color: only an environment of type 'constant'"}));
+}
+
 TEST(SceneJson, SkinsAndGroomsAreCheckedAgainstEachOther) {
     EXPECT_TRUE(bad(minimal(R"("grooms": [{"procedural": {"count": 5, "length": 1}}])"),
                     {"grooms[0].skin: a procedural groom needs a skin"}));
