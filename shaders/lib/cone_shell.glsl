@@ -6,8 +6,9 @@
 // - The three equations of the sketch are evaluated through 1 - z and 1 + z, each a sum of
 //   non-negative terms (1 - z = (1 - cos th_min) + (1 - xi1) (cos th_min - cos th_max)), so the
 //   direction keeps full relative precision near both poles and for widths down to 1e-6 rad,
-//   and its polar angle cannot leave [th_min, th_max] beyond the rounding of a float unit
-//   vector. cos th_min - cos th_max is 2 sin(th_mid) sin(h): no cancellation for thin shells.
+//   and its polar angle leaves [th_min, th_max] by no more than the rounding of a float unit
+//   vector and of th_mid: 2u (1 + th_max), u = 2^-24 (tests/model/cone_shell_test.cpp).
+//   cos th_min - cos th_max is 2 sin(th_mid) sin(h): no cancellation for thin shells.
 // - Bounds and weights use the device-independent sin/cos/atan below, accurate to a few ulps
 //   (GLSL's builtins only promise 2^-11 absolute for sin/cos, useless for a 1e-6 rad shell).
 //

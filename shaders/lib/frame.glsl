@@ -12,6 +12,8 @@
 //
 // Usage: t_i = frame_vertex_tangent(...); f_0 = frame_root(t_0, x0);
 //        f_{i+1} = frame_transport(f_i, P_i, P_{i+1}, t_{i+1}).
+// A frame stored per point as (t, x), or interpolated between two points (lerp t and x), is
+// rebuilt orthonormal by frame_root(normalize(t), x) (x is projected, y = t x x).
 #ifndef FG_FRAME_GLSL
 #define FG_FRAME_GLSL
 

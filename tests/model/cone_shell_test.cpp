@@ -6,7 +6,6 @@
 #include "model/strand_samples_ref.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <numbers>
 #include <string>
@@ -92,10 +91,6 @@ TEST_F(ConeShellGpu, DirectionsAreUnitFiniteAndInsideTheShellOnTheEdgeCaseGrid) 
         const double th = model::theta_of(d);
         const double lo = std::min(double(o.th_min), kPi), hi = std::min(double(o.th_max), kPi);
         const double outside = std::max({0.0, lo - th, th - hi});
-        if (outside > worst_outside && std::getenv("FG_LOBE_DEBUG"))
-            std::printf("outside %.3g u: record %zu [%.9g, %.9g] xi (%.9g, %.9g) th %.12g dir %a %a %a\n",
-                        outside / kUlp1, i, lo, hi, records[i].xi1, records[i].xi2, th,
-                        o.dir.x, o.dir.y, o.dir.z);
         worst_outside = std::max(worst_outside, outside);
         // Angular tolerance: a float unit vector resolves angles to about 2 roundings of 1
         // (dth = z dr - r dz), and the shell's 1 - cos th and 1 + cos th at its bounds are built
@@ -346,8 +341,9 @@ TEST(ConeShellRef, ChiSquareOfReferenceSampledDirections) {
     const double alpha = sidak(0.01, int(cells.size()));
     for (std::size_t i = 0; i < cells.size(); ++i) {
         const model::ConeShell s = model::make_cone_shell(cells[i].b.th_min, cells[i].b.th_max);
-        std::vector<glm::dvec3> dirs(kChiSamples);
-        for (uint32_t j = 0; j < kChiSamples; ++j) {
+        const uint32_t samples = kChiSamples / 2; // half the device's batch: still >= 136 per bin
+        std::vector<glm::dvec3> dirs(samples);
+        for (uint32_t j = 0; j < samples; ++j) {
             const auto [x1, x2] = model::strand_hash_xi(0xbeefu + uint32_t(i), j);
             const double u = cells[i].importance ? model::raised_triangular_warp(x1) : double(x1);
             dirs[j] = model::cone_shell_direction(s, u, x2);

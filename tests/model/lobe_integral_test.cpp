@@ -124,22 +124,23 @@ struct Estimate {
 
 Estimate estimate(const gpu::LobeEvalOut* o, std::size_t count, Light light) {
     const double n = double(count);
+    std::vector<double> l(count);
     double sq = 0.0, sql = 0.0;
     for (std::size_t j = 0; j < count; ++j) {
-        const double l = radiance(light, glm::dvec3(o[j].dir));
+        l[j] = radiance(light, glm::dvec3(o[j].dir));
         sq += o[j].sample_weight;
-        sql += o[j].sample_weight * l;
+        sql += o[j].sample_weight * l[j];
     }
     Estimate e;
     e.unbiased = sql / n;
     e.ratio = sql / sq;
     double m2 = 0.0, m4 = 0.0, r2 = 0.0;
     for (std::size_t j = 0; j < count; ++j) {
-        const double q = o[j].sample_weight, l = radiance(light, glm::dvec3(o[j].dir));
-        const double x = q * l - e.unbiased;
+        const double q = o[j].sample_weight;
+        const double x = q * l[j] - e.unbiased, y = q * (l[j] - e.ratio);
         m2 += x * x;
         m4 += x * x * x * x;
-        r2 += q * q * (l - e.ratio) * (l - e.ratio);
+        r2 += y * y;
     }
     e.var = m2 / (n - 1);
     e.unbiased_se = std::sqrt(e.var / n);
@@ -277,6 +278,25 @@ TEST_F(LobeIntegralGpu, RaisedTriangularVersusUniformVarianceMatchesItsPredictio
                 EXPECT_GT(ratio, 1.0) << pairs[i].name << " " << light_name(light);
             }
         }
+}
+
+TEST(LobeIntegralRef, QuadratureHasConverged) {
+    // The reference the estimates are held to: 1.5x the nodes of both rules changes it by
+    // < 1e-10 (Gauss-Legendre in theta between the kinks, the periodic trapezoid rule in phi:
+    // both converge exponentially on these smooth pieces), far below the 5-sigma bounds (~1e-3).
+    // One case of each kind: full sphere, a pole, a shifted and a clamped specular shell.
+    const std::vector<Case> all = shell_cases();
+    for (std::size_t i : {0u, 6u, 8u, 10u}) {
+        const Case& c = all[i];
+        const model::ConeShell s = reference_shell(c.rec);
+        const model::Lobe lobe = model::Lobe(c.rec.lobe);
+        for (Light light : {Light::Polynomial, Light::Sky}) {
+            auto f = [&](glm::dvec3 d) { return model::lobe_weight(s, lobe, d) * radiance(light, d); };
+            const std::vector<double> breaks{s.th_min, s.th_mid, s.th_max};
+            const double a = sphere_band_integral(breaks, f, 48, 192), b = sphere_band_integral(breaks, f, 72, 288);
+            EXPECT_NEAR(a / b, 1.0, 1e-10) << c.name << " " << light_name(light);
+        }
+    }
 }
 
 TEST(LobeIntegralRef, FullSphereDiffuseShellIsKajiyaKayDiffuse) {

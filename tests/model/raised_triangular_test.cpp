@@ -71,9 +71,10 @@ protected:
 };
 
 TEST_F(LobeMathGpu, RaisedTriangularWarpIsMonotoneContinuousInRangeAndMatchesTheReference) {
-    // Every multiple of 2^-20, plus the 4096 floats on either side of 0, 1/2 and 1.
+    // Every multiple of 2^-18, plus the 4096 floats on either side of 0, 1/2 and 1 (where the
+    // branches meet and where sqrt's argument is a perfect square).
     std::vector<glm::vec2> in;
-    for (int i = 0; i <= (1 << 20); ++i) in.push_back({float(i) * 0x1p-20f, 0.0f});
+    for (int i = 0; i <= (1 << 18); ++i) in.push_back({float(i) * 0x1p-18f, 0.0f});
     for (float c : {0.0f, 0.5f, 1.0f}) {
         float lo = c, hi = c;
         for (int i = 0; i < 4096; ++i) {

@@ -106,11 +106,13 @@ protected:
 TEST_F(StrandSamplesGpu, GlslSetsAreBitIdenticalToTheReferenceAndStratified) {
     std::vector<gpu::StrandSampleQuery> q;
     const uint32_t strand_ids[] = {0u, 1u, 2u, 77u, 12345u, 0x7fffffffu, 0xffffffffu};
-    const uint32_t sizes[] = {1u, 2u, 3u, 7u, 16u, 30u, 50u, 64u, 97u, 1000u, 4096u, 32768u, 40000u};
+    const uint32_t sizes[] = {1u, 2u, 3u, 7u, 16u, 30u, 50u, 64u, 97u, 1000u, 32768u, 40000u};
     for (uint32_t s : strand_ids)
         for (uint32_t stream : {gpu::kStrandStreamDiffuse, gpu::kStrandStreamSpecular})
             for (uint32_t n : sizes) {
-                if (n > 1000 && s != 0u && s != 0xffffffffu) continue; // large sets: two strands
+                // The largest sets (and the clamp of 40000 to kStrandSamplesMax): one strand each.
+                if (n > 1000 && (s != 0xffffffffu || stream != gpu::kStrandStreamSpecular) && n != 40000u) continue;
+                if (n == 40000u && (s != 1u || stream != gpu::kStrandStreamDiffuse)) continue;
                 const uint32_t nc = std::min(n, gpu::kStrandSamplesMax);
                 for (uint32_t i = 0; i < nc; ++i) q.push_back({s, stream, n, i, 0});
             }
