@@ -21,7 +21,7 @@ struct ConeShell {
     bool thin = true;                  // h <= kConeShellThinHalfWidth: weights are a delta
 };
 
-// Bounds clamped to [0, pi], th_max to >= th_min; NaN counts as 0.
+// Bounds clamped to [0, pi], th_max to >= th_min; a NaN th_min counts as 0, a NaN th_max as th_min.
 ConeShell make_cone_shell(double th_min, double th_max);
 // Centred on the mirror cone pi - theta(V) plus `shift`, half-width `half_width`, clamped.
 ConeShell specular_cone_shell(glm::dvec3 view_local, double shift, double half_width);

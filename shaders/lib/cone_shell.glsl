@@ -55,8 +55,10 @@ void lobe_sincos_quadrant(int q, float rs, float rc, out float s, out float c) {
 }
 
 // sin and cos of x radians, |x| <= 64. Three-part Cody-Waite reduction by pi/2: P1 has 8
-// significant bits and P2 12, so k P1 and k P2 are exact for |k| <= 40 and x - k P1 is exact
-// (Sterbenz); the result does not depend on whether the compiler contracts into fma.
+// significant bits and P2 12, so k P1 and k P2 are exact for |k| <= 41 and x - k P1 is exact
+// (Sterbenz): the reduction does not depend on whether the compiler contracts into fma (the
+// polynomials may round differently by an ulp across devices; only the integer strand samples
+// are promised bit-identical).
 void lobe_sincos(float x, out float s, out float c) {
     const float kP1 = 1.5703125;                // 201/128
     const float kP2 = 4.838705062866211e-4;     // 0x39fdb000
@@ -120,7 +122,8 @@ struct ConeShell {
 };
 
 // The shell between th_min and th_max (radians from the tangent). Bounds are clamped to
-// [0, pi] and th_max to >= th_min; a NaN bound counts as 0.
+// [0, pi] and th_max to >= th_min (swapped bounds give a thin shell at th_min); a NaN th_min
+// counts as 0, a NaN th_max as th_min.
 ConeShell cone_shell_make(float th_min, float th_max) {
     ConeShell s;
     s.th_min = th_min > 0.0 ? min(th_min, kLobePi) : 0.0;
