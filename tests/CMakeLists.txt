@@ -10,6 +10,8 @@ endif()
 list(GET FURGATHER_LAVAPIPE_ICD 0 FURGATHER_LAVAPIPE_ICD)
 
 add_executable(furgather_tests
+    render/render_fixture.cpp
+    render/analytic_render_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp
@@ -23,6 +25,14 @@ add_executable(furgather_tests
     scene/inspect_cli_test.cpp
     vk/runtime_test.cpp
     vk/validation_test.cpp
+    scene/obj_reader_test.cpp
+    bvh/bvh_test_scenes.cpp
+    bvh/ambiguity.cpp
+    bvh/gpu_queries.cpp
+    bvh/bvh_build_test.cpp
+    bvh/intersect_test.cpp
+    bvh/traverse_test.cpp
+    bvh/gpu_traversal_test.cpp
     model/raised_triangular_test.cpp
     model/cone_shell_test.cpp
     model/lobe_integral_test.cpp
@@ -56,3 +66,19 @@ set(FURGATHER_TEST_ENV
 gtest_discover_tests(furgather_tests
     DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600)
+
+# BVH benchmarks: built by default, never run by ctest (docs/benchmarks.md has the commands).
+add_executable(furgather_bench_bvh bench/bench_bvh.cpp bench/bench_scenes.cpp)
+target_link_libraries(furgather_bench_bvh PRIVATE furgather_core furgather_warnings)
+target_include_directories(furgather_bench_bvh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(furgather_bench_bvh PRIVATE FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+furgather_embed_shaders(furgather_bench_bvh TEST)
+# The bar to measure against, only where Debian's libembree-dev is installed.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+    add_executable(furgather_bench_embree bench/bench_embree.cpp bench/bench_scenes.cpp)
+    target_link_libraries(furgather_bench_embree PRIVATE furgather_core furgather_warnings embree)
+    target_include_directories(furgather_bench_embree PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_definitions(furgather_bench_embree PRIVATE
+        FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()

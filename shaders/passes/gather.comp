@@ -7,6 +7,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_shader_atomic_int64 : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "render_common.glsl"
 #include "hair_point.glsl"
 #include "hair_gather.glsl"
@@ -36,8 +37,9 @@ void main() {
         ? gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, traced, skipped)
         : gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
     cache_values[e] = vec4(value, 1.0);
-    atomicAdd(counters.gather_rays, uint64_t(traced));
-    atomicAdd(counters.skipped_rays, uint64_t(skipped));
-    if (specular) atomicAdd(counters.specular_gathered, 1ul);
-    else atomicAdd(counters.diffuse_gathered, 1ul);
+    // Subgroup operations act on the active lanes: those that returned above take no part.
+    FG_COUNT(counters.gather_rays, traced);
+    FG_COUNT(counters.skipped_rays, skipped);
+    FG_COUNT(counters.specular_gathered, specular ? 1u : 0u);
+    FG_COUNT(counters.diffuse_gathered, specular ? 0u : 1u);
 }

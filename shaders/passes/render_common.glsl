@@ -27,6 +27,14 @@ layout(set = 0, binding = kBindingStrandCache) uniform usamplerBuffer strand_cac
 const float kPi = 3.14159265358979323846;
 const uint64_t kEmptyRecord = 0xffffffffffffffffUL;
 
+// One atomic per subgroup instead of one per lane: lanes of a subgroup would otherwise fight
+// over the counter's cache line (needs GL_KHR_shader_subgroup_arithmetic, GL_EXT_shader_atomic_int64).
+#define FG_COUNT(counter, value)                                                               \
+    {                                                                                          \
+        uint fg_total_ = subgroupAdd(uint(value)); /* a subgroup's share fits 32 bits */    \
+        if (subgroupElect() && fg_total_ != 0u) atomicAdd(counter, uint64_t(fg_total_));     \
+    }
+
 // ---- camera -------------------------------------------------------------------------------
 
 vec3 camera_ray(vec2 pixel) {
@@ -124,8 +132,11 @@ bool screen_segment(uint i, out ScreenSegment seg) {
 
 // Where a sample meets a screen segment: the closest point of the 2D projection, made
 // perspective-correct. Returns (t along the original segment, squared pixel distance to the
-// centreline, projected radius in pixels there, view depth). The raster and the resolve call
-// this same function, so they agree on every hit bit for bit.
+// centreline, projected radius in pixels there, view depth of the round strand's surface). The
+// surface depth sits in front of the axis by sqrt(r^2 - d^2): a sample past a segment's end
+// (in its round cap) lies deeper than on the next segment's body, so at a joint the segment that
+// really holds the sample wins the depth test. The raster and the resolve call this same
+// function, so they agree on every hit bit for bit.
 vec4 segment_sample(ScreenSegment seg, vec2 sample_px) {
     vec2 d = seg.pb.xy - seg.pa.xy;
     float len2 = dot(d, d);
@@ -134,9 +145,12 @@ vec4 segment_sample(ScreenSegment seg, vec2 sample_px) {
     float inv_z = mix(1.0 / seg.pa.z, 1.0 / seg.pb.z, ts); // 1/z is linear in screen space
     float tw = clamp((ts / seg.pb.z) / inv_z, 0.0, 1.0);
     float depth = 1.0 / inv_z;
-    float radius_px = mix(seg.ra, seg.rb, tw) * pixels_per_unit(depth);
+    float ppu = pixels_per_unit(depth);
+    float radius_px = mix(seg.ra, seg.rb, tw) * ppu;
     vec2 off = sample_px - c;
-    return vec4(mix(seg.t0, seg.t1, tw), dot(off, off), radius_px, depth);
+    float d2 = dot(off, off);
+    float surface = depth - sqrt(max(radius_px * radius_px - d2, 0.0)) / ppu;
+    return vec4(mix(seg.t0, seg.t1, tw), d2, radius_px, max(surface, frame.near_depth));
 }
 
 // Workgroups of a dispatch are split statically across lavapipe's threads; visiting them in a

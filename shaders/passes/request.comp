@@ -15,7 +15,8 @@ layout(push_constant, scalar) uniform Push { PassPush push; };
 void mark(uint tile, float s, uint n, float f) {
     CacheTaps taps = cache_taps(s, n, f);
     for (int j = 0; j < 4; ++j)
-        if (taps.w[j] > 0.0) atomicOr(requests[tile + taps.k[j]], 1u);
+        // Most entries are wanted by many samples: a read skips the atomic once one has set it.
+        if (taps.w[j] > 0.0 && requests[tile + taps.k[j]] == 0u) atomicOr(requests[tile + taps.k[j]], 1u);
 }
 
 void main() {

@@ -7,6 +7,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_shader_atomic_int64 : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "render_common.glsl"
 #include "hair_point.glsl"
 #include "hair_gather.glsl"
@@ -100,9 +101,9 @@ void main() {
     o.cache_points = 0u;
     pixels[index] = o;
 
-    if (on_hair > 0u) atomicAdd(counters.hair_samples, uint64_t(on_hair));
-    if (on_skin > 0u) atomicAdd(counters.skin_samples, uint64_t(on_skin));
-    if (rays > 0ul) atomicAdd(counters.gather_rays, rays);
-    if (skipped_rays > 0ul) atomicAdd(counters.skipped_rays, skipped_rays);
-    if (skin_rays > 0ul) atomicAdd(counters.skin_shading_rays, skin_rays);
+    FG_COUNT(counters.hair_samples, on_hair);
+    FG_COUNT(counters.skin_samples, on_skin);
+    FG_COUNT(counters.gather_rays, rays);
+    FG_COUNT(counters.skipped_rays, skipped_rays);
+    FG_COUNT(counters.skin_shading_rays, skin_rays);
 }

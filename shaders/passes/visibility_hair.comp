@@ -32,8 +32,9 @@ void main() {
     vec2 dd = x_major ? d : d.yx;
     ivec2 res = x_major ? ivec2(frame.resolution) : ivec2(frame.resolution.yx);
     float slope = dd.x != 0.0 ? dd.y / dd.x : 0.0;
-    // Half-width of the capsule along the minor axis, plus half a pixel of column width.
-    float half_minor = r_max * sqrt(1.0 + slope * slope) + 0.5 * abs(slope) + 1.0;
+    // Half-width of the capsule along the minor axis at a column centre, plus the minor-axis
+    // drift across half a column: every pixel the capsule overlaps in the column is inside.
+    float half_minor = r_max * sqrt(1.0 + slope * slope) + 0.5 * abs(slope);
     int m0 = max(int(floor(min(a.x, a.x + dd.x) - r_max)), 0);
     int m1 = min(int(floor(max(a.x, a.x + dd.x) + r_max)), res.x - 1);
     uint visited = 0u;

@@ -1,0 +1,90 @@
+#include "render/render_fixture.h"
+
+#include "bvh/triangle_bvh.h"
+#include "scene/strand_prep.h"
+
+#include <cmath>
+
+namespace fg::test {
+
+std::unique_ptr<TestScene> make_test_scene(scene::Groom groom, std::optional<scene::Mesh> skin,
+                                           image::Environment env, float thickness,
+                                           glm::vec3 fixed_normal) {
+    auto t = std::make_unique<TestScene>();
+    t->groom = std::move(groom);
+    t->skin = std::move(skin);
+    t->environment = std::move(env);
+    scene::Occlusion occ;
+    occ.thickness = thickness;
+    std::optional<bvh::Bvh> skin_bvh;
+    scene::HairInput in;
+    in.groom = &t->groom;
+    if (t->skin) {
+        skin_bvh = bvh::build_triangle_bvh(*t->skin);
+        in.skin = &*t->skin;
+        in.skin_bvh = &*skin_bvh;
+    } else {
+        occ.normal = scene::OcclusionNormal::Fixed;
+        occ.fixed_normal = fixed_normal;
+    }
+    const scene::PreparedHair prepared = scene::prepare_hair(std::span(&in, 1), occ);
+    t->hair = render::hair_arrays(prepared);
+    t->layer_thickness = prepared.layer_thickness;
+    t->scene.hair = &t->hair;
+    t->scene.skin = t->skin ? &*t->skin : nullptr;
+    t->scene.environment = &t->environment;
+    return t;
+}
+
+scene::Groom straight_strand(glm::vec3 root, glm::vec3 dir, float length, float radius,
+                             uint32_t points) {
+    scene::Groom g;
+    g.source = "test strand";
+    g.strand_offsets = {0};
+    for (uint32_t i = 0; i < points; ++i) {
+        g.points.push_back(root + dir * (length * float(i) / float(points - 1)));
+        g.radii.push_back(radius);
+    }
+    g.strand_offsets.push_back(points);
+    return g;
+}
+
+void append_groom(scene::Groom& a, const scene::Groom& b) {
+    const uint32_t base = uint32_t(a.points.size());
+    a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+    a.radii.insert(a.radii.end(), b.radii.begin(), b.radii.end());
+    if (a.strand_offsets.empty()) a.strand_offsets.push_back(0);
+    for (std::size_t i = 1; i < b.strand_offsets.size(); ++i)
+        a.strand_offsets.push_back(base + b.strand_offsets[i]);
+}
+
+double mean_over_hair(const render::Frame& f, const std::function<double(const gpu::PixelOut&)>& v,
+                      const std::function<bool(uint32_t, uint32_t)>& keep) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (uint32_t y = 0; y < f.height; ++y)
+        for (uint32_t x = 0; x < f.width; ++x) {
+            const gpu::PixelOut& p = f.pixels[y * f.width + x];
+            if (p.hair_coverage < 1.0f || (keep && !keep(x, y))) continue;
+            sum += v(p);
+            ++n;
+        }
+    return n ? sum / double(n) : std::nan("");
+}
+
+double relative_rmse_on_hair(const render::Frame& a, const render::Frame& b) {
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        const gpu::PixelOut& pa = a.pixels[i];
+        const gpu::PixelOut& pb = b.pixels[i];
+        if (pa.hair_coverage < 1.0f || pb.hair_coverage < 1.0f) continue;
+        for (int c = 0; c < 3; ++c) {
+            const double d = double(pa.beauty[c]) - double(pb.beauty[c]);
+            num += d * d;
+            den += double(pb.beauty[c]) * double(pb.beauty[c]);
+        }
+    }
+    return den > 0.0 ? std::sqrt(num / den) : std::nan("");
+}
+
+} // namespace fg::test

@@ -1,0 +1,47 @@
+#pragma once
+// Small scenes built in code for the renderer's tests: a groom (and optionally a skin) run
+// through the product's own strand preparation, an environment, and the RenderScene over them.
+#include "gpu.h"
+#include "image/environment.h"
+#include "render/renderer.h"
+#include "render/scene_to_render.h"
+#include "scene/groom.h"
+#include "scene/mesh.h"
+#include "scene/scene.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace fg::test {
+
+struct TestScene {
+    scene::Groom groom;
+    std::optional<scene::Mesh> skin;
+    image::Environment environment;
+    render::HairArrays hair;
+    render::RenderScene scene;
+    render::Quality quality;
+    float layer_thickness = 0.0f;
+};
+
+// Prepares `groom` on `skin` (N_O from the skin, or `occlusion.fixed_normal` when there is
+// none) with the layer thickness `thickness`, lit by `env`.
+std::unique_ptr<TestScene> make_test_scene(scene::Groom groom, std::optional<scene::Mesh> skin,
+                                           image::Environment env, float thickness,
+                                           glm::vec3 fixed_normal = {0.0f, 1.0f, 0.0f});
+
+// A straight strand from `root` along `dir` with `points` control points and constant radius.
+scene::Groom straight_strand(glm::vec3 root, glm::vec3 dir, float length, float radius,
+                             uint32_t points = 16);
+// Appends `b`'s strands to `a`.
+void append_groom(scene::Groom& a, const scene::Groom& b);
+
+// Mean of f(pixel) over pixels fully covered by hair (hair_coverage == 1) that `keep` accepts.
+double mean_over_hair(const render::Frame& f, const std::function<double(const gpu::PixelOut&)>& v,
+                      const std::function<bool(uint32_t x, uint32_t y)>& keep = {});
+// Relative RMSE of `a` against `b` over pixels fully covered by hair in both, on beauty RGB:
+// sqrt(sum (a - b)^2 / sum b^2).
+double relative_rmse_on_hair(const render::Frame& a, const render::Frame& b);
+
+} // namespace fg::test
