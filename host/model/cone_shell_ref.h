@@ -17,8 +17,8 @@ struct ConeShell {
     double th_min = 0.0, th_max = 0.0; // clamped: 0 <= th_min <= th_max <= pi
     double th_mid = 0.0, h = 0.0;      // (th_min + th_max) / 2, (th_max - th_min) / 2
     double cos_mid = 1.0, sin_mid = 0.0;
-    double dcos = 0.0;                 // cos th_min - cos th_max = 2 sin(th_mid) sin(h)
-    bool thin = true;                  // h <= kConeShellThinHalfWidth: weights are a delta
+    double dcos = 0.0; // cos th_min - cos th_max = 2 sin(th_mid) sin(h)
+    bool thin = true;  // h <= kConeShellThinHalfWidth: weights are a delta
 };
 
 // Bounds clamped to [0, pi], th_max to >= th_min; a NaN th_min counts as 0, a NaN th_max as th_min.
@@ -35,12 +35,14 @@ glm::dvec3 cone_shell_direction(const ConeShell& s, double xi1, double xi2);
 
 // phi = theta(w) - th_mid.
 double phi_of(const ConeShell& s, glm::dvec3 w);
-double diffuse_weight(const ConeShell& s, glm::dvec3 w);  // max(0, cos phi); 1 when thin
-double specular_weight(const ConeShell& s, glm::dvec3 w); // cos phi max(0, 1 - |phi|/h); 1 when thin
+double diffuse_weight(const ConeShell& s, glm::dvec3 w); // max(0, cos phi); 1 when thin
+double specular_weight(const ConeShell& s,
+                       glm::dvec3 w); // cos phi max(0, 1 - |phi|/h); 1 when thin
 double lobe_weight(const ConeShell& s, Lobe lobe, glm::dvec3 w);
 // Int_shell w dw / Omega in closed form; 1 when thin.
 double lobe_mean_weight(const ConeShell& s, Lobe lobe);
-// Int_shell w dw in closed form: 2 pi sin(th_mid)(h + sin h cos h), pi sin(th_mid)(h + sin^2 h / h).
+// Int_shell w dw in closed form: 2 pi sin(th_mid)(h + sin h cos h), pi sin(th_mid)(h + sin^2 h /
+// h).
 double lobe_integral(const ConeShell& s, Lobe lobe);
 // pdf_xi1 / Omega; 0 for Omega == 0 (a delta).
 double solid_angle_pdf(const ConeShell& s, double pdf_xi1);

@@ -14,7 +14,8 @@ std::optional<glm::dvec3> segment_direction(glm::dvec3 p0, glm::dvec3 p1) {
     const double m = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
     const glm::dvec3 a = glm::max(glm::abs(p0), glm::abs(p1));
     const double scale = std::max({a.x, a.y, a.z});
-    if (!(m > kDegenerate * scale) || m == 0.0) return std::nullopt;
+    if (!(m > kDegenerate * scale) || m == 0.0)
+        return std::nullopt;
     const glm::dvec3 e = d / m;
     return e / glm::length(e);
 }
@@ -22,7 +23,8 @@ std::optional<glm::dvec3> segment_direction(glm::dvec3 p0, glm::dvec3 p1) {
 glm::dvec3 project_x(glm::dvec3 t, glm::dvec3 x0) {
     const glm::dvec3 x = x0 - glm::dot(x0, t) * t;
     const double l2 = glm::dot(x, x);
-    if (!(l2 > 1e-20 * glm::dot(x0, x0)) || l2 == 0.0) return orthonormal_basis_vector(t);
+    if (!(l2 > 1e-20 * glm::dot(x0, x0)) || l2 == 0.0)
+        return orthonormal_basis_vector(t);
     return x / std::sqrt(l2);
 }
 
@@ -43,15 +45,18 @@ glm::dvec3 orthonormal_basis_vector(glm::dvec3 n) {
 std::vector<glm::dvec3> polyline_tangents(std::span<const glm::dvec3> points, glm::dvec3 x0) {
     const std::size_t m = points.size();
     std::vector<std::optional<glm::dvec3>> seg(m > 0 ? m - 1 : 0);
-    for (std::size_t j = 0; j + 1 < m; ++j) seg[j] = segment_direction(points[j], points[j + 1]);
+    for (std::size_t j = 0; j + 1 < m; ++j)
+        seg[j] = segment_direction(points[j], points[j + 1]);
     std::vector<glm::dvec3> t(m);
     std::optional<glm::dvec3> d_in; // last non-degenerate segment ending at or before i
     const glm::dvec3 fallback = fallback_tangent(x0);
     std::size_t next = 0; // first non-degenerate segment starting at or after i
     for (std::size_t i = 0; i < m; ++i) {
-        if (i > 0 && seg[i - 1]) d_in = seg[i - 1];
+        if (i > 0 && seg[i - 1])
+            d_in = seg[i - 1];
         next = std::max(next, i);
-        while (next + 1 < m && !seg[next]) ++next;
+        while (next + 1 < m && !seg[next])
+            ++next;
         const std::optional<glm::dvec3> d_out =
             (next + 1 < m && seg[next]) ? seg[next] : std::optional<glm::dvec3>{};
         if (d_in && d_out) {
@@ -72,7 +77,8 @@ std::vector<glm::dvec3> polyline_tangents(std::span<const glm::dvec3> points, gl
 std::vector<Frame> rotation_minimizing_frames(std::span<const glm::dvec3> points, glm::dvec3 x0) {
     const std::vector<glm::dvec3> t = polyline_tangents(points, x0);
     std::vector<Frame> frames(points.size());
-    if (points.empty()) return frames;
+    if (points.empty())
+        return frames;
     frames[0].t = t[0];
     frames[0].x = project_x(t[0], x0);
     frames[0].y = glm::cross(t[0], frames[0].x);

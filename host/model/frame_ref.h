@@ -20,8 +20,11 @@
 
 namespace fg::model {
 
-// One frame per control point, carried from the root by double reflection. x0 is the skin's surface tangent at the root (any vector not parallel to the first tangent; it is projected).
-struct Frame { glm::dvec3 t, x, y; };
+// One frame per control point, carried from the root by double reflection. x0 is the skin's surface
+// tangent at the root (any vector not parallel to the first tangent; it is projected).
+struct Frame {
+    glm::dvec3 t, x, y;
+};
 std::vector<Frame> rotation_minimizing_frames(std::span<const glm::dvec3> points, glm::dvec3 x0);
 
 // The per-point tangents rotation_minimizing_frames uses (the same rules, same fallback).

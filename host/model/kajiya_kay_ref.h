@@ -8,7 +8,7 @@ namespace fg::model {
 
 double kajiya_kay_diffuse_weight(glm::dvec3 w);
 double kajiya_kay_specular_weight(glm::dvec3 w, glm::dvec3 view_local, double exponent);
-double kajiya_kay_diffuse_mean(); // over the sphere: pi / 4
+double kajiya_kay_diffuse_mean();                     // over the sphere: pi / 4
 glm::dvec3 kajiya_kay_sample(double xi1, double xi2); // uniform over the sphere
 double kajiya_kay_pdf();                              // 1 / (4 pi)
 

@@ -18,7 +18,8 @@ double raised_triangular_cdf(double x) {
 
 double raised_triangular_warp(double xi) {
     const double u = std::clamp(xi, 0.0, 1.0);
-    if (u <= 0.5) return std::sqrt((8.0 + 9.0 * u) / 2.0) - 2.0;
+    if (u <= 0.5)
+        return std::sqrt((8.0 + 9.0 * u) / 2.0) - 2.0;
     return 3.0 - std::sqrt((17.0 - 9.0 * u) / 2.0);
 }
 

@@ -5,8 +5,8 @@
 
 namespace fg::model {
 
-double raised_triangular_pdf(double x);  // 0 outside [0, 1]
-double raised_triangular_cdf(double x);  // (8x + 2x^2) / 9 below 1/2, 1 - F(1 - x) above
+double raised_triangular_pdf(double x);   // 0 outside [0, 1]
+double raised_triangular_cdf(double x);   // (8x + 2x^2) / 9 below 1/2, 1 - F(1 - x) above
 double raised_triangular_warp(double xi); // sqrt((8 + 9 xi)/2) - 2 | 3 - sqrt((17 - 9 xi)/2)
 
 } // namespace fg::model

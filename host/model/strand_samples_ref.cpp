@@ -15,9 +15,13 @@ uint32_t strand_hash(uint32_t x) {
     return x;
 }
 
-uint32_t strand_hash2(uint32_t a, uint32_t b) { return strand_hash(a ^ strand_hash(b + 0x9e3779b9u)); }
+uint32_t strand_hash2(uint32_t a, uint32_t b) {
+    return strand_hash(a ^ strand_hash(b + 0x9e3779b9u));
+}
 
-float strand_unit_float(uint32_t u) { return static_cast<float>(u >> 8) * 0x1p-24f; }
+float strand_unit_float(uint32_t u) {
+    return static_cast<float>(u >> 8) * 0x1p-24f;
+}
 
 std::pair<float, float> strand_hash_xi(uint32_t seed, uint32_t i) {
     const uint32_t h = strand_hash2(seed, i);
@@ -25,7 +29,8 @@ std::pair<float, float> strand_hash_xi(uint32_t seed, uint32_t i) {
 }
 
 uint32_t strand_permute(uint32_t i, uint32_t len, uint32_t seed) {
-    if (len <= 1u) return 0u;
+    if (len <= 1u)
+        return 0u;
     const uint32_t w = static_cast<uint32_t>(std::bit_width(len - 1u)); // findMSB + 1
     const uint32_t mask = (1u << w) - 1u;
     const uint32_t half_w = (w + 1u) / 2u;
@@ -50,10 +55,13 @@ StrandSampleSet strand_sample_set(uint32_t strand_id, uint32_t stream, uint32_t 
     set.n = std::clamp(n, 1u, gpu::kStrandSamplesMax);
     set.seed = strand_hash2(strand_id, stream * 0x68e31da4u + 0x1b873593u);
     uint32_t r = static_cast<uint32_t>(std::sqrt(static_cast<float>(set.n)));
-    while (r * r > set.n) --r;
-    while ((r + 1u) * (r + 1u) <= set.n) ++r;
+    while (r * r > set.n)
+        --r;
+    while ((r + 1u) * (r + 1u) <= set.n)
+        ++r;
     uint32_t m = r;
-    while (set.n % m != 0u) --m;
+    while (set.n % m != 0u)
+        --m;
     set.m = m;
     set.k = set.n / m;
     return set;

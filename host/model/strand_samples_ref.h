@@ -10,9 +10,9 @@
 
 namespace fg::model {
 
-uint32_t strand_hash(uint32_t x);                 // lowbias32
+uint32_t strand_hash(uint32_t x); // lowbias32
 uint32_t strand_hash2(uint32_t a, uint32_t b);
-float strand_unit_float(uint32_t u);              // (u >> 8) * 2^-24, in [0, 1)
+float strand_unit_float(uint32_t u);                               // (u >> 8) * 2^-24, in [0, 1)
 std::pair<float, float> strand_hash_xi(uint32_t seed, uint32_t i); // i.i.d.-looking pair
 uint32_t strand_permute(uint32_t i, uint32_t len, uint32_t seed);  // seeded permutation of [0, len)
 

@@ -26,19 +26,44 @@ struct Bounds {
     float th_min, th_max;
 };
 std::vector<Bounds> edge_bounds() {
-    return {{0.0f, kPiF},          {0.0f, 0.0f},           {kPiF, kPiF},
-            {0.7f, 0.7f},          {1.5707964f, 1.5707964f}, {0.0f, 1e-6f},
-            {kPiF - 1e-6f, kPiF},  {1.0f, 1.000001f},      {1.5707f, 1.5707f + 1e-6f},
-            {1e-6f, 2e-6f},        {kPiF - 2e-6f, kPiF - 1e-6f}, {0.4f, 0.40001f},
-            {1.2f, 1.2f + 1e-7f},  {0.0f, 1e-3f},          {0.3f, 0.9f},
-            {2.0f, kPiF},          {0.0f, 0.2f},           {3.0f, kPiF},
-            {0.0f, 1.5707964f},    {1.5707964f, kPiF},     {-0.5f, 0.3f},
-            {2.0f, 1.0f},          {0.5f, 4.0f},           {2.5f, 2.5f + 1e-6f}};
+    return {{0.0f, kPiF},
+            {0.0f, 0.0f},
+            {kPiF, kPiF},
+            {0.7f, 0.7f},
+            {1.5707964f, 1.5707964f},
+            {0.0f, 1e-6f},
+            {kPiF - 1e-6f, kPiF},
+            {1.0f, 1.000001f},
+            {1.5707f, 1.5707f + 1e-6f},
+            {1e-6f, 2e-6f},
+            {kPiF - 2e-6f, kPiF - 1e-6f},
+            {0.4f, 0.40001f},
+            {1.2f, 1.2f + 1e-7f},
+            {0.0f, 1e-3f},
+            {0.3f, 0.9f},
+            {2.0f, kPiF},
+            {0.0f, 0.2f},
+            {3.0f, kPiF},
+            {0.0f, 1.5707964f},
+            {1.5707964f, kPiF},
+            {-0.5f, 0.3f},
+            {2.0f, 1.0f},
+            {0.5f, 4.0f},
+            {2.5f, 2.5f + 1e-6f}};
 }
 
 std::vector<float> edge_xis() {
-    return {0.0f, 0x1p-24f, 1e-7f, 0.25f, std::nextafter(0.5f, 0.0f), 0.5f,
-            std::nextafter(0.5f, 1.0f), 0.75f, 0.123456f, 0.999f, kBelowOne};
+    return {0.0f,
+            0x1p-24f,
+            1e-7f,
+            0.25f,
+            std::nextafter(0.5f, 0.0f),
+            0.5f,
+            std::nextafter(0.5f, 1.0f),
+            0.75f,
+            0.123456f,
+            0.999f,
+            kBelowOne};
 }
 
 std::vector<gpu::LobeEvalRecord> edge_records() {
@@ -57,8 +82,8 @@ std::vector<gpu::LobeEvalRecord> edge_records() {
     for (double tv : {0.0, 1e-7, 0.3, kPi / 2, 2.5, kPi - 1e-7, kPi})
         for (float shift : {0.0f, 0.1f, -0.2f})
             for (float hw : {0.0f, 1e-6f, 0.2f, 0.5f, 2.0f}) {
-                const glm::vec3 view(float(std::sin(tv) * std::cos(0.7)), float(std::sin(tv) * std::sin(0.7)),
-                                     float(std::cos(tv)));
+                const glm::vec3 view(float(std::sin(tv) * std::cos(0.7)),
+                                     float(std::sin(tv) * std::sin(0.7)), float(std::cos(tv)));
                 for (float x1 : {0.0f, 0.5f, kBelowOne}) {
                     gpu::LobeEvalRecord r = specular_record(view * 3.0f, shift, hw, false);
                     r.xi1 = x1;
@@ -69,7 +94,9 @@ std::vector<gpu::LobeEvalRecord> edge_records() {
     return records;
 }
 
-double norm(glm::dvec3 v) { return std::sqrt(glm::dot(v, v)); }
+double norm(glm::dvec3 v) {
+    return std::sqrt(glm::dot(v, v));
+}
 
 class ConeShellGpu : public GpuTest {};
 
@@ -81,8 +108,8 @@ TEST_F(ConeShellGpu, DirectionsAreUnitFiniteAndInsideTheShellOnTheEdgeCaseGrid) 
         const gpu::LobeEvalOut& o = out[i];
         const model::ConeShell s = reference_shell(records[i]);
         const glm::dvec3 d(o.dir);
-        for (float v : {o.dir.x, o.dir.y, o.dir.z, o.xi1, o.pdf_xi1, o.pdf, o.weight, o.sample_weight,
-                        o.th_min, o.th_max, o.solid_angle, o.mean})
+        for (float v : {o.dir.x, o.dir.y, o.dir.z, o.xi1, o.pdf_xi1, o.pdf, o.weight,
+                        o.sample_weight, o.th_min, o.th_max, o.solid_angle, o.mean})
             ASSERT_TRUE(std::isfinite(v)) << "record " << i;
         worst_unit = std::max(worst_unit, std::abs(norm(d) - 1.0));
         // The polar angle of the float direction against the bounds of the shell the GLSL built
@@ -98,14 +125,16 @@ TEST_F(ConeShellGpu, DirectionsAreUnitFiniteAndInsideTheShellOnTheEdgeCaseGrid) 
         // h is exact by Sterbenz or carries the same): 2u (1 + th_max) in all.
         const double tol = 2 * kUlp1 * (1.0 + hi);
         worst_outside_tol = std::max(worst_outside_tol, outside / tol);
-        EXPECT_LE(outside, tol) << "record " << i << " th " << th << " in [" << lo << ", " << hi << "]";
+        EXPECT_LE(outside, tol) << "record " << i << " th " << th << " in [" << lo << ", " << hi
+                                << "]";
         EXPECT_GE(o.weight, 0.0f);
         EXPECT_GE(o.sample_weight, 0.0f) << "record " << i << " (-1: the sampler and "
                                          << "cone_shell_sample_weight disagree)";
         EXPECT_GE(o.pdf, 0.0f);
         EXPECT_GE(o.xi1, 0.0f);
         EXPECT_LE(o.xi1, 1.0f);
-        // Thin shells are deltas: every sample weight is exactly 1, Omega 0 only for th_min == th_max.
+        // Thin shells are deltas: every sample weight is exactly 1, Omega 0 only for th_min ==
+        // th_max.
         if (s.thin) {
             EXPECT_EQ(o.sample_weight, 1.0f) << "record " << i;
             EXPECT_EQ(o.mean, 1.0f);
@@ -118,9 +147,11 @@ TEST_F(ConeShellGpu, DirectionsAreUnitFiniteAndInsideTheShellOnTheEdgeCaseGrid) 
     // Unit length: r^2 + z^2 = 1 + (1 - z)(rounding of (1-z)+(1+z)-2), cos^2 + sin^2 = 1 within
     // 2 roundings, then 3 rounded products: 4 roundings of 1.
     EXPECT_LE(worst_unit, 4 * kUlp1);
-    std::printf("edge grid: %zu records, max | |d| - 1 | = %.3g (%.2f u), max outside = %.3g rad (%.2f u, "
-                "%.2f of tol)\n", records.size(), worst_unit, worst_unit / kUlp1, worst_outside,
-                worst_outside / kUlp1, worst_outside_tol);
+    std::printf(
+        "edge grid: %zu records, max | |d| - 1 | = %.3g (%.2f u), max outside = %.3g rad (%.2f u, "
+        "%.2f of tol)\n",
+        records.size(), worst_unit, worst_unit / kUlp1, worst_outside, worst_outside / kUlp1,
+        worst_outside_tol);
 }
 
 TEST_F(ConeShellGpu, MatchesTheDoubleReferenceWithinFloatTolerance) {
@@ -137,7 +168,8 @@ TEST_F(ConeShellGpu, MatchesTheDoubleReferenceWithinFloatTolerance) {
         const double db = std::max(std::abs(o.th_min - s.th_min), std::abs(o.th_max - s.th_max));
         worst_bounds = std::max(worst_bounds, db);
         EXPECT_LE(db, 4 * kUlp1 * kPi) << "record " << i;
-        if (s.thin != (o.th_max - o.th_min <= 2 * gpu::kConeShellThinHalfWidth)) continue; // at the threshold
+        if (s.thin != (o.th_max - o.th_min <= 2 * gpu::kConeShellThinHalfWidth))
+            continue; // at the threshold
         // Direction, from the same warped xi1 (the warp is tested in raised_triangular_test.cpp):
         // the polar angle to 4 roundings (bounds, as above), the azimuth to one rounding of 2 pi f
         // (|f| <= 1/8, lobe_sincos_turns) plus the Taylor/Horner error of sin/cos (2 roundings):
@@ -150,7 +182,8 @@ TEST_F(ConeShellGpu, MatchesTheDoubleReferenceWithinFloatTolerance) {
         // roundings of 1; the specular tent divides the error of phi (same budget) by h.
         const double w_ref = model::lobe_weight(s, lobe, glm::dvec3(o.dir));
         const double dw = std::abs(o.weight - w_ref);
-        const double w_tol = 8 * kUlp1 * (1.0 + (lobe == model::Lobe::Specular && !s.thin ? 1.0 / s.h : 0.0));
+        const double w_tol =
+            8 * kUlp1 * (1.0 + (lobe == model::Lobe::Specular && !s.thin ? 1.0 / s.h : 0.0));
         worst_w = std::max(worst_w, dw / w_tol);
         EXPECT_LE(dw, w_tol) << "record " << i << " lobe " << r.lobe << " h " << s.h;
         // Means: ratios of sums of positive terms: 4 roundings, relative.
@@ -162,13 +195,16 @@ TEST_F(ConeShellGpu, MatchesTheDoubleReferenceWithinFloatTolerance) {
         const double omega = model::solid_angle(s);
         if (omega > 0.0) {
             const double rel = std::abs(o.solid_angle / omega - 1.0);
-            const double tol = 4 * kUlp1 + 2 * db / std::max(s.h, 1e-30) + db / std::max(s.sin_mid, 1e-30);
+            const double tol =
+                4 * kUlp1 + 2 * db / std::max(s.h, 1e-30) + db / std::max(s.sin_mid, 1e-30);
             worst_omega = std::max(worst_omega, rel / tol);
             EXPECT_LE(rel, tol) << "record " << i;
         }
     }
-    std::printf("GLSL vs C++: bounds %.3g rad, direction %.3g (%.2f u), weight %.3f of tol, mean %.3g, "
-                "omega %.3f of tol\n", worst_bounds, worst_dir, worst_dir / kUlp1, worst_w, worst_mean, worst_omega);
+    std::printf(
+        "GLSL vs C++: bounds %.3g rad, direction %.3g (%.2f u), weight %.3f of tol, mean %.3g, "
+        "omega %.3f of tol\n",
+        worst_bounds, worst_dir, worst_dir / kUlp1, worst_w, worst_mean, worst_omega);
 }
 
 TEST(ConeShellRef, DirectionsAreUnitAndInsideTheShellOnTheEdgeCaseGrid) {
@@ -218,18 +254,22 @@ TEST(ConeShellRef, ClosedFormLobeIntegralsMatchQuadrature) {
     // (split at th_mid, the specular kink) with the exact azimuthal factor 2 pi: the integrands
     // are polynomials in sin/cos of theta, so 48 nodes per piece reach double rounding.
     const GaussLegendre g = gauss_legendre(48);
-    for (Bounds b : std::vector<Bounds>{{0.0f, kPiF}, {0.0f, 0.3f}, {0.4f, 1.3f}, {2.2f, kPiF}, {1.0f, 1.0001f}})
+    for (Bounds b : std::vector<Bounds>{
+             {0.0f, kPiF}, {0.0f, 0.3f}, {0.4f, 1.3f}, {2.2f, kPiF}, {1.0f, 1.0001f}})
         for (model::Lobe lobe : {model::Lobe::Diffuse, model::Lobe::Specular}) {
             const model::ConeShell s = model::make_cone_shell(b.th_min, b.th_max);
             auto f = [&](double th) {
                 const glm::dvec3 w(std::sin(th), 0.0, std::cos(th));
                 return 2.0 * kPi * std::sin(th) * model::lobe_weight(s, lobe, w);
             };
-            const double q = integrate(g, s.th_min, s.th_mid, f) + integrate(g, s.th_mid, s.th_max, f);
-            EXPECT_NEAR(model::lobe_integral(s, lobe) / q, 1.0, 1e-12) << b.th_min << " " << b.th_max;
+            const double q =
+                integrate(g, s.th_min, s.th_mid, f) + integrate(g, s.th_mid, s.th_max, f);
+            EXPECT_NEAR(model::lobe_integral(s, lobe) / q, 1.0, 1e-12)
+                << b.th_min << " " << b.th_max;
             EXPECT_NEAR(model::lobe_mean_weight(s, lobe) * model::solid_angle(s) / q, 1.0, 1e-12);
             // Omega by the same rule.
-            const double omega = integrate(g, s.th_min, s.th_max, [](double th) { return 2.0 * kPi * std::sin(th); });
+            const double omega = integrate(g, s.th_min, s.th_max,
+                                           [](double th) { return 2.0 * kPi * std::sin(th); });
             EXPECT_NEAR(model::solid_angle(s) / omega, 1.0, 1e-12);
         }
     // Full sphere: Int w_d = pi^2 (Int sin theta dw), mean pi / 4.
@@ -251,14 +291,22 @@ struct ChiCell {
 
 std::vector<ChiCell> chi_cells() {
     std::vector<ChiCell> cells;
-    for (Bounds b : std::vector<Bounds>{{0.0f, kPiF}, {0.0f, 0.3f}, {0.2f, 0.9f}, {1.0f, 1.6f},
-                                        {2.5f, kPiF}, {kPiF - 0.05f, kPiF}, {0.5f, 0.55f}, {1.2f, 2.8f}})
-        for (bool is : {false, true}) cells.push_back({b, is});
+    for (Bounds b : std::vector<Bounds>{{0.0f, kPiF},
+                                        {0.0f, 0.3f},
+                                        {0.2f, 0.9f},
+                                        {1.0f, 1.6f},
+                                        {2.5f, kPiF},
+                                        {kPiF - 0.05f, kPiF},
+                                        {0.5f, 0.55f},
+                                        {1.2f, 2.8f}})
+        for (bool is : {false, true})
+            cells.push_back({b, is});
     return cells;
 }
 
 constexpr int kZBins = 20, kPhiBins = 24;
-constexpr uint32_t kChiSamples = 1u << 17; // 273 expected per bin at the least likely (uniform: all)
+constexpr uint32_t kChiSamples = 1u
+                                 << 17; // 273 expected per bin at the least likely (uniform: all)
 
 // Bins sampled directions in (u, phi), u = (cos theta - cos th_max) / (cos th_min - cos th_max)
 // the position across the shell (equal-width bins in cos theta), phi the azimuth, and runs
@@ -277,15 +325,19 @@ ChiSquare shell_chi_square(const model::ConeShell& s, bool expect_importance,
         }
         u = std::clamp(u, 0.0, std::nextafter(1.0, 0.0));
         double phi = std::atan2(d.y, d.x);
-        if (phi < 0.0) phi += 2.0 * kPi;
+        if (phi < 0.0)
+            phi += 2.0 * kPi;
         const int iz = std::min(kZBins - 1, int(u * kZBins));
         const int ip = std::min(kPhiBins - 1, int(phi / (2.0 * kPi) * kPhiBins));
         observed[iz * kPhiBins + ip] += 1.0;
     }
     for (int iz = 0; iz < kZBins; ++iz) {
         const double a = double(iz) / kZBins, b = double(iz + 1) / kZBins;
-        const double pz = expect_importance ? model::raised_triangular_cdf(b) - model::raised_triangular_cdf(a) : b - a;
-        for (int ip = 0; ip < kPhiBins; ++ip) expected[iz * kPhiBins + ip] = double(dirs.size()) * pz / kPhiBins;
+        const double pz = expect_importance
+                              ? model::raised_triangular_cdf(b) - model::raised_triangular_cdf(a)
+                              : b - a;
+        for (int ip = 0; ip < kPhiBins; ++ip)
+            expected[iz * kPhiBins + ip] = double(dirs.size()) * pz / kPhiBins;
     }
     return chi_square(observed, expected);
 }
@@ -311,21 +363,25 @@ TEST_F(ConeShellGpu, ChiSquareOfSampledDirectionsAgainstTheAnalyticPdf) {
     const auto cells = chi_cells();
     std::vector<gpu::LobeEvalRecord> records;
     for (std::size_t i = 0; i < cells.size(); ++i)
-        records.push_back(hashed(bounds_record(cells[i].b.th_min, cells[i].b.th_max, gpu::kLobeDiffuse,
-                                               cells[i].importance), 0x1234u + uint32_t(i)));
+        records.push_back(hashed(bounds_record(cells[i].b.th_min, cells[i].b.th_max,
+                                               gpu::kLobeDiffuse, cells[i].importance),
+                                 0x1234u + uint32_t(i)));
     const auto out = run_lobe_eval<glm::vec4>(ctx(), records, kChiSamples, true);
     const double alpha = sidak(0.01, int(cells.size()));
     for (std::size_t i = 0; i < cells.size(); ++i) {
         std::vector<glm::dvec3> dirs(kChiSamples);
-        for (uint32_t j = 0; j < kChiSamples; ++j) dirs[j] = glm::dvec3(glm::vec3(out[i * kChiSamples + j]));
+        for (uint32_t j = 0; j < kChiSamples; ++j)
+            dirs[j] = glm::dvec3(glm::vec3(out[i * kChiSamples + j]));
         const model::ConeShell s = reference_shell(records[i]);
         int outside = 0;
         const ChiSquare c = shell_chi_square(s, cells[i].importance, dirs, &outside);
         EXPECT_EQ(outside, 0);
-        EXPECT_GT(c.p_value, alpha) << "shell [" << s.th_min << ", " << s.th_max << "] importance "
-                                    << cells[i].importance << " chi2 " << c.statistic << " dof " << c.dof;
+        EXPECT_GT(c.p_value, alpha)
+            << "shell [" << s.th_min << ", " << s.th_max << "] importance " << cells[i].importance
+            << " chi2 " << c.statistic << " dof " << c.dof;
         std::printf("chi2 GLSL [%.3f, %.3f] %s: %.1f on %d dof, p = %.3f\n", s.th_min, s.th_max,
-                    cells[i].importance ? "raised-tri" : "uniform   ", c.statistic, c.dof, c.p_value);
+                    cells[i].importance ? "raised-tri" : "uniform   ", c.statistic, c.dof,
+                    c.p_value);
         // The test has power: the same samples against the other sampler's pdf are rejected on
         // the wide shells (the densities differ by up to 12%).
         if (s.h > 0.3) {

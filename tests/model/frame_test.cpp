@@ -26,11 +26,14 @@ struct Strand {
     dvec3 x0;
 };
 
-double angle(dvec3 a, dvec3 b) { return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)); }
+double angle(dvec3 a, dvec3 b) {
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
 
 std::vector<dvec3> line(dvec3 root, dvec3 dir, int n, double step) {
     std::vector<dvec3> p;
-    for (int i = 0; i < n; ++i) p.push_back(root + double(i) * step * dir);
+    for (int i = 0; i < n; ++i)
+        p.push_back(root + double(i) * step * dir);
     return p;
 }
 
@@ -41,7 +44,8 @@ std::vector<Strand> adversarial_strands() {
     s.push_back({"straight along N_O", line({1, 2, 3}, n_o, 12, 0.1), skin_tangent});
     const dvec3 axes[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (int a = 0; a < 6; ++a)
-        s.push_back({"straight along axis " + std::to_string(a), line({0.5, -0.25, 2}, axes[a], 10, 0.05),
+        s.push_back({"straight along axis " + std::to_string(a),
+                     line({0.5, -0.25, 2}, axes[a], 10, 0.05),
                      glm::normalize(dvec3(0.6, 0.7, 0.4))});
     // Straight up world z with the skin tangent along world x: exactly where cross(T, up) is 0.
     s.push_back({"straight up z", line({0, 0, 0}, {0, 0, 1}, 8, 0.1), {1, 0, 0}});
@@ -49,7 +53,8 @@ std::vector<Strand> adversarial_strands() {
         std::vector<dvec3> p = line({0, 0, 0}, {0, 0, 1}, 6, 0.1);
         const double a = turn_deg * kPi / 180.0;
         const dvec3 d = std::cos(a) * dvec3(0, 0, 1) + std::sin(a) * glm::normalize(axis);
-        for (int i = 1; i <= 5; ++i) p.push_back(p[5] + double(i) * 0.1 * d);
+        for (int i = 1; i <= 5; ++i)
+            p.push_back(p[5] + double(i) * 0.1 * d);
         return p;
     };
     s.push_back({"kink 90 planar", kinked(90, {1, 0, 0}), {0, 1, 0}});
@@ -58,8 +63,8 @@ std::vector<Strand> adversarial_strands() {
     s.push_back({"kink 179 oblique", kinked(179, {1, 1, 0}), {1, 0, 0}});
     s.push_back({"hairpin 180", kinked(180, {1, 0, 0}), {0, 1, 0}});
     // Two 90-degree kinks in perpendicular planes (a non-planar staircase).
-    std::vector<dvec3> stair{{0, 0, 0}, {0, 0, 0.1}, {0, 0, 0.2}, {0.1, 0, 0.2}, {0.2, 0, 0.2},
-                             {0.2, 0.1, 0.2}, {0.2, 0.2, 0.2}, {0.2, 0.2, 0.3}};
+    std::vector<dvec3> stair{{0, 0, 0},     {0, 0, 0.1},     {0, 0, 0.2},     {0.1, 0, 0.2},
+                             {0.2, 0, 0.2}, {0.2, 0.1, 0.2}, {0.2, 0.2, 0.2}, {0.2, 0.2, 0.3}};
     s.push_back({"kinks 90 non-planar", stair, {0, 1, 0}});
     // Repeated points: at the root, in the middle (twice), at the tip; all equal; one point.
     std::vector<dvec3> rep = kinked(60, {0, 1, 0});
@@ -86,7 +91,8 @@ std::vector<Strand> random_strands(int count, int points, uint32_t seed) {
         st.x0 = dvec3(u(rng), u(rng), u(rng));
         for (int i = 0; i < points; ++i) {
             st.points.push_back(p);
-            if (u(rng) > 0.85) st.points.push_back(p); // a repeated point now and then
+            if (u(rng) > 0.85)
+                st.points.push_back(p); // a repeated point now and then
             // Turn by up to ~100 degrees about a random axis, step 0.01 .. 1.
             const dvec3 r = glm::normalize(glm::cross(d, dvec3(u(rng), u(rng), u(rng))));
             const double a = 0.9 * (u(rng) + 1.0);
@@ -103,16 +109,17 @@ std::vector<Strand> random_strands(int count, int points, uint32_t seed) {
 dvec3 chord_direction(const std::vector<dvec3>& p, std::size_t i, dvec3 t) {
     const dvec3 d = p[i + 1] - p[i];
     const double l = glm::length(d);
-    const double scale = std::max({std::abs(p[i].x), std::abs(p[i].y), std::abs(p[i].z), std::abs(p[i + 1].x),
-                                   std::abs(p[i + 1].y), std::abs(p[i + 1].z)});
+    const double scale =
+        std::max({std::abs(p[i].x), std::abs(p[i].y), std::abs(p[i].z), std::abs(p[i + 1].x),
+                  std::abs(p[i + 1].y), std::abs(p[i + 1].z)});
     return l > 1e-9 * std::max(scale, 1e-300) ? d / l : t;
 }
 
 // Orthonormal, right-handed, the tangent as documented, the first x the projected x0, and
 // rotation-minimizing: consecutive x axes turn by at most the polyline's tangent turning
 // angle(t_i, c) + angle(c, t_{i+1}) between the two points (c the chord), plus eps.
-void check_frames(const Strand& s, const std::vector<model::Frame>& f, double ortho_tol, double turn_eps,
-                  double* worst_turn_excess) {
+void check_frames(const Strand& s, const std::vector<model::Frame>& f, double ortho_tol,
+                  double turn_eps, double* worst_turn_excess) {
     ASSERT_EQ(f.size(), s.points.size()) << s.name;
     const std::vector<dvec3> t = model::polyline_tangents(s.points, s.x0);
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -123,10 +130,12 @@ void check_frames(const Strand& s, const std::vector<model::Frame>& f, double or
         EXPECT_NEAR(glm::dot(a.t, a.x), 0.0, ortho_tol) << s.name << " point " << i;
         EXPECT_NEAR(glm::dot(a.t, a.y), 0.0, ortho_tol) << s.name << " point " << i;
         EXPECT_NEAR(glm::dot(a.x, a.y), 0.0, ortho_tol) << s.name << " point " << i;
-        EXPECT_NEAR(glm::dot(glm::cross(a.t, a.x), a.y), 1.0, ortho_tol) << s.name << " point " << i;
+        EXPECT_NEAR(glm::dot(glm::cross(a.t, a.x), a.y), 1.0, ortho_tol)
+            << s.name << " point " << i;
         EXPECT_LE(glm::length(a.t - t[i]), ortho_tol) << s.name << " point " << i;
     }
-    if (f.empty()) return;
+    if (f.empty())
+        return;
     const dvec3 x0p = s.x0 - glm::dot(s.x0, t[0]) * t[0];
     if (glm::length(x0p) > 1e-6 * glm::length(s.x0)) {
         EXPECT_LE(glm::length(f[0].x - glm::normalize(x0p)), ortho_tol) << s.name << ": first x";
@@ -136,14 +145,15 @@ void check_frames(const Strand& s, const std::vector<model::Frame>& f, double or
         const double bound = angle(t[i], c) + angle(c, t[i + 1]);
         const double turn = angle(f[i].x, f[i + 1].x);
         *worst_turn_excess = std::max(*worst_turn_excess, turn - bound);
-        EXPECT_LE(turn, bound + turn_eps) << s.name << " step " << i << ": x turns by " << turn
-                                          << ", the tangent by " << bound;
+        EXPECT_LE(turn, bound + turn_eps)
+            << s.name << " step " << i << ": x turns by " << turn << ", the tangent by " << bound;
     }
 }
 
 TEST(FrameRef, OrthonormalContinuousAndRotationMinimizingOnAdversarialAndRandomStrands) {
     std::vector<Strand> all = adversarial_strands();
-    for (Strand& s : random_strands(64, 40, 7)) all.push_back(std::move(s));
+    for (Strand& s : random_strands(64, 40, 7))
+        all.push_back(std::move(s));
     double worst = -1.0;
     for (const Strand& s : all) {
         const auto f = model::rotation_minimizing_frames(s.points, s.x0);
@@ -172,7 +182,8 @@ TEST(FrameRef, StraightAndPlanarStrandsKeepTheirFrame) {
         for (int i = 0; i < 12; ++i) {
             p.push_back(q);
             const double a = (i % 2 ? 1.0 : -0.5) * turn * kPi / 180.0;
-            d = glm::normalize(std::cos(a) * d + std::sin(a) * glm::normalize(glm::cross(dvec3(0, 1, 0), d)));
+            d = glm::normalize(std::cos(a) * d +
+                               std::sin(a) * glm::normalize(glm::cross(dvec3(0, 1, 0), d)));
             q += 0.1 * d;
         }
         const auto f = model::rotation_minimizing_frames(p, {0, 1, 0});
@@ -184,7 +195,8 @@ TEST(FrameRef, StraightAndPlanarStrandsKeepTheirFrame) {
     ASSERT_EQ(rep.name, "repeated points");
     const auto f = model::rotation_minimizing_frames(rep.points, rep.x0);
     for (std::size_t i = 0; i + 1 < rep.points.size(); ++i) {
-        if (rep.points[i] != rep.points[i + 1]) continue;
+        if (rep.points[i] != rep.points[i + 1])
+            continue;
         EXPECT_EQ(f[i].x, f[i + 1].x) << i;
         EXPECT_EQ(f[i].t, f[i + 1].t) << i;
     }
@@ -223,8 +235,9 @@ TEST(FrameRef, HelixFollowsTheAnalyticRotationMinimizingFrame) {
             worst = std::max(worst, angle(f[i].x, x));
         }
         const double h = u_end * c / (m - 1);
-        std::printf("helix, %d points (h = %.4f): max angle to the analytic RMF %.3g rad (%.3f h^2)\n", m, h,
-                    worst, worst / (h * h));
+        std::printf(
+            "helix, %d points (h = %.4f): max angle to the analytic RMF %.3g rad (%.3f h^2)\n", m,
+            h, worst, worst / (h * h));
         EXPECT_LE(worst, 0.5 * h * h) << m << " points";
     }
 }
@@ -245,8 +258,10 @@ TEST(FrameRef, FramesMoveContinuouslyWithTheStrand) {
             }
         }
         const auto a = model::rotation_minimizing_frames(s.points, s.x0);
-        const auto b = model::rotation_minimizing_frames(moved, s.x0 + 1e-7 * dvec3(u(rng), u(rng), u(rng)));
-        for (std::size_t i = 0; i < a.size(); ++i) EXPECT_LE(glm::length(a[i].x - b[i].x), 1e-4) << s.name << " " << i;
+        const auto b =
+            model::rotation_minimizing_frames(moved, s.x0 + 1e-7 * dvec3(u(rng), u(rng), u(rng)));
+        for (std::size_t i = 0; i < a.size(); ++i)
+            EXPECT_LE(glm::length(a[i].x - b[i].x), 1e-4) << s.name << " " << i;
     }
 }
 
@@ -254,34 +269,41 @@ class FrameGpu : public GpuTest {};
 
 TEST_F(FrameGpu, GlslFramesAreOrthonormalRotationMinimizingAndMatchTheReference) {
     std::vector<Strand> all = adversarial_strands();
-    for (Strand& s : random_strands(64, 40, 21)) all.push_back(std::move(s));
+    for (Strand& s : random_strands(64, 40, 21))
+        all.push_back(std::move(s));
     // The device sees float points: the reference runs on the same rounded points.
     std::vector<gpu::FrameEvalStrand> strands;
     std::vector<glm::vec3> points;
     for (Strand& s : all) {
-        for (dvec3& p : s.points) p = dvec3(glm::vec3(p));
+        for (dvec3& p : s.points)
+            p = dvec3(glm::vec3(p));
         s.x0 = dvec3(glm::vec3(s.x0));
         strands.push_back({glm::vec3(s.x0), uint32_t(points.size()), uint32_t(s.points.size())});
-        for (const dvec3& p : s.points) points.push_back(glm::vec3(p));
+        for (const dvec3& p : s.points)
+            points.push_back(glm::vec3(p));
     }
     vk::Context& c = ctx();
-    vk::Buffer sb(c, strands.size() * sizeof(gpu::FrameEvalStrand), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                  vk::MemoryUse::Device, "frame strands");
-    vk::Buffer pb(c, points.size() * sizeof(glm::vec3), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Device,
-                  "frame points");
+    vk::Buffer sb(c, strands.size() * sizeof(gpu::FrameEvalStrand),
+                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Device, "frame strands");
+    vk::Buffer pb(c, points.size() * sizeof(glm::vec3), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                  vk::MemoryUse::Device, "frame points");
     vk::Buffer fb(c, points.size() * sizeof(gpu::FrameEvalOut),
-                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Device,
-                  "frames");
+                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                  vk::MemoryUse::Device, "frames");
     sb.upload(std::span<const gpu::FrameEvalStrand>(strands));
     pb.upload(std::span<const glm::vec3>(points));
-    vk::ComputePipeline pipeline(c, {"frame eval", spirv_test::find("test_frame_eval"),
-                                     {{gpu::kFrameEvalBindingStrands, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                      {gpu::kFrameEvalBindingPoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                      {gpu::kFrameEvalBindingFrames, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
-                                     {},
-                                     sizeof(gpu::FrameEvalPush)});
+    vk::ComputePipeline pipeline(
+        c, {"frame eval",
+            spirv_test::find("test_frame_eval"),
+            {{gpu::kFrameEvalBindingStrands, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+             {gpu::kFrameEvalBindingPoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+             {gpu::kFrameEvalBindingFrames, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
+            {},
+            sizeof(gpu::FrameEvalPush)});
     vk::DescriptorSet set(c, pipeline);
-    set.bind(gpu::kFrameEvalBindingStrands, sb).bind(gpu::kFrameEvalBindingPoints, pb).bind(gpu::kFrameEvalBindingFrames, fb);
+    set.bind(gpu::kFrameEvalBindingStrands, sb)
+        .bind(gpu::kFrameEvalBindingPoints, pb)
+        .bind(gpu::kFrameEvalBindingFrames, fb);
     vk::CommandBatch batch(c, "frame eval");
     batch.fill(fb, 0xffffffffu);
     batch.dispatch(set, gpu::FrameEvalPush{uint32_t(strands.size())},
@@ -306,14 +328,17 @@ TEST_F(FrameGpu, GlslFramesAreOrthonormalRotationMinimizingAndMatchTheReference)
         // the later steps carry rigidly, so errors add along the strand (~45 steps here), and a
         // kink's tangent amplifies its own by 1 / |d_in + d_out| (115 at 179 degrees):
         // 4u (45 + 115) = 3.8e-5; we allow 5e-5. Hairpin steps (no continuous answer) excluded.
-        if (s.name == "hairpin 180") continue;
+        if (s.name == "hairpin 180")
+            continue;
         for (std::size_t i = 0; i < g.size(); ++i) {
-            const double d = std::max(glm::length(g[i].x - ref[i].x), glm::length(g[i].t - ref[i].t));
+            const double d =
+                std::max(glm::length(g[i].x - ref[i].x), glm::length(g[i].t - ref[i].t));
             worst_diff = std::max(worst_diff, d);
             EXPECT_LE(d, 5e-5) << s.name << " point " << i;
         }
     }
-    std::printf("GLSL frames: max (x turn - tangent turn) %.3g rad, max |GLSL - C++| %.3g\n", worst_turn, worst_diff);
+    std::printf("GLSL frames: max (x turn - tangent turn) %.3g rad, max |GLSL - C++| %.3g\n",
+                worst_turn, worst_diff);
 }
 
 } // namespace

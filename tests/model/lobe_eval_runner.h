@@ -9,7 +9,8 @@
 
 namespace fg::test::lobes {
 
-inline gpu::LobeEvalRecord bounds_record(float th_min, float th_max, uint32_t lobe, bool importance) {
+inline gpu::LobeEvalRecord bounds_record(float th_min, float th_max, uint32_t lobe,
+                                         bool importance) {
     gpu::LobeEvalRecord r{};
     r.th_min = th_min;
     r.th_max = th_max;
@@ -21,7 +22,8 @@ inline gpu::LobeEvalRecord bounds_record(float th_min, float th_max, uint32_t lo
     return r;
 }
 
-inline gpu::LobeEvalRecord specular_record(glm::vec3 view, float shift, float half_width, bool importance) {
+inline gpu::LobeEvalRecord specular_record(glm::vec3 view, float shift, float half_width,
+                                           bool importance) {
     gpu::LobeEvalRecord r = bounds_record(0.0f, 0.0f, gpu::kLobeSpecular, importance);
     r.view = view;
     r.shift = shift;

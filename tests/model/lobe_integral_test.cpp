@@ -43,7 +43,8 @@ std::vector<Case> shell_cases() {
         {"diffuse [0.4, 1.3]", bounds_record(0.4f, 1.3f, gpu::kLobeDiffuse, false)},
         {"diffuse [2.2, pi]", bounds_record(2.2f, kPiF, gpu::kLobeDiffuse, false)},
         {"diffuse [0, 0.35]", bounds_record(0.0f, 0.35f, gpu::kLobeDiffuse, false)},
-        {"specular V 1.1 shift 0.08 hw 0.35", specular_record(view_at(1.1, 0.4), 0.08f, 0.35f, false)},
+        {"specular V 1.1 shift 0.08 hw 0.35",
+         specular_record(view_at(1.1, 0.4), 0.08f, 0.35f, false)},
         {"specular V 0.2 hw 0.5 (clamped)", specular_record(view_at(0.2, 2.0), 0.0f, 0.5f, false)},
         {"specular [1.0, 1.02]", bounds_record(1.0f, 1.02f, gpu::kLobeSpecular, false)},
         {"diffuse thin 0.9", bounds_record(0.9f, 0.9f, gpu::kLobeDiffuse, false)},
@@ -74,13 +75,16 @@ double quadrature_lobe(const gpu::LobeEvalRecord& r, Light light) {
         const bool diffuse = r.lobe == gpu::kLobeEvalKajiyaKayDiffuse;
         const glm::dvec3 v(r.view);
         auto w = [&](glm::dvec3 d) {
-            return diffuse ? model::kajiya_kay_diffuse_weight(d) : model::kajiya_kay_specular_weight(d, v, r.exponent);
+            return diffuse ? model::kajiya_kay_diffuse_weight(d)
+                           : model::kajiya_kay_specular_weight(d, v, r.exponent);
         };
         const double tr = kPi - model::theta_of(v); // kinks of max(0, cos(th - tr)) at tr -+ pi/2
         std::vector<double> breaks{0.0, kPi};
         for (double b : {tr - kPi / 2, tr, tr + kPi / 2})
-            if (b > 0.0 && b < kPi) breaks.push_back(b);
-        return sphere_band_integral(breaks, [&](glm::dvec3 d) { return w(d) * radiance(light, d); }, 96) /
+            if (b > 0.0 && b < kPi)
+                breaks.push_back(b);
+        return sphere_band_integral(
+                   breaks, [&](glm::dvec3 d) { return w(d) * radiance(light, d); }, 96) /
                sphere_band_integral(breaks, w, 96);
     }
     const model::ConeShell s = reference_shell(r);
@@ -90,13 +94,15 @@ double quadrature_lobe(const gpu::LobeEvalRecord& r, Light light) {
         double sum = 0.0;
         for (int k = 0; k < n; ++k) {
             const double ph = 2.0 * kPi * (k + 0.5) / n;
-            sum += radiance(light, {std::sin(s.th_mid) * std::cos(ph), std::sin(s.th_mid) * std::sin(ph),
-                                    std::cos(s.th_mid)});
+            sum += radiance(light, {std::sin(s.th_mid) * std::cos(ph),
+                                    std::sin(s.th_mid) * std::sin(ph), std::cos(s.th_mid)});
         }
         return sum / n;
     }
     const std::vector<double> breaks{s.th_min, s.th_mid, s.th_max};
-    return sphere_band_integral(breaks, [&](glm::dvec3 d) { return model::lobe_weight(s, lobe, d) * radiance(light, d); }) /
+    return sphere_band_integral(
+               breaks,
+               [&](glm::dvec3 d) { return model::lobe_weight(s, lobe, d) * radiance(light, d); }) /
            model::lobe_integral(s, lobe);
 }
 
@@ -108,7 +114,10 @@ double quadrature_variance(const gpu::LobeEvalRecord& r, Light light) {
     const double mean = model::lobe_mean_weight(s, lobe), omega = model::solid_angle(s);
     const double cos_max = std::cos(s.th_max);
     auto f = [&](glm::dvec3 d) {
-        const double p = r.importance ? model::raised_triangular_pdf(std::clamp((d.z - cos_max) / s.dcos, 0.0, 1.0)) : 1.0;
+        const double p =
+            r.importance
+                ? model::raised_triangular_pdf(std::clamp((d.z - cos_max) / s.dcos, 0.0, 1.0))
+                : 1.0;
         const double x = model::lobe_weight(s, lobe, d) * radiance(light, d) / mean;
         return x * x / p;
     };
@@ -117,9 +126,9 @@ double quadrature_variance(const gpu::LobeEvalRecord& r, Light light) {
 }
 
 struct Estimate {
-    double unbiased = 0.0, unbiased_se = 0.0;  // mean(q L) and its standard error
-    double ratio = 0.0, ratio_se = 0.0;        // sum(q L) / sum(q), delta-method standard error
-    double var = 0.0, var_se = 0.0;            // per-sample variance of q L and its standard error
+    double unbiased = 0.0, unbiased_se = 0.0; // mean(q L) and its standard error
+    double ratio = 0.0, ratio_se = 0.0;       // sum(q L) / sum(q), delta-method standard error
+    double var = 0.0, var_se = 0.0;           // per-sample variance of q L and its standard error
 };
 
 Estimate estimate(const gpu::LobeEvalOut* o, std::size_t count, Light light) {
@@ -155,11 +164,13 @@ class LobeIntegralGpu : public GpuTest {};
 
 TEST_F(LobeIntegralGpu, EstimatesConvergeToTheQuadratureUnderUniformAndNonUniformLight) {
     std::vector<Case> cases = shell_cases();
-    cases.push_back({"Kajiya-Kay diffuse", kajiya_kay_record(gpu::kLobeEvalKajiyaKayDiffuse, {}, 0.0f)});
+    cases.push_back(
+        {"Kajiya-Kay diffuse", kajiya_kay_record(gpu::kLobeEvalKajiyaKayDiffuse, {}, 0.0f)});
     cases.push_back({"Kajiya-Kay specular n=20 V 1.1",
                      kajiya_kay_record(gpu::kLobeEvalKajiyaKaySpecular, view_at(1.1, 0.4), 20.0f)});
     std::vector<gpu::LobeEvalRecord> records;
-    for (std::size_t i = 0; i < cases.size(); ++i) records.push_back(hashed(cases[i].rec, 0x9000u + uint32_t(i)));
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        records.push_back(hashed(cases[i].rec, 0x9000u + uint32_t(i)));
     // Kajiya-Kay diffuse draws the same xi as the full-sphere uniform diffuse shell (record 0).
     records[cases.size() - 2].seed = records[0].seed;
     const auto out = run_lobe_eval<gpu::LobeEvalOut>(ctx(), records, kSamples, false);
@@ -178,12 +189,13 @@ TEST_F(LobeIntegralGpu, EstimatesConvergeToTheQuadratureUnderUniformAndNonUnifor
             EXPECT_NEAR(e.ratio, q, 5 * e.ratio_se + floor)
                 << cases[i].name << ", " << light_name(light) << " light: self-normalized";
             if (kk_specular)
-                std::printf("%-52s %-10s quad %.6f  self-norm %.6f +- %.1e\n", cases[i].name.c_str(),
-                            light_name(light), q, e.ratio, e.ratio_se);
+                std::printf("%-52s %-10s quad %.6f  self-norm %.6f +- %.1e\n",
+                            cases[i].name.c_str(), light_name(light), q, e.ratio, e.ratio_se);
             else
-                std::printf("%-52s %-10s quad %.6f  unbiased %.6f +- %.1e  self-norm %.6f +- %.1e\n",
-                            cases[i].name.c_str(), light_name(light), q, e.unbiased, e.unbiased_se, e.ratio,
-                            e.ratio_se);
+                std::printf(
+                    "%-52s %-10s quad %.6f  unbiased %.6f +- %.1e  self-norm %.6f +- %.1e\n",
+                    cases[i].name.c_str(), light_name(light), q, e.unbiased, e.unbiased_se, e.ratio,
+                    e.ratio_se);
         }
     }
 
@@ -210,7 +222,8 @@ TEST_F(LobeIntegralGpu, FurnaceOfCanonicalStratifiedSamplesIsOneWithinOnePerMill
     // Thin shells are exactly 1 (every q is 1).
     constexpr uint32_t n = 16384;
     std::vector<Case> cases = shell_cases();
-    cases.push_back({"Kajiya-Kay diffuse", kajiya_kay_record(gpu::kLobeEvalKajiyaKayDiffuse, {}, 0.0f)});
+    cases.push_back(
+        {"Kajiya-Kay diffuse", kajiya_kay_record(gpu::kLobeEvalKajiyaKayDiffuse, {}, 0.0f)});
     std::vector<gpu::LobeEvalRecord> records;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         gpu::LobeEvalRecord r = cases[i].rec;
@@ -222,9 +235,11 @@ TEST_F(LobeIntegralGpu, FurnaceOfCanonicalStratifiedSamplesIsOneWithinOnePerMill
     const auto out = run_lobe_eval<gpu::LobeEvalOut>(ctx(), records, n, false);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         double sum = 0.0;
-        for (uint32_t j = 0; j < n; ++j) sum += out[i * n + j].sample_weight;
+        for (uint32_t j = 0; j < n; ++j)
+            sum += out[i * n + j].sample_weight;
         const double furnace = sum / n;
-        const bool thin = records[i].lobe < gpu::kLobeEvalKajiyaKayDiffuse && reference_shell(records[i]).thin;
+        const bool thin =
+            records[i].lobe < gpu::kLobeEvalKajiyaKayDiffuse && reference_shell(records[i]).thin;
         if (thin) {
             EXPECT_EQ(furnace, 1.0) << cases[i].name;
         } else {
@@ -245,7 +260,8 @@ TEST_F(LobeIntegralGpu, RaisedTriangularVersusUniformVarianceMatchesItsPredictio
     };
     const std::vector<Pair> pairs = {
         {"diffuse [0, pi]", bounds_record(0.0f, kPiF, gpu::kLobeDiffuse, false)},
-        {"specular V 1.1 shift 0.08 hw 0.35", specular_record(view_at(1.1, 0.4), 0.08f, 0.35f, false)},
+        {"specular V 1.1 shift 0.08 hw 0.35",
+         specular_record(view_at(1.1, 0.4), 0.08f, 0.35f, false)},
     };
     std::vector<gpu::LobeEvalRecord> records;
     for (std::size_t i = 0; i < pairs.size(); ++i)
@@ -264,13 +280,18 @@ TEST_F(LobeIntegralGpu, RaisedTriangularVersusUniformVarianceMatchesItsPredictio
                 e[is] = estimate(&out[k * kSamples], kSamples, light);
                 predicted[is] = quadrature_variance(records[k], light);
                 EXPECT_NEAR(e[is].var, predicted[is], 5 * e[is].var_se)
-                    << pairs[i].name << ", " << light_name(light) << (is ? ", raised-triangular" : ", uniform");
+                    << pairs[i].name << ", " << light_name(light)
+                    << (is ? ", raised-triangular" : ", uniform");
             }
             const double ratio = e[1].var / e[0].var, ratio_predicted = predicted[1] / predicted[0];
-            const double ratio_se = ratio * std::hypot(e[0].var_se / e[0].var, e[1].var_se / e[1].var);
-            std::printf("variance ratio raised-triangular / uniform, %-36s %-10s: measured %.4f +- %.4f, "
-                        "predicted %.4f\n", pairs[i].name.c_str(), light_name(light), ratio, ratio_se, ratio_predicted);
-            RecordProperty("variance_ratio_" + std::to_string(i) + "_" + light_name(light), std::to_string(ratio));
+            const double ratio_se =
+                ratio * std::hypot(e[0].var_se / e[0].var, e[1].var_se / e[1].var);
+            std::printf(
+                "variance ratio raised-triangular / uniform, %-36s %-10s: measured %.4f +- %.4f, "
+                "predicted %.4f\n",
+                pairs[i].name.c_str(), light_name(light), ratio, ratio_se, ratio_predicted);
+            RecordProperty("variance_ratio_" + std::to_string(i) + "_" + light_name(light),
+                           std::to_string(ratio));
             if (ratio_predicted < 1.0 - 5 * ratio_se) {
                 EXPECT_LT(ratio, 1.0) << pairs[i].name << " " << light_name(light);
             }
@@ -291,9 +312,12 @@ TEST(LobeIntegralRef, QuadratureHasConverged) {
         const model::ConeShell s = reference_shell(c.rec);
         const model::Lobe lobe = model::Lobe(c.rec.lobe);
         for (Light light : {Light::Polynomial, Light::Sky}) {
-            auto f = [&](glm::dvec3 d) { return model::lobe_weight(s, lobe, d) * radiance(light, d); };
+            auto f = [&](glm::dvec3 d) {
+                return model::lobe_weight(s, lobe, d) * radiance(light, d);
+            };
             const std::vector<double> breaks{s.th_min, s.th_mid, s.th_max};
-            const double a = sphere_band_integral(breaks, f, 48, 192), b = sphere_band_integral(breaks, f, 72, 288);
+            const double a = sphere_band_integral(breaks, f, 48, 192),
+                         b = sphere_band_integral(breaks, f, 72, 288);
             EXPECT_NEAR(a / b, 1.0, 1e-10) << c.name << " " << light_name(light);
         }
     }
@@ -307,7 +331,8 @@ TEST(LobeIntegralRef, FullSphereDiffuseShellIsKajiyaKayDiffuse) {
             const glm::dvec3 d = model::cone_shell_direction(full, i / 200.0, k / 8.0);
             EXPECT_NEAR(model::diffuse_weight(full, d), model::kajiya_kay_diffuse_weight(d), 1e-15);
         }
-    EXPECT_NEAR(model::lobe_mean_weight(full, model::Lobe::Diffuse), model::kajiya_kay_diffuse_mean(), 1e-15);
+    EXPECT_NEAR(model::lobe_mean_weight(full, model::Lobe::Diffuse),
+                model::kajiya_kay_diffuse_mean(), 1e-15);
     // Kajiya-Kay's specular peaks on the mirror cone of the view, as the specular shell does.
     const glm::dvec3 v(std::sin(0.8), 0.0, std::cos(0.8));
     const model::ConeShell spec = model::specular_cone_shell(v, 0.0, 0.3);

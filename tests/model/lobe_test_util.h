@@ -26,13 +26,16 @@ template <class Out, class In, class Push>
 std::vector<Out> run_program(vk::Context& c, const char* program, uint32_t in_binding,
                              uint32_t out_binding, std::span<const In> in, std::size_t out_count,
                              const Push& push, uint64_t invocations, uint32_t group_size) {
-    vk::Buffer input(c, std::max<std::size_t>(in.size_bytes(), 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                     vk::MemoryUse::Device, std::string(program) + " in");
+    vk::Buffer input(c, std::max<std::size_t>(in.size_bytes(), 16),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Device,
+                     std::string(program) + " in");
     vk::Buffer output(c, std::max<std::size_t>(out_count * sizeof(Out), 16),
                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                       vk::MemoryUse::Device, std::string(program) + " out");
-    if (!in.empty()) input.upload(in);
-    vk::ComputePipeline pipeline(c, {program, spirv_test::find(program),
+    if (!in.empty())
+        input.upload(in);
+    vk::ComputePipeline pipeline(c, {program,
+                                     spirv_test::find(program),
                                      {{in_binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                                       {out_binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
                                      {},
@@ -72,7 +75,8 @@ inline GaussLegendre gauss_legendre(int n) {
             dp = n * (x * p1 - p0) / (x * x - 1.0);
             const double dx = p1 / dp;
             x -= dx;
-            if (std::abs(dx) < 1e-16) break;
+            if (std::abs(dx) < 1e-16)
+                break;
         }
         g.x[i] = x;
         g.w[i] = 2.0 / ((1.0 - x * x) * dp * dp);
@@ -84,7 +88,8 @@ inline GaussLegendre gauss_legendre(int n) {
 template <class F> double integrate(const GaussLegendre& g, double a, double b, F&& f) {
     const double m = 0.5 * (a + b), h = 0.5 * (b - a);
     double s = 0.0;
-    for (std::size_t i = 0; i < g.x.size(); ++i) s += g.w[i] * f(m + h * g.x[i]);
+    for (std::size_t i = 0; i < g.x.size(); ++i)
+        s += g.w[i] * f(m + h * g.x[i]);
     return s * h;
 }
 
@@ -97,7 +102,8 @@ double sphere_band_integral(std::vector<double> breaks, F&& f, int n_theta = 48,
     std::sort(breaks.begin(), breaks.end());
     double total = 0.0;
     for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
-        if (breaks[b + 1] <= breaks[b]) continue;
+        if (breaks[b + 1] <= breaks[b])
+            continue;
         total += integrate(g, breaks[b], breaks[b + 1], [&](double th) {
             const double st = std::sin(th), ct = std::cos(th);
             double ring = 0.0;
@@ -117,14 +123,16 @@ double sphere_band_integral(std::vector<double> breaks, F&& f, int n_theta = 48,
 // of P = 1 - Q for x < a + 1, else the continued fraction of Q by modified Lentz; both converge
 // to 1e-15 relative here (Numerical Recipes 6.2 describes the method).
 inline double gamma_q(double a, double x) {
-    if (x <= 0.0) return 1.0;
+    if (x <= 0.0)
+        return 1.0;
     const double log_pre = a * std::log(x) - x - std::lgamma(a);
     if (x < a + 1.0) {
         double term = 1.0 / a, sum = term;
         for (int n = 1; n < 100000; ++n) {
             term *= x / (a + n);
             sum += term;
-            if (std::abs(term) < std::abs(sum) * 1e-16) break;
+            if (std::abs(term) < std::abs(sum) * 1e-16)
+                break;
         }
         return std::max(0.0, 1.0 - sum * std::exp(log_pre));
     }
@@ -134,13 +142,16 @@ inline double gamma_q(double a, double x) {
         const double an = -i * (i - a);
         b += 2.0;
         d = an * d + b;
-        if (std::abs(d) < tiny) d = tiny;
+        if (std::abs(d) < tiny)
+            d = tiny;
         c = b + an / c;
-        if (std::abs(c) < tiny) c = tiny;
+        if (std::abs(c) < tiny)
+            c = tiny;
         d = 1.0 / d;
         const double delta = d * c;
         h *= delta;
-        if (std::abs(delta - 1.0) < 1e-16) break;
+        if (std::abs(delta - 1.0) < 1e-16)
+            break;
     }
     return std::exp(log_pre) * h;
 }
@@ -157,7 +168,8 @@ struct ChiSquare {
 // sample in a bin of expected count 0 gives p = 0.
 inline ChiSquare chi_square(std::span<const double> observed, std::span<const double> expected) {
     std::vector<std::size_t> order(observed.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return expected[a] < expected[b]; });
     ChiSquare r;
@@ -191,7 +203,9 @@ inline ChiSquare chi_square(std::span<const double> observed, std::span<const do
 }
 
 // Per-test significance for an overall `alpha` over `tests` independent tests (Sidak).
-inline double sidak(double alpha, int tests) { return 1.0 - std::pow(1.0 - alpha, 1.0 / tests); }
+inline double sidak(double alpha, int tests) {
+    return 1.0 - std::pow(1.0 - alpha, 1.0 / tests);
+}
 
 // ---- radiance fields, in the hair frame ---------------------------------------------------------
 
@@ -202,8 +216,10 @@ inline const char* light_name(Light l) {
 
 inline double radiance(Light l, glm::dvec3 w) {
     switch (l) {
-    case Light::Uniform: return 1.0;
-    case Light::Polynomial: return 1.0 + 0.8 * w.z + 0.5 * w.x * w.x;
+    case Light::Uniform:
+        return 1.0;
+    case Light::Polynomial:
+        return 1.0 + 0.8 * w.z + 0.5 * w.x * w.x;
     case Light::Sky: {
         // A bright smooth sky gradient plus a sun-like peak (width about 0.3 rad).
         const glm::dvec3 up = glm::normalize(glm::dvec3(0.3, -0.4, 0.87));

@@ -53,7 +53,8 @@ TEST(RaisedTriangularRef, PdfIntegratesToOneAndIsTheDerivativeOfTheCdf) {
     EXPECT_EQ(model::raised_triangular_pdf(1.1), 0.0);
     for (int i = 1; i < 100; ++i) {
         const double x = i / 100.0, e = 1e-6;
-        const double dcdf = (model::raised_triangular_cdf(x + e) - model::raised_triangular_cdf(x - e)) / (2 * e);
+        const double dcdf =
+            (model::raised_triangular_cdf(x + e) - model::raised_triangular_cdf(x - e)) / (2 * e);
         // Central difference of a piecewise quadratic: exact but for rounding (1e-16 / 1e-6);
         // at the kink x = 1/2 it is off by |p'| e / 2 = 2.2e-7.
         EXPECT_NEAR(dcdf, model::raised_triangular_pdf(x), i == 50 ? 2.3e-7 : 1e-9) << x;
@@ -61,7 +62,7 @@ TEST(RaisedTriangularRef, PdfIntegratesToOneAndIsTheDerivativeOfTheCdf) {
 }
 
 class LobeMathGpu : public GpuTest {
-protected:
+  protected:
     std::vector<gpu::LobeMathOut> run(const std::vector<glm::vec2>& in) {
         const gpu::LobeMathPush push{uint32_t(in.size())};
         return run_program<gpu::LobeMathOut, glm::vec2>(
@@ -74,14 +75,17 @@ TEST_F(LobeMathGpu, RaisedTriangularWarpIsMonotoneContinuousInRangeAndMatchesThe
     // Every multiple of 2^-18, plus the 4096 floats on either side of 0, 1/2 and 1 (where the
     // branches meet and where sqrt's argument is a perfect square).
     std::vector<glm::vec2> in;
-    for (int i = 0; i <= (1 << 18); ++i) in.push_back({float(i) * 0x1p-18f, 0.0f});
+    for (int i = 0; i <= (1 << 18); ++i)
+        in.push_back({float(i) * 0x1p-18f, 0.0f});
     for (float c : {0.0f, 0.5f, 1.0f}) {
         float lo = c, hi = c;
         for (int i = 0; i < 4096; ++i) {
             lo = std::nextafter(lo, -1.0f);
             hi = std::nextafter(hi, 2.0f);
-            if (lo >= 0.0f) in.push_back({lo, 0.0f});
-            if (hi <= 1.0f) in.push_back({hi, 0.0f});
+            if (lo >= 0.0f)
+                in.push_back({lo, 0.0f});
+            if (hi <= 1.0f)
+                in.push_back({hi, 0.0f});
         }
     }
     in.push_back({kBelowOne, 0.0f});
@@ -97,8 +101,10 @@ TEST_F(LobeMathGpu, RaisedTriangularWarpIsMonotoneContinuousInRangeAndMatchesThe
         ASSERT_LE(x, 1.0f);
         prev = x;
         max_err = std::max(max_err, std::abs(double(x) - model::raised_triangular_warp(xi)));
-        max_pdf_err = std::max(max_pdf_err, std::abs(out[i].pdf - model::raised_triangular_pdf(xi)));
-        max_cdf_err = std::max(max_cdf_err, std::abs(out[i].cdf - model::raised_triangular_cdf(xi)));
+        max_pdf_err =
+            std::max(max_pdf_err, std::abs(out[i].pdf - model::raised_triangular_pdf(xi)));
+        max_cdf_err =
+            std::max(max_cdf_err, std::abs(out[i].cdf - model::raised_triangular_cdf(xi)));
     }
     // Error budget of the float warp (raised_triangular.glsl): the roundings of 4.5 xi and of
     // the sum (< 4.8e-7 on numbers below 8) pass through sqrt's derivative (< 1/4), plus half an
@@ -111,21 +117,25 @@ TEST_F(LobeMathGpu, RaisedTriangularWarpIsMonotoneContinuousInRangeAndMatchesThe
     // Continuity at 1/2: exactly 1/2 there, and the neighbours within the slope (0.9) times one
     // float step plus the error budget above.
     for (std::size_t i = 0; i < in.size(); ++i) {
-        if (in[i].x != 0.5f) continue;
+        if (in[i].x != 0.5f)
+            continue;
         EXPECT_EQ(out[i].warp, 0.5f);
         EXPECT_NEAR(out[i - 1].warp, 0.5f, 0x1p-21);
         EXPECT_NEAR(out[i + 1].warp, 0.5f, 0x1p-21);
     }
-    std::printf("raised triangular GLSL: max |warp - ref| %.3g, pdf %.3g, cdf %.3g over %zu inputs\n",
-                max_err, max_pdf_err, max_cdf_err, in.size());
+    std::printf(
+        "raised triangular GLSL: max |warp - ref| %.3g, pdf %.3g, cdf %.3g over %zu inputs\n",
+        max_err, max_pdf_err, max_cdf_err, in.size());
 }
 
 TEST_F(LobeMathGpu, DeviceIndependentTrigIsAccurateToAFewUlps) {
     std::vector<glm::vec2> in;
     // Angles over [-2 pi, 2 pi] (radians for sincos, turns of [-2, 2] for sincos_turns), the
     // tiny half-widths the shells need, exact pi and pi/2 in float, and atan2 over all octants.
-    for (int i = -20000; i <= 20000; ++i) in.push_back({float(i) * 3.1415927f / 10000.0f, 0.0f});
-    for (float t = 1e-12f; t < 1.0f; t *= 1.37f) in.push_back({t, 0.0f});
+    for (int i = -20000; i <= 20000; ++i)
+        in.push_back({float(i) * 3.1415927f / 10000.0f, 0.0f});
+    for (float t = 1e-12f; t < 1.0f; t *= 1.37f)
+        in.push_back({t, 0.0f});
     in.push_back({std::numbers::pi_v<float>, 0.0f});
     in.push_back({std::numbers::pi_v<float> / 2, 0.0f});
     const std::size_t trig_count = in.size();
@@ -141,7 +151,8 @@ TEST_F(LobeMathGpu, DeviceIndependentTrigIsAccurateToAFewUlps) {
         const double a = in[i].x;
         sin_err = std::max(sin_err, std::abs(out[i].sin_a - std::sin(a)));
         cos_err = std::max(cos_err, std::abs(out[i].cos_a - std::cos(a)));
-        if (std::abs(a) < 0.5) rel_small = std::max(rel_small, std::abs(out[i].sin_a / std::sin(a) - 1.0));
+        if (std::abs(a) < 0.5)
+            rel_small = std::max(rel_small, std::abs(out[i].sin_a / std::sin(a) - 1.0));
         if (std::abs(a) <= 2.0) {
             const double t = 2.0 * std::numbers::pi * a;
             turns_err = std::max({turns_err, std::abs(out[i].sin_turns - std::sin(t)),
@@ -157,7 +168,8 @@ TEST_F(LobeMathGpu, DeviceIndependentTrigIsAccurateToAFewUlps) {
         }
     }
     std::printf("lobe trig: |sin err| %.3g |cos err| %.3g, rel sin err (|x|<0.5) %.3g, turns %.3g, "
-                "atan2 rel %.3g\n", sin_err, cos_err, rel_small, turns_err, atan_err);
+                "atan2 rel %.3g\n",
+                sin_err, cos_err, rel_small, turns_err, atan_err);
     // Absolute error over |x| <= 2 pi: reduction exact to ~1e-15, Taylor truncation < 2e-9,
     // Horner rounding ~1 ulp of a result below 1: we allow 2 ulps of 1 (2^-23).
     EXPECT_LE(sin_err, 0x1p-23);

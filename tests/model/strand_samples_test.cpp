@@ -27,7 +27,8 @@ void expect_stratified(const std::vector<std::pair<uint32_t, uint32_t>>& s, uint
     ASSERT_EQ(m * k, n) << what;
     uint32_t best = 1;
     for (uint32_t d = 1; d * d <= n; ++d)
-        if (n % d == 0) best = d;
+        if (n % d == 0)
+            best = d;
     EXPECT_EQ(m, best) << what << " n " << n;
     std::vector<int> sx(n, 0), sy(n, 0), cell(n, 0);
     for (auto [u, v] : s) {
@@ -48,20 +49,26 @@ TEST(StrandSamplesRef, PermutationsAreBijectionsAndSetsAreStratifiedForEveryN) {
     for (uint32_t len : {1u, 2u, 3u, 5u, 8u, 13u, 64u, 100u, 1000u, 32768u})
         for (uint32_t seed : {0u, 1u, 0xdeadbeefu}) {
             std::vector<int> hit(len, 0);
-            for (uint32_t i = 0; i < len; ++i) ++hit[model::strand_permute(i, len, seed)];
-            for (uint32_t j = 0; j < len; ++j) ASSERT_EQ(hit[j], 1) << len << " " << seed;
+            for (uint32_t i = 0; i < len; ++i)
+                ++hit[model::strand_permute(i, len, seed)];
+            for (uint32_t j = 0; j < len; ++j)
+                ASSERT_EQ(hit[j], 1) << len << " " << seed;
         }
     for (uint32_t n = 1; n <= 300; ++n)
         for (uint32_t strand : {0u, 7u, 123456789u}) {
-            const model::StrandSampleSet set = model::strand_sample_set(strand, gpu::kStrandStreamDiffuse, n);
+            const model::StrandSampleSet set =
+                model::strand_sample_set(strand, gpu::kStrandStreamDiffuse, n);
             std::vector<std::pair<uint32_t, uint32_t>> s;
-            for (uint32_t i = 0; i < n; ++i) s.push_back(model::strand_sample_fixed(set, i));
+            for (uint32_t i = 0; i < n; ++i)
+                s.push_back(model::strand_sample_fixed(set, i));
             expect_stratified(s, set.m, set.k, "C++");
         }
     for (uint32_t n : {1024u, 4096u, 30000u, 32768u}) {
-        const model::StrandSampleSet set = model::strand_sample_set(42, gpu::kStrandStreamSpecular, n);
+        const model::StrandSampleSet set =
+            model::strand_sample_set(42, gpu::kStrandStreamSpecular, n);
         std::vector<std::pair<uint32_t, uint32_t>> s;
-        for (uint32_t i = 0; i < n; ++i) s.push_back(model::strand_sample_fixed(set, i));
+        for (uint32_t i = 0; i < n; ++i)
+            s.push_back(model::strand_sample_fixed(set, i));
         expect_stratified(s, set.m, set.k, "C++ large");
     }
     // n is clamped to [1, kStrandSamplesMax].
@@ -87,19 +94,21 @@ TEST(StrandSamplesRef, SetsAreRandomizedAcrossStrands) {
         sigma[(uint64_t(u) * n) >> 24] += 1.0;                  // stratum sigma(0) < k
         tau[(uint64_t(v) * n) >> 24] += 1.0;                    // stratum tau(0) < m
     }
-    const std::vector<double> e_jitter(32, strands * 16 / 32.0), e_perm(side, double(strands) / side);
+    const std::vector<double> e_jitter(32, strands * 16 / 32.0),
+        e_perm(side, double(strands) / side);
     EXPECT_GT(chi_square(jitter, e_jitter).p_value, alpha);
     EXPECT_GT(chi_square(sigma, e_perm).p_value, alpha);
     EXPECT_GT(chi_square(tau, e_perm).p_value, alpha);
 }
 
 class StrandSamplesGpu : public GpuTest {
-protected:
+  protected:
     std::vector<gpu::StrandSampleOut> run(const std::vector<gpu::StrandSampleQuery>& q) {
         return run_program<gpu::StrandSampleOut, gpu::StrandSampleQuery>(
             ctx(), "test_strand_samples_eval", gpu::kStrandSampleEvalBindingQueries,
-            gpu::kStrandSampleEvalBindingOutput, std::span<const gpu::StrandSampleQuery>(q), q.size(),
-            gpu::StrandSamplePush{uint32_t(q.size())}, q.size(), gpu::kStrandSampleEvalGroupSize);
+            gpu::kStrandSampleEvalBindingOutput, std::span<const gpu::StrandSampleQuery>(q),
+            q.size(), gpu::StrandSamplePush{uint32_t(q.size())}, q.size(),
+            gpu::kStrandSampleEvalGroupSize);
     }
 };
 
@@ -111,15 +120,21 @@ TEST_F(StrandSamplesGpu, GlslSetsAreBitIdenticalToTheReferenceAndStratified) {
         for (uint32_t stream : {gpu::kStrandStreamDiffuse, gpu::kStrandStreamSpecular})
             for (uint32_t n : sizes) {
                 // The largest sets (and the clamp of 40000 to kStrandSamplesMax): one strand each.
-                if (n > 1000 && (s != 0xffffffffu || stream != gpu::kStrandStreamSpecular) && n != 40000u) continue;
-                if (n == 40000u && (s != 1u || stream != gpu::kStrandStreamDiffuse)) continue;
+                if (n > 1000 && (s != 0xffffffffu || stream != gpu::kStrandStreamSpecular) &&
+                    n != 40000u)
+                    continue;
+                if (n == 40000u && (s != 1u || stream != gpu::kStrandStreamDiffuse))
+                    continue;
                 const uint32_t nc = std::min(n, gpu::kStrandSamplesMax);
-                for (uint32_t i = 0; i < nc; ++i) q.push_back({s, stream, n, i, 0});
+                for (uint32_t i = 0; i < nc; ++i)
+                    q.push_back({s, stream, n, i, 0});
             }
     const auto out = run(q);
-    std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::vector<std::pair<uint32_t, uint32_t>>> sets;
+    std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::vector<std::pair<uint32_t, uint32_t>>>
+        sets;
     for (std::size_t j = 0; j < q.size(); ++j) {
-        const model::StrandSampleSet set = model::strand_sample_set(q[j].strand, q[j].stream, q[j].n);
+        const model::StrandSampleSet set =
+            model::strand_sample_set(q[j].strand, q[j].stream, q[j].n);
         const auto ref = model::strand_sample_fixed(set, q[j].index);
         const auto [x1, x2] = model::strand_sample(set, q[j].index);
         ASSERT_EQ(out[j].fixed_point.x, ref.first) << j;
@@ -134,7 +149,8 @@ TEST_F(StrandSamplesGpu, GlslSetsAreBitIdenticalToTheReferenceAndStratified) {
         ASSERT_EQ(double(out[j].xi.x), double(out[j].fixed_point.x) * 0x1p-24);
         ASSERT_LT(out[j].xi.x, 1.0f);
         ASSERT_LT(out[j].xi.y, 1.0f);
-        sets[{q[j].strand, q[j].stream, q[j].n}].push_back({out[j].fixed_point.x, out[j].fixed_point.y});
+        sets[{q[j].strand, q[j].stream, q[j].n}].push_back(
+            {out[j].fixed_point.x, out[j].fixed_point.y});
     }
     for (const auto& [key, s] : sets) {
         const model::StrandSampleSet set =
@@ -150,21 +166,25 @@ TEST_F(StrandSamplesGpu, EveryShadingPointOfAStrandGetsTheSameSetAndStrandsDiffe
     std::vector<gpu::StrandSampleQuery> q;
     for (uint32_t p = 0; p < points; ++p)
         for (uint32_t s = 0; s < strands; ++s)
-            for (uint32_t i = 0; i < n; ++i) q.push_back({(s * 2654435761u) % 1000003u, 0, n, (i * 7 + p) % n, p});
+            for (uint32_t i = 0; i < n; ++i)
+                q.push_back({(s * 2654435761u) % 1000003u, 0, n, (i * 7 + p) % n, p});
     const auto out = run(q);
     std::map<uint32_t, std::vector<std::vector<uint64_t>>> by_strand; // strand -> point -> sample
     for (std::size_t j = 0; j < q.size(); ++j) {
         auto& v = by_strand[q[j].strand];
         v.resize(points, std::vector<uint64_t>(n));
-        v[q[j].shading_point][q[j].index] = (uint64_t(out[j].fixed_point.x) << 32) | out[j].fixed_point.y;
+        v[q[j].shading_point][q[j].index] =
+            (uint64_t(out[j].fixed_point.x) << 32) | out[j].fixed_point.y;
     }
     ASSERT_EQ(by_strand.size(), strands);
     std::set<std::vector<uint64_t>> distinct;
     std::map<uint64_t, int> values;
     for (const auto& [strand, v] : by_strand) {
-        for (uint32_t p = 1; p < points; ++p) ASSERT_EQ(v[p], v[0]) << "strand " << strand << " point " << p;
+        for (uint32_t p = 1; p < points; ++p)
+            ASSERT_EQ(v[p], v[0]) << "strand " << strand << " point " << p;
         distinct.insert(v[0]);
-        for (uint64_t x : v[0]) ++values[x];
+        for (uint64_t x : v[0])
+            ++values[x];
     }
     // Different strands: all 256 sets distinct, and (48-bit values, jittered) no sample repeats.
     EXPECT_EQ(distinct.size(), strands);
@@ -177,7 +197,8 @@ TEST_F(StrandSamplesGpu, EveryShadingPointOfAStrandGetsTheSameSetAndStrandsDiffe
     }
     const auto o2 = run(s2);
     int same = 0;
-    for (uint32_t i = 0; i < n; ++i) same += o2[2 * i].fixed_point == o2[2 * i + 1].fixed_point;
+    for (uint32_t i = 0; i < n; ++i)
+        same += o2[2 * i].fixed_point == o2[2 * i + 1].fixed_point;
     EXPECT_EQ(same, 0);
 }
 
