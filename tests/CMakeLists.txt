@@ -12,6 +12,7 @@ list(GET FURGATHER_LAVAPIPE_ICD 0 FURGATHER_LAVAPIPE_ICD)
 add_executable(furgather_tests
     render/render_fixture.cpp
     render/analytic_render_test.cpp
+    render/cache_render_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp
