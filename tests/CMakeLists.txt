@@ -13,6 +13,8 @@ add_executable(furgather_tests
     render/render_fixture.cpp
     render/analytic_render_test.cpp
     render/cache_render_test.cpp
+    render/render_cli_test.cpp
+    render/coherence_render_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp

@@ -49,6 +49,9 @@ struct Quality {
     uint32_t skin_rays = 16; // per pixel, shared by its skin samples
     CacheSettings cache;
     bool use_cache = true; // false or reference: every hair sample gathers itself
+    // Each shading point draws its own random rays, new every frame, instead of its strand's
+    // canonical set: only for measuring what the canonical samples buy (frame coherence).
+    bool random_rays_per_frame = false;
 };
 
 // Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").

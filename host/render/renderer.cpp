@@ -195,7 +195,7 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     return u;
 }
 
-Frame Renderer::render(const CameraDesc& desc) {
+Frame Renderer::render(const CameraDesc& desc, int frame_number) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     const Camera camera = Camera::from(desc);
@@ -221,6 +221,8 @@ Frame Renderer::render(const CameraDesc& desc) {
 
     gpu::FrameUniforms u = make_uniforms(camera, plan.diffuse_entries, entries);
     u.near_depth = near_depth;
+    u.sample_salt = quality_.random_rays_per_frame ? 0x5bd1e995u ^ uint32_t(frame_number) * 2654435761u : 0u;
+    if (quality_.random_rays_per_frame && u.sample_salt == 0u) u.sample_salt = 1u;
     f.uniforms.upload(&u, sizeof(u));
     f.strand_cache = vk::TexelBuffer::create(ctx_, std::span<const gpu::StrandCacheTexel>(plan.strands),
                                              VK_FORMAT_R32G32B32A32_UINT, "strand cache");

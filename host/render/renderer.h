@@ -43,7 +43,8 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    Frame render(const CameraDesc& camera);
+    // `frame` numbers the frame of a sequence; only the random-rays variant looks at it.
+    Frame render(const CameraDesc& camera, int frame = 1);
 
     // Reference mode: no cache, every hair sample gathers with these ray counts.
     bool reference() const { return !quality_.use_cache; }

@@ -53,7 +53,11 @@ vec3 gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, inout uint
     // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
     // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
     vec3 origin = offset_ray_origin(hp.p, hp.n_o);
-    StrandSampleSet set = strand_sample_set(hp.seed,
+    uint seed = hp.seed;
+    if (frame.sample_salt != 0u) // the per-point random variant: a seed per point and frame
+        seed = strand_hash(seed ^ strand_hash(frame.sample_salt ^ strand_hash(floatBitsToUint(hp.p.x) ^
+               strand_hash(floatBitsToUint(hp.p.y) ^ strand_hash(floatBitsToUint(hp.p.z))))));
+    StrandSampleSet set = strand_sample_set(seed,
         lobe == kLobeDiffuse ? kStrandStreamDiffuse : kStrandStreamSpecular, rays);
     vec3 sum = vec3(0.0);
     float sum_q = 0.0;

@@ -97,8 +97,15 @@ struct FrameUniforms {
     vec3 skin_albedo;
     uint diffuse_entries;      // entries below this are diffuse, the rest specular
     EnvironmentParams environment;
+    // 0: every shading point of a strand uses the strand's canonical samples (DESIGN.md 1.6).
+    // Otherwise each point draws its own samples, salted per frame: the noisy variant the
+    // frame-coherence test and benchmark compare against.
+    uint sample_salt;
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
-FG_CHECK_SIZE(FrameUniforms, 240);
+FG_CHECK_SIZE(FrameUniforms, 256);
 FG_CHECK_OFFSET(FrameUniforms, environment, 160);
 FG_CHECK_OFFSET(FrameUniforms, kd, 80);
 
