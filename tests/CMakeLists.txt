@@ -15,6 +15,7 @@ add_executable(furgather_tests
     render/cache_render_test.cpp
     render/render_cli_test.cpp
     render/coherence_render_test.cpp
+    render/reference_render_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp
