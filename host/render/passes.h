@@ -22,6 +22,10 @@ struct FrameShape {
     uint32_t point_count = 0;
     uint32_t cache_entries = 0;
     uint64_t samples() const { return uint64_t(width) * height * spp; }
+    uint32_t skin_tiles() const {
+        return ((width + gpu::kSkinTileSize - 1) / gpu::kSkinTileSize) *
+               ((height + gpu::kSkinTileSize - 1) / gpu::kSkinTileSize);
+    }
 };
 
 // Pass 1 and 2: skin camera rays (closest hit), then hair segments rasterized over them.
@@ -32,7 +36,7 @@ public:
     void record(vk::CommandBatch& batch, const FrameShape& shape, const vk::Buffer& samples) const;
 
 private:
-    std::unique_ptr<Pass> skin_, hair_;
+    std::unique_ptr<Pass> skin_, tiles_, hair_;
 };
 
 // Pass 3: hair samples mark the cache entries they read.

@@ -32,7 +32,7 @@ struct Renderer::PerFrame {
     vk::TexelBuffer strand_cache, entry_owner;
     vk::Buffer samples_buffer;
     vk::TexelView samples_texel;
-    vk::Buffer requests, gather_list, cache_values, pixel_buffer, counters;
+    vk::Buffer requests, gather_list, cache_values, pixel_buffer, counters, skin_tiles;
     vk::TexelView cache_texel;
 };
 
@@ -139,6 +139,9 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.samples = samples;
     }
     if (pixels > f.pixels) {
+        // Tiles of kSkinTileSize pixels: never more than pixels.
+        f.skin_tiles = vk::Buffer(ctx_, uint64_t(pixels) * 4, storage, vk::MemoryUse::Device,
+                                  "skin depth tiles");
         f.pixel_buffer = vk::Buffer(ctx_, uint64_t(pixels) * sizeof(gpu::PixelOut), storage,
                                     vk::MemoryUse::Device, "pixels");
         f.pixels = pixels;
@@ -240,6 +243,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number) {
     table_.set(gpu::kBindingCacheTexel, f.cache_texel);
     table_.set(gpu::kBindingPixels, f.pixel_buffer);
     table_.set(gpu::kBindingCounters, f.counters);
+    table_.set(gpu::kBindingSkinTiles, f.skin_tiles);
     visibility_->bind(table_);
     if (request_) {
         request_->bind(table_);

@@ -14,10 +14,16 @@ VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, boo
         b.push_back(storage(gpu::kBindingSamples));
         skin_ = std::make_unique<Pass>(ctx, "visibility (skin)", "visibility_skin", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
+        auto tb = hair_bindings();
+        tb.push_back(texel(gpu::kBindingSamplesTexel));
+        tb.push_back(storage(gpu::kBindingSkinTiles));
+        tiles_ = std::make_unique<Pass>(ctx, "skin tiles", "skin_tiles", tb, spec,
+                                        uint32_t(sizeof(gpu::PassPush)));
     }
     if (has_hair) {
         auto b = hair_bindings();
         b.push_back(storage(gpu::kBindingSamples));
+        b.push_back(storage(gpu::kBindingSkinTiles));
         hair_ = std::make_unique<Pass>(ctx, "visibility (hair)", "visibility_hair", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
     }
@@ -25,6 +31,7 @@ VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, boo
 
 void VisibilityPass::bind(const ResourceTable& table) {
     if (skin_) skin_->bind(table);
+    if (tiles_) tiles_->bind(table);
     if (hair_) hair_->bind(table);
 }
 
@@ -36,6 +43,10 @@ void VisibilityPass::record(vk::CommandBatch& batch, const FrameShape& shape,
         const uint32_t groups = vk::group_count(shape.samples(), gpu::kRenderGroupSize);
         gpu::PassPush push{0, uint32_t(shape.samples()), interleave_stride(groups), 0};
         batch.dispatch(skin_->set(), push, groups, 1, 1, "visibility skin");
+        const uint32_t tiles = shape.skin_tiles();
+        gpu::PassPush tpush{0, tiles, 0, 0};
+        batch.dispatch(tiles_->set(), tpush, vk::group_count(tiles, gpu::kRenderGroupSize), 1, 1,
+                       "skin tiles");
     }
     if (hair_ && shape.point_count > 1) {
         const uint32_t groups = vk::group_count(shape.point_count, gpu::kRenderGroupSize);

@@ -3,6 +3,7 @@
 //
 //   host      strand prep (frames, N_O, h_O), per-strand cache levels and tiles (cache_plan)
 //   1 visibility_skin   camera rays vs the skin BVH, closest hit   -> samples (u64 per sample)
+//     skin_tiles        farthest skin depth per 8x8 tile           -> skin tiles
 //   2 visibility_hair   hair segments rasterized, 64-bit atomicMin -> samples
 //   3 request           each hair sample marks the cache points it reads -> requests
 //   4 compact           requested cache points -> gather list + indirect dispatch size
@@ -149,6 +150,11 @@ struct RenderCounters {
 };
 FG_CHECK_SIZE(RenderCounters, 64);
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters
+FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it
+
+// Screen tiles of the skin's depth bound: hair wholly behind the skin of every tile it covers
+// is not rasterized at all (the back of a furball is half its segments).
+FG_CONST uint kSkinTileSize = 8; // pixels per side
 
 // One output pixel, all channels: storage buffer written by resolve.
 struct PixelOut {
