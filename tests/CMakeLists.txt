@@ -10,6 +10,7 @@ endif()
 list(GET FURGATHER_LAVAPIPE_ICD 0 FURGATHER_LAVAPIPE_ICD)
 
 add_executable(furgather_tests
+    image/compare_mask_test.cpp
     render/render_fixture.cpp
     render/analytic_render_test.cpp
     render/cache_render_test.cpp

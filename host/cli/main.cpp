@@ -1,6 +1,7 @@
 // furgather: the command-line entry point. Each subcommand lives in its own file under cli/;
 // this file only routes and turns exceptions into exit codes (core/error.h).
 #include "cli/devices_command.h"
+#include "cli/diff_command.h"
 #include "cli/inspect_command.h"
 #include "cli/render_command.h"
 #include "core/error.h"
@@ -19,6 +20,9 @@ const char* kUsage =
     "commands:\n"
     "  render [SCENE]       render a scene (default: the built-in furball) to OpenEXR and PNG;\n"
     "                       'furgather render --help' lists its options\n"
+    "  diff A.exr REF.exr   relative RMSE, mean abs and max error of A against REF\n"
+    "                       [--hair: fully hair-covered pixels only] [--alpha] [--threshold T]\n"
+    "                       [--channels R,G,B]\n"
     "  devices              list Vulkan devices with their limits; * marks the one used\n"
     "  inspect [SCENE]      what a scene loads to: counts, bounds, dropped items, strand\n"
     "                       preprocessing, BVH statistics, GPU memory (default: built-in furball)\n"
@@ -62,6 +66,7 @@ int run(std::vector<std::string> args) {
         return fg::cli::devices_command(stdout);
     }
     if (command == "render") return fg::cli::render_command(rest, stdout, stderr);
+    if (command == "diff") return fg::cli::diff_command(rest, stdout);
     if (command == "inspect") {
         if (rest.size() > 1 || (rest.size() == 1 && rest[0].starts_with("-")))
             throw fg::UsageError("inspect takes one scene file, got '" + rest.back() + "'");

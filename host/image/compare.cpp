@@ -32,6 +32,9 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
     }
     const std::vector<float>* alpha_a = options.mask_alpha ? &plane(a, "A", a_name) : nullptr;
     const std::vector<float>* alpha_b = options.mask_alpha ? &plane(b, "A", b_name) : nullptr;
+    const bool masked = !options.mask_channel.empty();
+    const std::vector<float>* mask_a = masked ? &plane(a, options.mask_channel, a_name) : nullptr;
+    const std::vector<float>* mask_b = masked ? &plane(b, options.mask_channel, b_name) : nullptr;
 
     constexpr double kInf = std::numeric_limits<double>::infinity();
     double sum_sq_diff = 0.0, sum_sq_ref = 0.0, sum_abs = 0.0;
@@ -39,6 +42,7 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
     CompareResult r;
     for (std::size_t p = 0; p < a.pixel_count(); ++p) {
         if (alpha_a && !((*alpha_a)[p] > 0.0f) && !((*alpha_b)[p] > 0.0f)) continue;
+        if (masked && !((*mask_a)[p] >= options.mask_min && (*mask_b)[p] >= options.mask_min)) continue;
         ++r.pixels;
         double pixel_max = 0.0;
         for (std::size_t c = 0; c < pa.size(); ++c) {

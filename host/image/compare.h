@@ -22,6 +22,10 @@ struct CompareOptions {
     // Only pixels where either image's A is > 0: hair renders are mostly background, which
     // would dilute every mean.
     bool mask_alpha = false;
+    // Only pixels where this channel is >= mask_min in both images, e.g. "hairCoverage" with
+    // 1 for the fully hair-covered pixels the renderer's error figures are quoted over.
+    std::string mask_channel;
+    float mask_min = 1.0f;
     double threshold = 0.0;
 };
 

@@ -1,0 +1,55 @@
+#include "cli/diff_command.h"
+
+#include "core/error.h"
+#include "image/compare.h"
+#include "image/exr_reader.h"
+
+#include <cstdlib>
+
+namespace fg::cli {
+
+int diff_command(const std::vector<std::string>& args, std::FILE* out) {
+    std::vector<std::string> files;
+    image::CompareOptions options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) throw UsageError("diff: " + a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--hair") {
+            options.mask_channel = "hairCoverage";
+        } else if (a == "--alpha") {
+            options.mask_alpha = true;
+        } else if (a == "--threshold") {
+            const std::string& v = value();
+            char* end = nullptr;
+            options.threshold = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !(options.threshold >= 0.0))
+                throw UsageError("diff: --threshold must be a number >= 0, got '" + v + "'");
+        } else if (a == "--channels") {
+            options.channels.clear();
+            std::string v = value(), item;
+            for (char c : v + ",") {
+                if (c != ',') { item += c; continue; }
+                if (!item.empty()) options.channels.push_back(item);
+                item.clear();
+            }
+        } else if (a.starts_with("-")) {
+            throw UsageError("diff: unknown option '" + a + "'");
+        } else {
+            files.push_back(a);
+        }
+    }
+    if (files.size() != 2) throw UsageError("diff needs two EXR files: the image and the reference");
+    const image::Image a = image::read_exr(files[0]);
+    const image::Image b = image::read_exr(files[1]);
+    const image::CompareResult r = image::compare_images(a, b, options, files[0], files[1]);
+    std::fprintf(out, "relative RMSE %.6g\nmean abs error %.6g\nmax error %.6g\n"
+                      "over threshold %.6g (threshold %g)\npixels %zu\n",
+                 r.relative_rmse, r.mean_abs_error, r.max_error, r.fraction_over_threshold,
+                 options.threshold, r.pixels);
+    return 0;
+}
+
+} // namespace fg::cli
