@@ -8,6 +8,20 @@ add_library(furgather_core STATIC
     vk/command_batch.cpp
     vk/spirv_registry.cpp
     cli/devices_command.cpp
+    scene/obj_reader.cpp
+    bvh/bvh_build.cpp
+    bvh/triangle_bvh.cpp
+    bvh/segment_bvh.cpp
+    bvh/ray_triangle.cpp
+    bvh/ray_round_cone.cpp
+    bvh/ray_offset.cpp
+    bvh/closest_point_triangle.cpp
+    bvh/closest_point.cpp
+    bvh/brute_force.cpp
+    bvh/traverse.cpp
+    bvh/bvh_stats.cpp
+    bvh/bvh_pack.cpp
+    bvh/gpu_bvh.cpp
     cli/inspect_command.cpp
     scene/file_bytes.cpp
     scene/groom_builder.cpp

@@ -18,4 +18,10 @@ furgather_shader(NAME test_lobe_math_eval SOURCE tests/lobe_math_eval.comp TEST)
 furgather_shader(NAME test_frame_eval SOURCE tests/frame_eval.comp TEST)
 furgather_shader(NAME test_strand_samples_eval SOURCE tests/strand_samples_eval.comp TEST)
 
+# --- BVH traversal (shaders/lib/bvh_skin.glsl, bvh_hair.glsl) ---
+furgather_shader(NAME test_bvh_skin SOURCE tests/bvh_skin.comp TEST)
+furgather_shader(NAME test_bvh_hair SOURCE tests/bvh_hair.comp TEST)
+furgather_shader(NAME test_bvh_bench_skin SOURCE tests/bvh_bench.comp TEST)
+furgather_shader(NAME test_bvh_bench_hair SOURCE tests/bvh_bench.comp DEFINES BENCH_HAIR TEST)
+
 furgather_shader_targets()

@@ -1,0 +1,33 @@
+#pragma once
+// The hair BVH: one primitive per segment (two consecutive control points of a strand) with its
+// radii. Bvh::prims hold each segment's id: the index of its first control point in
+// Groom::points, so points[id] and points[id + 1] are its ends.
+//
+// Hair primitive: the round cone, a sphere of linearly varying radius swept from (p0, r0) to
+// (p1, r1), the same shape as Embree's round linear curves. It is round and view-independent,
+// so an occlusion ray sees the same strand from every gather direction (a camera-facing ribbon
+// would change width with the ray, and be invisible edge-on to rays along the strand), and its
+// spherical ends close the joints between segments with no cracks or overlaps to patch (a
+// plain cylinder leaves gaps at bends).
+#include "bvh/bvh.h"
+#include "bvh/bvh_build.h"
+#include "scene/groom.h"
+
+#include <vector>
+
+namespace fg::bvh {
+
+// Leaves of at most 4 segments: thin diagonal segments have loose boxes, so the SAH wants
+// small leaves anyway.
+inline BuildOptions segment_build_options() {
+    BuildOptions o;
+    o.max_leaf_size = 4;
+    return o;
+}
+
+Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options = segment_build_options());
+
+// The strand of every control point (for packing segment ids).
+std::vector<uint32_t> strand_of_points(const scene::Groom& groom);
+
+} // namespace fg::bvh

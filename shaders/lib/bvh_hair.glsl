@@ -1,0 +1,108 @@
+// Ray queries against the hair BVH (layout: shaders/shared/bvh_layout.h). The primitive is the
+// round cone of each segment (lib/ray_round_cone.glsl).
+//
+//   HairHit hair_closest_hit(vec3 origin, vec3 dir, float tmax, uint ignore_strand)
+//         nearest segment at t in (0, tmax) (units of |dir|): t, segment id (index of its first
+//         point in the groom), strand, s in [0, 1] along the segment; a miss has
+//         segment == kBvhNoHit and t == tmax.
+//   bool hair_any_hit(vec3 origin, vec3 dir, float tmax, uint ignore_strand)
+//         whether any segment lies at t in (0, tmax), stopping at the first found.
+// ignore_strand: the strand a ray leaves from, whose own segments are skipped (no epsilon
+// needed for rays that start inside or on their own strand); kBvhNoHit to skip none.
+//
+// A pass that includes this file binds (set 0):
+//   kBindingHairNodes       uniform texel buffer RGBA32F  (host: GpuBvh::nodes)
+//   kBindingHairSegments    uniform texel buffer RGBA32F  (host: GpuBvh::prims)
+//   kBindingHairSegmentIds  uniform texel buffer RG32UI   (host: GpuBvh::ids)
+//
+// Traversal as in bvh_skin.glsl; a segment's ids are fetched only once its cone is hit.
+#ifndef FG_BVH_HAIR_GLSL
+#define FG_BVH_HAIR_GLSL
+
+#include "bindings.h"
+#include "bvh_layout.h"
+#include "lib/ray.glsl"
+#include "lib/ray_round_cone.glsl"
+
+layout(set = 0, binding = kBindingHairNodes) uniform samplerBuffer fg_hair_nodes;
+layout(set = 0, binding = kBindingHairSegments) uniform samplerBuffer fg_hair_segments;
+layout(set = 0, binding = kBindingHairSegmentIds) uniform usamplerBuffer fg_hair_segment_ids;
+
+bool fg_hair_leaf(vec3 origin, vec3 dir, uint first, uint count, uint ignore_strand, bool any,
+                  inout HairHit hit) {
+    for (uint i = first; i < first + count; ++i) {
+        int base = int(i * kHairSegmentTexels);
+        vec4 a = texelFetch(fg_hair_segments, base);
+        vec4 b = texelFetch(fg_hair_segments, base + 1);
+        float t, s;
+        if (intersect_round_cone(origin, dir, hit.t, a, b, t, s)) {
+            uvec2 ids = texelFetch(fg_hair_segment_ids, int(i)).xy;
+            if (ids.y == ignore_strand) continue;
+            hit = HairHit(t, ids.x, ids.y, s);
+            if (any) return true;
+        }
+    }
+    return false;
+}
+
+HairHit fg_hair_trace(vec3 origin, vec3 dir, float tmax, uint ignore_strand, bool any) {
+    HairHit hit = HairHit(tmax, kBvhNoHit, kBvhNoHit, 0.0);
+    vec3 inv = safe_inverse(dir);
+    uint stack_node[kBvhStackSize];
+    float stack_entry[kBvhStackSize];
+    uint sp = 0u;
+    uint node = 0u;
+    for (;;) {
+        int base = int(node * kBvhNodeTexels);
+        vec4 l_lo = texelFetch(fg_hair_nodes, base);
+        vec4 l_hi = texelFetch(fg_hair_nodes, base + 1);
+        vec4 r_lo = texelFetch(fg_hair_nodes, base + 2);
+        vec4 r_hi = texelFetch(fg_hair_nodes, base + 3);
+        float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
+        float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
+        uint l_ref = floatBitsToUint(l_lo.w), r_ref = floatBitsToUint(r_lo.w);
+        bool l_visit = tl < hit.t, r_visit = tr < hit.t;
+        if (l_visit && (l_ref & kBvhLeafBit) != 0u) {
+            if (fg_hair_leaf(origin, dir, l_ref & ~kBvhLeafBit, floatBitsToUint(l_hi.w), ignore_strand, any, hit))
+                return hit;
+            l_visit = false;
+        }
+        if (r_visit && (r_ref & kBvhLeafBit) != 0u) {
+            if (fg_hair_leaf(origin, dir, r_ref & ~kBvhLeafBit, floatBitsToUint(r_hi.w), ignore_strand, any, hit))
+                return hit;
+            r_visit = false;
+        }
+        l_visit = l_visit && tl < hit.t;
+        r_visit = r_visit && tr < hit.t;
+        if (l_visit && r_visit) {
+            bool left_first = tl <= tr;
+            node = left_first ? l_ref : r_ref;
+            stack_node[sp] = left_first ? r_ref : l_ref;
+            stack_entry[sp] = left_first ? tr : tl;
+            ++sp;
+            continue;
+        }
+        if (l_visit || r_visit) {
+            node = l_visit ? l_ref : r_ref;
+            continue;
+        }
+        bool found = false;
+        while (sp > 0u && !found) {
+            --sp;
+            found = stack_entry[sp] < hit.t;
+            node = stack_node[sp];
+        }
+        if (!found) break;
+    }
+    return hit;
+}
+
+HairHit hair_closest_hit(vec3 origin, vec3 dir, float tmax, uint ignore_strand) {
+    return fg_hair_trace(origin, dir, tmax, ignore_strand, false);
+}
+
+bool hair_any_hit(vec3 origin, vec3 dir, float tmax, uint ignore_strand) {
+    return fg_hair_trace(origin, dir, tmax, ignore_strand, true).segment != kBvhNoHit;
+}
+
+#endif

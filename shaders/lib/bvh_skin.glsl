@@ -1,0 +1,112 @@
+// Ray queries against the skin BVH (layout: shaders/shared/bvh_layout.h).
+//
+//   SkinHit skin_closest_hit(vec3 origin, vec3 dir, float tmax)
+//         nearest triangle at t in (0, tmax) (t in units of |dir|; dir need not be unit):
+//         t, mesh triangle index, barycentrics of its 2nd and 3rd vertex; a miss has
+//         triangle == kBvhNoHit and t == tmax. For camera rays.
+//   bool skin_any_hit(vec3 origin, vec3 dir, float tmax)
+//         whether any triangle lies at t in (0, tmax), stopping at the first found. For
+//         occlusion (gather) rays.
+// Rays that start on the skin must start at offset_ray_origin(p, n) (lib/ray.glsl), n the
+// geometric normal on the side they leave to: then they never hit their own triangle.
+//
+// A pass that includes this file binds (set 0):
+//   kBindingSkinNodes      uniform texel buffer RGBA32F (host: GpuBvh::nodes)
+//   kBindingSkinTriangles  uniform texel buffer RGBA32F (host: GpuBvh::prims)
+//
+// Traversal: per step one node (4 texels, both child boxes); leaf children are intersected at
+// once, inner children visited nearer first with the farther pushed on a local-array stack
+// (as fast as shared memory on lavapipe) together with its entry distance, so closest-hit
+// queries skip it once a nearer hit is found.
+#ifndef FG_BVH_SKIN_GLSL
+#define FG_BVH_SKIN_GLSL
+
+#include "bindings.h"
+#include "bvh_layout.h"
+#include "lib/ray.glsl"
+#include "lib/ray_triangle.glsl"
+
+layout(set = 0, binding = kBindingSkinNodes) uniform samplerBuffer fg_skin_nodes;
+layout(set = 0, binding = kBindingSkinTriangles) uniform samplerBuffer fg_skin_triangles;
+
+// Intersects leaf [first, first + count); true when `any` and something was hit.
+bool fg_skin_leaf(WatertightRay wr, uint first, uint count, bool any, inout SkinHit hit) {
+    for (uint i = first; i < first + count; ++i) {
+        int base = int(i * kSkinTriangleTexels);
+        vec4 a = texelFetch(fg_skin_triangles, base);
+        vec4 b = texelFetch(fg_skin_triangles, base + 1);
+        vec4 c = texelFetch(fg_skin_triangles, base + 2);
+        float t;
+        vec2 bary;
+        if (intersect_triangle(wr, hit.t, a.xyz, b.xyz, c.xyz, t, bary)) {
+            hit.t = t;
+            hit.triangle = floatBitsToUint(a.w);
+            hit.barycentric = bary;
+            if (any) return true;
+        }
+    }
+    return false;
+}
+
+SkinHit fg_skin_trace(vec3 origin, vec3 dir, float tmax, bool any) {
+    SkinHit hit = SkinHit(tmax, kBvhNoHit, vec2(0.0));
+    WatertightRay wr = watertight_setup(origin, dir);
+    vec3 inv = safe_inverse(dir);
+    uint stack_node[kBvhStackSize];
+    float stack_entry[kBvhStackSize];
+    uint sp = 0u;
+    uint node = 0u;
+    for (;;) {
+        int base = int(node * kBvhNodeTexels);
+        vec4 l_lo = texelFetch(fg_skin_nodes, base);
+        vec4 l_hi = texelFetch(fg_skin_nodes, base + 1);
+        vec4 r_lo = texelFetch(fg_skin_nodes, base + 2);
+        vec4 r_hi = texelFetch(fg_skin_nodes, base + 3);
+        float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
+        float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
+        uint l_ref = floatBitsToUint(l_lo.w), r_ref = floatBitsToUint(r_lo.w);
+        bool l_visit = tl < hit.t, r_visit = tr < hit.t;
+        if (l_visit && (l_ref & kBvhLeafBit) != 0u) {
+            if (fg_skin_leaf(wr, l_ref & ~kBvhLeafBit, floatBitsToUint(l_hi.w), any, hit)) return hit;
+            l_visit = false;
+        }
+        if (r_visit && (r_ref & kBvhLeafBit) != 0u) {
+            if (fg_skin_leaf(wr, r_ref & ~kBvhLeafBit, floatBitsToUint(r_hi.w), any, hit)) return hit;
+            r_visit = false;
+        }
+        // A leaf hit above may have moved hit.t closer than the other child.
+        l_visit = l_visit && tl < hit.t;
+        r_visit = r_visit && tr < hit.t;
+        if (l_visit && r_visit) {
+            bool left_first = tl <= tr;
+            node = left_first ? l_ref : r_ref;
+            stack_node[sp] = left_first ? r_ref : l_ref;
+            stack_entry[sp] = left_first ? tr : tl;
+            ++sp;
+            continue;
+        }
+        if (l_visit || r_visit) {
+            node = l_visit ? l_ref : r_ref;
+            continue;
+        }
+        // Pop the next subtree still in front of the nearest hit.
+        bool found = false;
+        while (sp > 0u && !found) {
+            --sp;
+            found = stack_entry[sp] < hit.t;
+            node = stack_node[sp];
+        }
+        if (!found) break;
+    }
+    return hit;
+}
+
+SkinHit skin_closest_hit(vec3 origin, vec3 dir, float tmax) {
+    return fg_skin_trace(origin, dir, tmax, false);
+}
+
+bool skin_any_hit(vec3 origin, vec3 dir, float tmax) {
+    return fg_skin_trace(origin, dir, tmax, true).triangle != kBvhNoHit;
+}
+
+#endif

@@ -1,0 +1,120 @@
+// GPU layout of the skin and hair BVHs, byte by byte, for the host packer (host/bvh/bvh_pack.h)
+// and the GLSL traversals (shaders/lib/bvh_skin.glsl, bvh_hair.glsl). Everything is read-only
+// and lives in uniform texel buffers of 16-byte texels (texelFetch), which lavapipe reads about
+// 7x faster than storage buffers (DESIGN.md section 3); integers travel in the float channels
+// as raw bits (floatBitsToUint). Word counts per traversal step, the cost that bounds lavapipe:
+// a node step fetches 4 texels and tests two boxes, a triangle 3 texels, a segment 2 texels.
+//
+// Node (kBvhNodeTexels = 4 texels, 64 bytes): one inner node of the binary BVH, holding the
+// boxes of both children so one fetch decides both, and the order to visit them in.
+//   texel 0  bytes  0-11  left child box lo.xyz   (3 x f32)
+//            bytes 12-15  left child ref          (u32: see below)
+//   texel 1  bytes 16-27  left child box hi.xyz   (3 x f32)
+//            bytes 28-31  left child count        (u32: primitives of a leaf, 0 for a node)
+//   texel 2  bytes 32-43  right child box lo.xyz
+//            bytes 44-47  right child ref
+//   texel 3  bytes 48-59  right child box hi.xyz
+//            bytes 60-63  right child count
+// A child ref with kBvhLeafBit clear is the index of another node (texel index = 4 x ref);
+// with it set, the low 31 bits are the first primitive of a leaf of `count` primitives, stored
+// consecutively in leaf order. Node 0 is the root. A BVH that is a single leaf (or empty) gets
+// one node whose right child is an empty leaf (count 0), so traversal needs no special case.
+//
+// Skin triangle (kSkinTriangleTexels = 3 texels, 48 bytes), in leaf order:
+//   texel 0  bytes  0-11  v0.xyz (f32)   bytes 12-15  triangle index in the mesh (u32 bits)
+//   texel 1  bytes 16-27  v1.xyz         bytes 28-31  0
+//   texel 2  bytes 32-43  v2.xyz         bytes 44-47  0
+// Vertices rather than edges: the watertight test needs each vertex relative to the origin.
+//
+// Hair segment (kHairSegmentTexels = 2 texels, 32 bytes), in leaf order, a round cone:
+//   texel 0  bytes  0-11  p0.xyz   bytes 12-15  r0 (f32)
+//   texel 1  bytes 16-27  p1.xyz   bytes 28-31  r1
+// and, in the separate RG32UI buffer at the same index (8 bytes, fetched only for a hit):
+//   bytes 0-3  segment id: index of p0 in the groom's points (p1 is the next point)
+//   bytes 4-7  strand index
+//
+// Limits: every buffer stays within maxTexelBufferElements (2^27 texels on lavapipe, the
+// Vulkan minimum is 2^16: the packer checks the device's value), i.e. up to 2^25 nodes,
+// 44.7M triangles or 2^26 segments. The builder bounds the depth to kBvhStackSize, the size
+// of the traversal's local stack.
+#ifndef FG_BVH_LAYOUT_H
+#define FG_BVH_LAYOUT_H
+#include "host_device.h"
+
+FG_BEGIN_NAMESPACE
+
+FG_CONST uint kBvhNodeTexels = 4;
+FG_CONST uint kSkinTriangleTexels = 3;
+FG_CONST uint kHairSegmentTexels = 2;
+FG_CONST uint kBvhLeafBit = 0x80000000u;
+FG_CONST uint kBvhStackSize = 64;
+FG_CONST uint kBvhNoHit = 0xffffffffu; // primitive of a miss; also "ignore no strand"
+
+// Host mirrors of the texels above, for packing (GLSL reads texels, not these structs).
+struct BvhNodeGpu {
+    vec3 left_lo;
+    uint left_ref;
+    vec3 left_hi;
+    uint left_count;
+    vec3 right_lo;
+    uint right_ref;
+    vec3 right_hi;
+    uint right_count;
+};
+FG_CHECK_SIZE(BvhNodeGpu, 64);
+FG_CHECK_OFFSET(BvhNodeGpu, left_ref, 12);
+FG_CHECK_OFFSET(BvhNodeGpu, left_hi, 16);
+FG_CHECK_OFFSET(BvhNodeGpu, left_count, 28);
+FG_CHECK_OFFSET(BvhNodeGpu, right_lo, 32);
+FG_CHECK_OFFSET(BvhNodeGpu, right_ref, 44);
+FG_CHECK_OFFSET(BvhNodeGpu, right_hi, 48);
+FG_CHECK_OFFSET(BvhNodeGpu, right_count, 60);
+
+struct SkinTriangleGpu {
+    vec3 v0;
+    uint triangle;
+    vec3 v1;
+    uint pad1;
+    vec3 v2;
+    uint pad2;
+};
+FG_CHECK_SIZE(SkinTriangleGpu, 48);
+FG_CHECK_OFFSET(SkinTriangleGpu, triangle, 12);
+FG_CHECK_OFFSET(SkinTriangleGpu, v1, 16);
+FG_CHECK_OFFSET(SkinTriangleGpu, v2, 32);
+
+struct HairSegmentGpu {
+    vec3 p0;
+    float r0;
+    vec3 p1;
+    float r1;
+};
+FG_CHECK_SIZE(HairSegmentGpu, 32);
+FG_CHECK_OFFSET(HairSegmentGpu, r0, 12);
+FG_CHECK_OFFSET(HairSegmentGpu, p1, 16);
+FG_CHECK_OFFSET(HairSegmentGpu, r1, 28);
+
+struct HairSegmentIdGpu {
+    uint segment;
+    uint strand;
+};
+FG_CHECK_SIZE(HairSegmentIdGpu, 8);
+
+// What the traversals return (scalar layout where a pass stores them).
+struct SkinHit {
+    float t;          // in (0, tmax), units of |dir|; tmax on a miss
+    uint triangle;    // mesh triangle index, kBvhNoHit on a miss
+    vec2 barycentric; // weights of the triangle's 2nd and 3rd vertex
+};
+FG_CHECK_SIZE(SkinHit, 16);
+
+struct HairHit {
+    float t;
+    uint segment; // index of the segment's first point in the groom, kBvhNoHit on a miss
+    uint strand;
+    float s;      // in [0, 1] along the segment
+};
+FG_CHECK_SIZE(HairHit, 16);
+
+FG_END_NAMESPACE
+#endif
