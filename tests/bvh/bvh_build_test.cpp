@@ -1,0 +1,176 @@
+// The binned SAH builder: structural invariants on real and degenerate inputs, the same tree
+// for any thread count, bounded depth and leaf size, and a packed GPU layout that covers every
+// primitive once.
+#include "bvh/bvh_test_scenes.h"
+
+#include "bvh/bvh_build.h"
+#include "bvh/bvh_pack.h"
+#include "bvh/bvh_stats.h"
+#include "bvh/segment_bvh.h"
+#include "bvh/triangle_bvh.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace fg::test {
+namespace {
+
+using bvh::Aabb;
+using bvh::Bvh;
+
+bool contains(const Aabb& outer, const Aabb& inner) {
+    return glm::all(glm::lessThanEqual(outer.lo, inner.lo)) && glm::all(glm::greaterThanEqual(outer.hi, inner.hi));
+}
+
+// Every primitive in exactly one leaf, every box containing its children and primitives, leaf
+// sizes and depth within bounds. Returns the depth.
+uint32_t check_structure(const Bvh& b, const std::vector<Aabb>& prims, uint32_t max_leaf, std::size_t expected) {
+    EXPECT_EQ(b.prims.size(), expected);
+    std::vector<int> seen(prims.size(), 0);
+    std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}};
+    uint32_t depth = 0;
+    std::size_t reached = 0;
+    while (!stack.empty()) {
+        const auto [i, d] = stack.back();
+        stack.pop_back();
+        ++reached;
+        depth = std::max(depth, d);
+        const bvh::Node& n = b.nodes.at(i);
+        if (n.leaf()) {
+            EXPECT_LE(n.count, max_leaf);
+            for (uint32_t k = n.first; k < n.first + n.count; ++k) {
+                const uint32_t p = b.prims.at(k);
+                ++seen.at(p);
+                EXPECT_TRUE(contains(n.box, prims[p])) << "leaf box misses primitive " << p;
+            }
+        } else {
+            for (uint32_t c : {n.first, n.first + 1}) {
+                EXPECT_TRUE(contains(n.box, b.nodes.at(c).box)) << "node " << i << " child " << c;
+                stack.push_back({c, d + 1});
+            }
+        }
+    }
+    EXPECT_EQ(reached, b.nodes.size()) << "every node reachable exactly once";
+    std::size_t once = 0;
+    for (int s : seen) once += s == 1;
+    EXPECT_EQ(once, expected);
+    return depth;
+}
+
+std::vector<Aabb> triangle_boxes(const scene::Mesh& m) {
+    std::vector<Aabb> out(m.triangles.size());
+    for (std::size_t i = 0; i < m.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k) out[i].grow(m.positions[m.triangles[i][k]]);
+    return out;
+}
+
+TEST(BvhBuild, RealSkinHasSoundStructureAndLowSahCost) {
+    const scene::Mesh& mesh = shared_mesh("bear/bear.obj");
+    const Bvh b = bvh::build_triangle_bvh(mesh);
+    const uint32_t depth = check_structure(b, triangle_boxes(mesh), 4, mesh.triangles.size());
+    const bvh::BvhStats s = bvh::compute_stats(b, bvh::triangle_build_options());
+    EXPECT_EQ(s.depth, depth);
+    EXPECT_LE(depth, 40u);
+    // A median split tree of this mesh costs about 90; binned SAH should do clearly better.
+    EXPECT_LT(s.sah_cost, 70.0) << bvh::format_stats(s);
+    EXPECT_NE(bvh::format_stats(s).find("leaves"), std::string::npos);
+}
+
+TEST(BvhBuild, SameTreeForAnyThreadCount) {
+    const scene::Groom groom = sphere_groom(20000, 4, 0.2f, 0.01f, 0.002f, 1); // 80k segments
+    bvh::BuildOptions one = bvh::segment_build_options(), two = one;
+    one.threads = 1;
+    two.threads = 2;
+    const Bvh a = bvh::build_segment_bvh(groom, one), b = bvh::build_segment_bvh(groom, two);
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    EXPECT_EQ(a.prims, b.prims);
+    EXPECT_EQ(std::memcmp(a.nodes.data(), b.nodes.data(), a.nodes.size() * sizeof(bvh::Node)), 0);
+    // Segment ids are point indices: every segment's first point appears once.
+    std::vector<int> seen(groom.points.size(), 0);
+    for (uint32_t p : a.prims) ++seen.at(p);
+    std::size_t segments = 0;
+    for (std::size_t s = 0; s < groom.strand_count(); ++s)
+        for (uint32_t i = groom.strand_offsets[s]; i + 1 < groom.strand_offsets[s + 1]; ++i) {
+            EXPECT_EQ(seen[i], 1);
+            ++segments;
+        }
+    EXPECT_EQ(a.prims.size(), segments);
+}
+
+TEST(BvhBuild, DegenerateInputs) {
+    bvh::BuildOptions o;
+    o.max_leaf_size = 4;
+    EXPECT_TRUE(bvh::build_bvh({}, {}, o).empty());
+    // All primitives at one point: median splits still bound the leaves.
+    std::vector<Aabb> same(1000);
+    for (Aabb& b : same) b.grow(glm::vec3(1, 2, 3));
+    check_structure(bvh::build_bvh(same, {}, o), same, 4, same.size());
+    // One primitive: a root leaf.
+    const Bvh one = bvh::build_bvh(std::span(same).first(1), {}, o);
+    ASSERT_EQ(one.nodes.size(), 1u);
+    EXPECT_TRUE(one.nodes[0].leaf());
+    // Non-finite and empty boxes are left out; the rest is built.
+    std::vector<Aabb> mixed(10);
+    for (int i = 0; i < 10; ++i) mixed[i].grow(glm::vec3(float(i), 0, 0));
+    mixed[3].lo.x = std::numeric_limits<float>::quiet_NaN();
+    mixed[4] = Aabb{};
+    const Bvh m = bvh::build_bvh(mixed, {}, o);
+    EXPECT_EQ(m.prims.size(), 8u);
+    // Exponentially spread primitives (a chain that SAH would split one by one) stay within
+    // the depth bound, so the GPU stack cannot overflow.
+    std::vector<Aabb> chain(3000);
+    for (std::size_t i = 0; i < chain.size(); ++i) {
+        const float x = std::ldexp(1.0f, static_cast<int>(i % 200) - 100);
+        chain[i].grow(glm::vec3(x, float(i / 200), 0));
+        chain[i].grow(glm::vec3(x * 1.0001f, float(i / 200), 0));
+    }
+    const uint32_t depth = check_structure(bvh::build_bvh(chain, {}, o), chain, 4, chain.size());
+    EXPECT_LT(depth, 64u);
+    EXPECT_THROW(bvh::build_bvh(same, std::vector<glm::vec3>(3), o), std::invalid_argument);
+}
+
+TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndMirrorTheHostBoxes) {
+    const scene::Mesh& mesh = shared_mesh("sintel/sintel.obj");
+    const Bvh b = bvh::build_triangle_bvh(mesh);
+    const auto nodes = bvh::pack_nodes(b);
+    const auto tris = bvh::pack_triangles(b, mesh);
+    ASSERT_EQ(tris.size(), mesh.triangles.size());
+    std::vector<int> seen(b.prims.size(), 0);
+    std::vector<int> visited(nodes.size(), 0);
+    std::vector<uint32_t> stack{0};
+    while (!stack.empty()) {
+        const uint32_t i = stack.back();
+        stack.pop_back();
+        ++visited.at(i);
+        const gpu::BvhNodeGpu& n = nodes[i];
+        for (auto [ref, count] : {std::pair{n.left_ref, n.left_count}, std::pair{n.right_ref, n.right_count}}) {
+            if (ref & gpu::kBvhLeafBit) {
+                for (uint32_t k = ref & ~gpu::kBvhLeafBit; k < (ref & ~gpu::kBvhLeafBit) + count; ++k) ++seen.at(k);
+            } else {
+                stack.push_back(ref);
+            }
+        }
+    }
+    for (int v : visited) EXPECT_EQ(v, 1);
+    for (int s : seen) EXPECT_EQ(s, 1);
+    // Leaf-order triangles carry their mesh index and its vertices.
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+        EXPECT_EQ(tris[i].triangle, b.prims[i]);
+        EXPECT_EQ(tris[i].v2, mesh.positions[mesh.triangles[b.prims[i]][2]]);
+    }
+    // A single-leaf BVH: one node, an empty right leaf.
+    scene::Mesh tiny;
+    tiny.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    tiny.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    tiny.triangles = {{0, 1, 2}};
+    const auto tiny_nodes = bvh::pack_nodes(bvh::build_triangle_bvh(tiny));
+    ASSERT_EQ(tiny_nodes.size(), 1u);
+    EXPECT_EQ(tiny_nodes[0].left_ref, gpu::kBvhLeafBit);
+    EXPECT_EQ(tiny_nodes[0].left_count, 1u);
+    EXPECT_EQ(tiny_nodes[0].right_count, 0u);
+    EXPECT_EQ(bvh::pack_nodes(Bvh{}).size(), 1u);
+}
+
+} // namespace
+} // namespace fg::test
