@@ -8,6 +8,11 @@ add_library(furgather_core STATIC
     vk/command_batch.cpp
     vk/spirv_registry.cpp
     cli/devices_command.cpp
+    model/cone_shell_ref.cpp
+    model/raised_triangular_ref.cpp
+    model/kajiya_kay_ref.cpp
+    model/frame_ref.cpp
+    model/strand_samples_ref.cpp
     scene/obj_reader.cpp
     bvh/bvh_build.cpp
     bvh/triangle_bvh.cpp
@@ -23,6 +28,8 @@ add_library(furgather_core STATIC
     bvh/bvh_pack.cpp
     bvh/gpu_bvh.cpp
     cli/inspect_command.cpp
+    cli/render_command.cpp
+    cli/diff_command.cpp
     scene/file_bytes.cpp
     scene/groom_builder.cpp
     scene/tfx_reader.cpp
@@ -42,11 +49,6 @@ add_library(furgather_core STATIC
     scene/catmull_rom.cpp
     scene/strand_prep.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/furball_json.cpp"
-    model/cone_shell_ref.cpp
-    model/raised_triangular_ref.cpp
-    model/kajiya_kay_ref.cpp
-    model/frame_ref.cpp
-    model/strand_samples_ref.cpp
     image/image.cpp
     image/atomic_file.cpp
     image/exr_writer.cpp
@@ -58,6 +60,21 @@ add_library(furgather_core STATIC
     image/environment_radiance.cpp
     image/gpu_environment.cpp
     image/compare.cpp
+    model/volumetric_occlusion_ref.cpp
+    render/camera.cpp
+    render/cache_plan.cpp
+    render/resource_table.cpp
+    render/pass.cpp
+    render/pass_bindings.cpp
+    render/hair_upload.cpp
+    render/visibility_pass.cpp
+    render/request_pass.cpp
+    render/compact_pass.cpp
+    render/gather_pass.cpp
+    render/resolve_pass.cpp
+    render/renderer.cpp
+    render/frame_image.cpp
+    render/scene_to_render.cpp
 )
 target_include_directories(furgather_core PUBLIC
     "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/shaders/shared")
