@@ -7,12 +7,16 @@
 #include "render/frame_image.h"
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
+#include "scene/closest_name.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
 #include "scene/scene_assets.h"
 #include "scene/scene_json.h"
 #include "vk/context.h"
 
+#include <array>
+#include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -24,19 +28,25 @@ namespace fg::cli {
 const char* const kRenderUsage =
     "usage: furgather render [SCENE.json] [-o OUT.exr] [--preview OUT.png] [options]\n"
     "  SCENE.json            default: the built-in furball (scenes/furball.json)\n"
-    "  -o, --output PATH     OpenEXR output (default: render.exr); a frame range writes\n"
-    "                        PATH with the frame number before the extension (out.0001.exr)\n"
-    "  --preview PATH        also a tone-mapped sRGB PNG of the beauty\n"
-    "  --frames A-B          render frames A to B of the camera's animation (default: the scene's)\n"
+    "  -o, --output PATH     OpenEXR output, a name ending in .exr (default: render.exr); a\n"
+    "                        frame range writes PATH with the frame number before the\n"
+    "                        extension (out.0001.exr)\n"
+    "  --preview PATH        also a tone-mapped sRGB PNG of the beauty (a name ending in .png)\n"
+    "  --frames A-B          render frames A to B (or one frame N) of the camera's animation,\n"
+    "                        integers in [-1000000, 1000000] (default: the scene's)\n"
     "  --reference           no cache: every hair sample gathers (--reference-rays each lobe)\n"
     "  --reference-rays N    rays per lobe and sample in reference mode (default 256)\n"
     "  --skin-rays N         skin gather rays per pixel (default 16)\n"
     "  --validation          run with the Vulkan validation layers (slow)\n"
     "  --quiet               no progress or summary on stderr\n"
-    "  render settings, as in the scene file: --spp N, --diffuse-rays N, --specular-rays N,\n"
+    "  render settings, as in the scene file: --spp N (a square: 1, 4, 9, .., 256),\n"
+    "  --diffuse-rays N, --specular-rays N,\n"
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
     "  --cache on|off, --occlusion volumetric|raytraced|none, --lobes cone-shell|kajiya-kay,\n"
-    "  --resolution WxH\n";
+    "  --resolution WxH\n"
+    "  Files are written complete or not at all (a temporary file renamed into place).\n"
+    "  exit codes: 0 success, 2 bad usage or input (an unwritable output included),\n"
+    "  3 device failure (out of device memory, a device limit, device loss)\n";
 
 namespace {
 
@@ -53,14 +63,76 @@ struct RenderArgs {
     std::vector<std::pair<std::string, std::string>> overrides;
 };
 
+std::filesystem::path frame_path(const std::filesystem::path& base, int frame, bool sequence) {
+    if (!sequence) return base;
+    char num[16];
+    std::snprintf(num, sizeof(num), ".%04d", frame);
+    std::filesystem::path p = base;
+    p.replace_filename(base.stem().string() + num + base.extension().string());
+    return p;
+}
+
+// The frame numbers a scene file accepts (scene_json.cpp's camera.frames).
+constexpr int kMaxFrame = 1'000'000;
+
+// The render command's own flags; with the override keys, what "did you mean" chooses from.
+constexpr std::array<std::string_view, 9> kFlags = {
+    "output", "preview", "frames", "reference", "reference-rays", "skin-rays", "validation",
+    "quiet", "help"};
+
+[[noreturn]] void unknown_option(const std::string& arg) {
+    std::vector<std::string_view> known(kFlags.begin(), kFlags.end());
+    for (std::string_view k : scene::override_keys()) known.push_back(k);
+    const std::string name = arg.substr(arg.find_first_not_of('-') == std::string::npos
+                                            ? arg.size()
+                                            : arg.find_first_not_of('-'));
+    std::string msg = "render: unknown option '" + arg + "'";
+    if (auto near = scene::closest_name(name, known)) msg += "; did you mean '--" + *near + "'?";
+    throw UsageError(msg + " ('furgather render --help' lists the options)");
+}
+
 uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi) {
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long n = std::strtoull(v.c_str(), &end, 10);
-    if (v.empty() || *end || errno || v[0] == '-' || n < lo || n > hi)
+    uint32_t n = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (v.empty() || ec != std::errc() || end != v.data() + v.size() || n < lo || n > hi)
         throw UsageError(flag + ": must be an integer in [" + std::to_string(lo) + ", " +
                          std::to_string(hi) + "], got '" + v + "'");
-    return static_cast<uint32_t>(n);
+    return n;
+}
+
+// "A-B", "N", with negative frames allowed ("-5--1"), each in [-kMaxFrame, kMaxFrame].
+std::pair<int, int> parse_frames(const std::string& v) {
+    auto bad = [&]() -> UsageError {
+        return UsageError("--frames: expected A-B with A <= B (or one frame N), integers in [" +
+                          std::to_string(-kMaxFrame) + ", " + std::to_string(kMaxFrame) +
+                          "], got '" + v + "'");
+    };
+    const char* p = v.data();
+    const char* end = v.data() + v.size();
+    auto number = [&](int& out) {
+        const auto [next, ec] = std::from_chars(p, end, out);
+        if (ec != std::errc() || out < -kMaxFrame || out > kMaxFrame) throw bad();
+        p = next;
+    };
+    int a = 0;
+    number(a);
+    int b = a;
+    if (p != end) {
+        if (*p != '-') throw bad();
+        ++p;
+        number(b);
+    }
+    if (p != end || b < a) throw bad();
+    return {a, b};
+}
+
+// Case-insensitive: "OUT.EXR" is as good as "out.exr".
+bool has_extension(const std::filesystem::path& p, std::string_view ext) {
+    const std::string e = p.extension().string();
+    if (e.size() != ext.size()) return false;
+    for (std::size_t i = 0; i < e.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(e[i])) != ext[i]) return false;
+    return true;
 }
 
 RenderArgs parse(const std::vector<std::string>& args) {
@@ -78,45 +150,46 @@ RenderArgs parse(const std::vector<std::string>& args) {
         else if (a == "--reference") r.reference = true;
         else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
         else if (a == "--skin-rays") r.skin_rays = parse_count(a, value(i), 0, 65536);
-        else if (a == "--frames") {
-            const std::string& v = value(i);
-            const auto dash = v.find('-', 1);
-            try {
-                std::size_t used = 0;
-                const int a0 = std::stoi(v.substr(0, dash), &used);
-                if (used != (dash == std::string::npos ? v.size() : dash)) throw 0;
-                int b0 = a0;
-                if (dash != std::string::npos) {
-                    b0 = std::stoi(v.substr(dash + 1), &used);
-                    if (used != v.size() - dash - 1) throw 0;
-                }
-                if (b0 < a0) throw 0;
-                r.frames = {a0, b0};
-            } catch (...) {
-                throw UsageError("--frames: expected A-B with A <= B (or one frame N), got '" + v + "'");
-            }
-        } else if (a.starts_with("--")) {
+        else if (a == "--frames") r.frames = parse_frames(value(i));
+        else if (a.starts_with("--")) {
             const std::string key = a.substr(2);
             bool known = false;
             for (std::string_view k : scene::override_keys()) known = known || k == key;
-            if (!known) throw UsageError("render: unknown option '" + a + "'");
+            if (!known) unknown_option(a);
             r.overrides.emplace_back(key, value(i));
-        } else if (!a.starts_with("-") && !r.scene) {
+        } else if (a.starts_with("-") && a.size() > 1) {
+            unknown_option(a);
+        } else if (!r.scene) {
             r.scene = a;
         } else {
-            throw UsageError("render: unexpected argument '" + a + "'");
+            throw UsageError("render: one scene file, got a second: '" + a + "'");
         }
     }
+    // The writers pick the format by flag, not by name: a mismatched name would mislead.
+    if (!has_extension(r.output, ".exr"))
+        throw UsageError("-o: the output is OpenEXR and its name must end in .exr, got '" +
+                         r.output.string() + "'");
+    if (r.preview && !has_extension(*r.preview, ".png"))
+        throw UsageError("--preview: the preview is a PNG and its name must end in .png, got '" +
+                         r.preview->string() + "'");
     return r;
 }
 
-std::filesystem::path frame_path(const std::filesystem::path& base, int frame, bool sequence) {
-    if (!sequence) return base;
-    char num[16];
-    std::snprintf(num, sizeof(num), ".%04d", frame);
-    std::filesystem::path p = base;
-    p.replace_filename(base.stem().string() + num + base.extension().string());
-    return p;
+// Every file a render will write, checked before any work so a bad path fails in milliseconds.
+// The frames of a sequence share one directory: the full check (which creates a probe file)
+// runs once per output, later frames only need their own name to be free of a directory.
+void check_outputs(const RenderArgs& args, int first, int last, bool sequence) {
+    std::vector<std::filesystem::path> bases{args.output};
+    if (args.preview) bases.push_back(*args.preview);
+    for (const auto& base : bases) {
+        image::check_writable(frame_path(base, first, sequence));
+        for (int f = first + 1; sequence && f <= last; ++f) {
+            const std::filesystem::path p = frame_path(base, f, sequence);
+            std::error_code ec;
+            if (std::filesystem::exists(std::filesystem::symlink_status(p, ec)))
+                image::check_writable(p);
+        }
+    }
 }
 
 void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Context& ctx) {
@@ -189,12 +262,7 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     int first = sc.camera.first_frame, last = sc.camera.last_frame;
     if (args.frames) std::tie(first, last) = *args.frames;
     const bool sequence = last > first;
-    // Refuse an unwritable output before any work.
-    for (int f = first; f <= last; ++f) {
-        image::check_writable(frame_path(args.output, f, sequence));
-        if (args.preview) image::check_writable(frame_path(*args.preview, f, sequence));
-        if (!sequence) break;
-    }
+    check_outputs(args, first, last, sequence);
 
     say("loading and preparing the scene");
     scene::load_scene_assets(sc);
@@ -217,7 +285,11 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     for (int f = first; f <= last; ++f) {
         if (!args.quiet)
             std::fprintf(err, "furgather: rendering frame %d (%d of %d)\n", f, f - first + 1, frames);
-        render::Frame frame = renderer.render(render::camera_for_frame(sc, f));
+        render::Frame frame = renderer.render(render::camera_for_frame(sc, f), f);
+        // A render the validation layers objected to is not written: exit 3, no file.
+        if (ctx.validation_message_count() > 0)
+            throw DeviceError(std::to_string(ctx.validation_message_count()) +
+                              " Vulkan validation message(s) (see above)");
         image::Image img = render::frame_to_image(frame);
         const auto stats = image::write_exr(frame_path(args.output, f, sequence), img,
                                             attributes_of(sc, *setup, frame.stats, ctx, f, args.reference));
@@ -229,13 +301,11 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
                          stats.nan_replaced);
         if (args.preview) image::write_png(frame_path(*args.preview, f, sequence), img);
         if (!args.quiet) print_summary(err, frame.stats, ctx);
-        if (ctx.validation_message_count() > 0)
-            throw DeviceError(std::to_string(ctx.validation_message_count()) +
-                              " Vulkan validation message(s) (see above)");
     }
     if (!args.quiet)
-        std::fprintf(err, "furgather: wrote %s%s in %.2f s\n", args.output.c_str(),
-                     sequence ? " (sequence)" : "",
+        std::fprintf(err, "furgather: wrote %s%s%s in %.2f s\n",
+                     frame_path(args.output, first, sequence).c_str(), sequence ? " .. " : "",
+                     sequence ? frame_path(args.output, last, sequence).c_str() : "",
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return 0;
 }
