@@ -119,7 +119,7 @@ dvec3 chord_direction(const std::vector<dvec3>& p, std::size_t i, dvec3 t) {
 // rotation-minimizing: consecutive x axes turn by at most the polyline's tangent turning
 // angle(t_i, c) + angle(c, t_{i+1}) between the two points (c the chord), plus eps.
 void check_frames(const Strand& s, const std::vector<model::Frame>& f, double ortho_tol,
-                  double turn_eps, double* worst_turn_excess) {
+                  double tangent_tol, double turn_eps, double* worst_turn_excess) {
     ASSERT_EQ(f.size(), s.points.size()) << s.name;
     const std::vector<dvec3> t = model::polyline_tangents(s.points, s.x0);
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -132,7 +132,7 @@ void check_frames(const Strand& s, const std::vector<model::Frame>& f, double or
         EXPECT_NEAR(glm::dot(a.x, a.y), 0.0, ortho_tol) << s.name << " point " << i;
         EXPECT_NEAR(glm::dot(glm::cross(a.t, a.x), a.y), 1.0, ortho_tol)
             << s.name << " point " << i;
-        EXPECT_LE(glm::length(a.t - t[i]), ortho_tol) << s.name << " point " << i;
+        EXPECT_LE(glm::length(a.t - t[i]), tangent_tol) << s.name << " point " << i;
     }
     if (f.empty())
         return;
@@ -158,7 +158,7 @@ TEST(FrameRef, OrthonormalContinuousAndRotationMinimizingOnAdversarialAndRandomS
     for (const Strand& s : all) {
         const auto f = model::rotation_minimizing_frames(s.points, s.x0);
         // Double rounding: a few ulps of 1 per step, re-orthonormalized at every step.
-        check_frames(s, f, 1e-12, 1e-12, &worst);
+        check_frames(s, f, 1e-12, 1e-12, 1e-12, &worst);
     }
     std::printf("C++ frames: max (x turn - tangent turn) over all steps %.3g rad\n", worst);
     EXPECT_TRUE(model::rotation_minimizing_frames({}, {1, 0, 0}).empty());
@@ -323,7 +323,10 @@ TEST_F(FrameGpu, GlslFramesAreOrthonormalRotationMinimizingAndMatchTheReference)
         // Float: orthonormal to a few ulps after each step's Gram-Schmidt (1e-5 is generous);
         // the turn bound gets the same slack (angles of float vectors near 1e-7, times the
         // tangent conditioning below).
-        check_frames(s, g, 1e-5, 1e-5, &worst_turn);
+        // The float tangent against the double one of the same points is conditioned like the
+        // frames below (a kink amplifies its rounding by 1 / |d_in + d_out|), so it gets their
+        // bound, 5e-5, not the orthonormality one (measured up to 1.05e-5 at a random kink).
+        check_frames(s, g, 1e-5, 5e-5, 1e-5, &worst_turn);
         // Against the double reference: each step adds a few roundings (~4u, u = 2^-24) that
         // the later steps carry rigidly, so errors add along the strand (~45 steps here), and a
         // kink's tangent amplifies its own by 1 / |d_in + d_out| (115 at 179 degrees):
