@@ -138,7 +138,8 @@ void check_frames(const Strand& s, const std::vector<model::Frame>& f, double or
         return;
     const dvec3 x0p = s.x0 - glm::dot(s.x0, t[0]) * t[0];
     if (glm::length(x0p) > 1e-6 * glm::length(s.x0)) {
-        EXPECT_LE(glm::length(f[0].x - glm::normalize(x0p)), ortho_tol) << s.name << ": first x";
+        // x0 projected off the tangent inherits the tangent's error.
+        EXPECT_LE(glm::length(f[0].x - glm::normalize(x0p)), tangent_tol) << s.name << ": first x";
     }
     for (std::size_t i = 0; i + 1 < f.size(); ++i) {
         const dvec3 c = chord_direction(s.points, i, t[i]);
