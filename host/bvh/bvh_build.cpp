@@ -4,20 +4,56 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 namespace fg::bvh {
 namespace {
+
+// Four floats of a box corner (w unused) grown with one SIMD min/max where SSE is there: the
+// binning loop grows three bins per primitive, which dominates the build.
+#if defined(__SSE__)
+using V4 = __m128;
+inline V4 load4(const float* p) { return _mm_load_ps(p); }
+inline V4 min4(V4 a, V4 b) { return _mm_min_ps(a, b); }
+inline V4 max4(V4 a, V4 b) { return _mm_max_ps(a, b); }
+inline V4 splat4(float f) { return _mm_set1_ps(f); }
+inline glm::vec3 xyz(V4 v) {
+    alignas(16) float f[4];
+    _mm_store_ps(f, v);
+    return {f[0], f[1], f[2]};
+}
+#else
+struct V4 {
+    float v[4];
+};
+inline V4 load4(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline V4 min4(V4 a, V4 b) { return {{std::min(a.v[0], b.v[0]), std::min(a.v[1], b.v[1]), std::min(a.v[2], b.v[2]), 0.0f}}; }
+inline V4 max4(V4 a, V4 b) { return {{std::max(a.v[0], b.v[0]), std::max(a.v[1], b.v[1]), std::max(a.v[2], b.v[2]), 0.0f}}; }
+inline V4 splat4(float f) { return {{f, f, f, f}}; }
+inline glm::vec3 xyz(V4 v) { return {v.v[0], v.v[1], v.v[2]}; }
+#endif
+
+struct Box4 {
+    V4 lo = splat4(std::numeric_limits<float>::infinity());
+    V4 hi = splat4(-std::numeric_limits<float>::infinity());
+    Aabb aabb() const { return {xyz(lo), xyz(hi)}; }
+};
 
 // Subtrees at most this large are built independently (in parallel); the split decisions do
 // not depend on it, only the node order does, and it is a constant so that order is fixed.
 constexpr uint32_t kParallelSubtreeSize = 1u << 15;
 constexpr uint32_t kMaxBins = 64;
 
-struct Ref {
-    Aabb box;
+struct alignas(16) Ref {
+    float lo[4]; // box corners as 4 floats (w = 0) for load4
+    float hi[4];
     glm::vec3 centroid;
     uint32_t id;
 };
@@ -45,13 +81,8 @@ float bin_scale(float extent, uint32_t bins) {
 // No default member initializers: the bin array lives on the stack of every split, and only
 // the bins in use are reset.
 struct Bin {
-    glm::vec3 lo, hi;
+    V4 lo, hi;
     uint32_t count;
-    void grow(const Aabb& b) {
-        lo = glm::min(lo, b.lo);
-        hi = glm::max(hi, b.hi);
-    }
-    Aabb box() const { return {lo, hi}; }
 };
 
 class Builder {
@@ -85,43 +116,49 @@ private:
 Builder::Split Builder::find_split(const Task& t, float parent_area) const {
     Split best;
     best.cost = std::numeric_limits<float>::infinity();
-    const uint32_t nb = o_.bins;
+    // Small nodes need no more bins than primitives (most nodes are small).
+    const uint32_t nb = std::min(o_.bins, std::max(4u, t.end - t.begin));
     const glm::vec3 extent = t.centroids.extent();
     Bin bins[3][kMaxBins];
     glm::vec3 scale;
     for (int a = 0; a < 3; ++a) {
         scale[a] = bin_scale(extent[a], nb);
-        for (uint32_t b = 0; b < nb; ++b) bins[a][b] = {Aabb{}.lo, Aabb{}.hi, 0};
+        for (uint32_t b = 0; b < nb; ++b) bins[a][b] = {Box4{}.lo, Box4{}.hi, 0};
     }
     const glm::vec3 lo = t.centroids.lo;
     for (uint32_t i = t.begin; i < t.end; ++i) {
         const Ref& r = refs_[i];
+        const V4 rlo = load4(r.lo), rhi = load4(r.hi);
         for (int a = 0; a < 3; ++a) {
             const uint32_t b =
                 std::min(static_cast<uint32_t>((r.centroid[a] - lo[a]) * scale[a]), nb - 1);
-            bins[a][b].grow(r.box);
-            ++bins[a][b].count;
+            Bin& bin = bins[a][b];
+            bin.lo = min4(bin.lo, rlo);
+            bin.hi = max4(bin.hi, rhi);
+            ++bin.count;
         }
     }
     float right_area[kMaxBins];
     uint32_t right_count[kMaxBins];
     for (int a = 0; a < 3; ++a) {
         if (scale[a] == 0.0f) continue;
-        Aabb acc;
+        Box4 acc;
         uint32_t count = 0;
         for (uint32_t b = nb - 1; b > 0; --b) {
-            acc.grow(bins[a][b].box());
+            acc.lo = min4(acc.lo, bins[a][b].lo);
+            acc.hi = max4(acc.hi, bins[a][b].hi);
             count += bins[a][b].count;
-            right_area[b] = acc.half_area();
+            right_area[b] = acc.aabb().half_area();
             right_count[b] = count;
         }
-        acc = Aabb{};
+        acc = Box4{};
         count = 0;
         for (uint32_t b = 1; b < nb; ++b) { // split between bin b-1 and b
-            acc.grow(bins[a][b - 1].box());
+            acc.lo = min4(acc.lo, bins[a][b - 1].lo);
+            acc.hi = max4(acc.hi, bins[a][b - 1].hi);
             count += bins[a][b - 1].count;
             if (count == 0 || right_count[b] == 0) continue;
-            const float cost = acc.half_area() * static_cast<float>(count) +
+            const float cost = acc.aabb().half_area() * static_cast<float>(count) +
                                right_area[b] * static_cast<float>(right_count[b]);
             if (cost < best.cost) best = {a, b, cost};
         }
@@ -135,24 +172,29 @@ uint32_t Builder::partition(const Task& t, const Split& s, Aabb& lbox, Aabb& rbo
                             Aabb& rc) const {
     const int a = s.axis;
     const float lo = t.centroids.lo[a];
-    const float scale = bin_scale(t.centroids.extent()[a], o_.bins);
-    const uint32_t nb = o_.bins;
+    const uint32_t nb = std::min(o_.bins, std::max(4u, t.end - t.begin)); // as in find_split
+    const float scale = bin_scale(t.centroids.extent()[a], nb);
     uint32_t i = t.begin, j = t.end;
+    Box4 l, r;
     // Hoare-style: the same bin arithmetic as find_split, so both agree on every primitive.
     while (i < j) {
-        const Ref& r = refs_[i];
-        const uint32_t b = std::min(static_cast<uint32_t>((r.centroid[a] - lo) * scale), nb - 1);
+        const Ref& ref = refs_[i];
+        const uint32_t b = std::min(static_cast<uint32_t>((ref.centroid[a] - lo) * scale), nb - 1);
         if (b < s.bin) {
-            lbox.grow(r.box);
-            lc.grow(r.centroid);
+            l.lo = min4(l.lo, load4(ref.lo));
+            l.hi = max4(l.hi, load4(ref.hi));
+            lc.grow(ref.centroid);
             ++i;
         } else {
             --j;
             std::swap(refs_[i], refs_[j]);
-            rbox.grow(refs_[j].box);
+            r.lo = min4(r.lo, load4(refs_[j].lo));
+            r.hi = max4(r.hi, load4(refs_[j].hi));
             rc.grow(refs_[j].centroid);
         }
     }
+    lbox = l.aabb();
+    rbox = r.aabb();
     return i;
 }
 
@@ -163,7 +205,8 @@ uint32_t Builder::median_split(const Task& t, Aabb& lbox, Aabb& rbox, Aabb& lc, 
     std::nth_element(refs_.begin() + t.begin, refs_.begin() + mid, refs_.begin() + t.end,
                      [a](const Ref& x, const Ref& y) { return x.centroid[a] < y.centroid[a]; });
     for (uint32_t i = t.begin; i < t.end; ++i) {
-        (i < mid ? lbox : rbox).grow(refs_[i].box);
+        (i < mid ? lbox : rbox).grow(Aabb{glm::vec3(refs_[i].lo[0], refs_[i].lo[1], refs_[i].lo[2]),
+                                          glm::vec3(refs_[i].hi[0], refs_[i].hi[1], refs_[i].hi[2])});
         (i < mid ? lc : rc).grow(refs_[i].centroid);
     }
     return mid;
@@ -241,7 +284,7 @@ Bvh build_bvh(std::span<const Aabb> bounds, std::span<const glm::vec3> centroids
                             std::isfinite(b.hi.x) && std::isfinite(b.hi.y) && std::isfinite(b.hi.z) &&
                             std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
         if (!finite || b.empty()) continue;
-        refs.push_back({b, c, static_cast<uint32_t>(i)});
+        refs.push_back({{b.lo.x, b.lo.y, b.lo.z, 0.0f}, {b.hi.x, b.hi.y, b.hi.z, 0.0f}, c, static_cast<uint32_t>(i)});
         root_box.grow(b);
         root_centroids.grow(c);
     }
