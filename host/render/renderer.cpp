@@ -119,13 +119,27 @@ Renderer::~Renderer() = default;
 void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t entries) {
     PerFrame& f = *frame_;
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    // Every per-frame buffer against the device's limits before any is allocated: exceeding
+    // one is a device failure (exit 3) that a smaller render avoids.
     const uint64_t limit = ctx_.info().limits.maxStorageBufferRange;
-    if (uint64_t(samples) * 8 > limit)
-        throw InputError("render: " + std::to_string(samples) + " samples need " +
-                         std::to_string((uint64_t(samples) * 8) >> 20) +
-                         " MiB of visibility records, more than the device's " +
-                         std::to_string(limit >> 20) +
-                         " MiB storage-buffer limit: lower the resolution or the samples per pixel");
+    const struct {
+        const char* what;
+        uint64_t bytes;
+    } needs[] = {{"visibility records (8 bytes per sample)", uint64_t(samples) * 8},
+                 {"pixels (56 bytes per pixel)", uint64_t(pixels) * sizeof(gpu::PixelOut)},
+                 {"cache values (16 bytes per cache point)", uint64_t(std::max(entries, 1u)) * 16}};
+    for (const auto& n : needs)
+        if (n.bytes > limit)
+            throw DeviceError("render: the " + std::string(n.what) + " need " +
+                              std::to_string(n.bytes >> 20) + " MiB, more than the device's " +
+                              std::to_string(limit >> 20) +
+                              " MiB storage-buffer limit: lower the resolution or the samples "
+                              "per pixel (or raise the cache densities)");
+    if (samples > ctx_.info().limits.maxTexelBufferElements)
+        throw DeviceError("render: " + std::to_string(samples) +
+                          " samples exceed the device's texel-buffer limit of " +
+                          std::to_string(ctx_.info().limits.maxTexelBufferElements) +
+                          ": lower the resolution or the samples per pixel");
     if (!f.uniforms.valid())
         f.uniforms = vk::Buffer(ctx_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 vk::MemoryUse::Device, "frame uniforms");
@@ -217,7 +231,11 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number) {
     }
     const uint32_t entries = plan.diffuse_entries + plan.specular_entries;
     const uint64_t samples64 = uint64_t(camera.width) * camera.height * quality_.spp;
-    const uint32_t samples = checked_u32(samples64, "samples");
+    if (samples64 > 0xffffffffull)
+        throw DeviceError("render: " + std::to_string(samples64) +
+                          " samples are more than one frame can hold (2^32): lower the "
+                          "resolution or the samples per pixel");
+    const uint32_t samples = static_cast<uint32_t>(samples64);
     const uint32_t pixels = camera.width * camera.height;
     ensure_frame_buffers(samples, pixels, entries);
     PerFrame& f = *frame_;

@@ -51,7 +51,10 @@ std::span<const std::string_view> override_keys() { return kKeys; }
 void apply_override(Scene& scene, std::string_view key, std::string_view value) {
     RenderSettings& r = scene.render;
     if (key == "spp") {
-        r.spp = static_cast<uint32_t>(parse_integer(key, value, 1, kMaxSpp));
+        const int64_t spp = parse_integer(key, value, 1, kMaxSpp);
+        if (!is_valid_spp(spp))
+            throw InputError("--spp: " + std::string(kSppRule) + ", got " + std::string(value));
+        r.spp = static_cast<uint32_t>(spp);
     } else if (key == "diffuse-rays") {
         r.diffuse_rays = static_cast<uint32_t>(parse_integer(key, value, 0, kMaxGatherRays));
     } else if (key == "specular-rays") {

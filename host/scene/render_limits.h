@@ -7,7 +7,14 @@
 
 namespace fg::scene {
 
-inline constexpr int64_t kMaxSpp = 65536;
+// Samples per pixel: a square (a sqrt(spp) x sqrt(spp) grid of jittered strata), at most 16^2.
+inline constexpr int64_t kMaxSpp = 256;
+inline constexpr bool is_valid_spp(int64_t spp) {
+    int64_t r = 0;
+    while (r * r < spp) ++r;
+    return spp >= 1 && spp <= kMaxSpp && r * r == spp;
+}
+inline constexpr const char* kSppRule = "must be a square number (1, 4, 9, 16, ..., 256)";
 inline constexpr int64_t kMaxGatherRays = 4096;
 inline constexpr int64_t kMaxCachePoints = 4096;
 inline constexpr int64_t kMaxResolution = 16384;

@@ -305,6 +305,7 @@ RenderSettings parse_render(const JsonValue& v) {
                            "specular_density", "min_points", "max_points", "cache"});
     RenderSettings s;
     s.spp = static_cast<uint32_t>(r.integer("spp", s.spp, 1, kMaxSpp));
+    if (!is_valid_spp(s.spp)) r.fail("spp", std::string(kSppRule) + ", got " + std::to_string(s.spp));
     s.diffuse_rays = static_cast<uint32_t>(r.integer("diffuse_rays", s.diffuse_rays, 0, kMaxGatherRays));
     s.specular_rays = static_cast<uint32_t>(r.integer("specular_rays", s.specular_rays, 0, kMaxGatherRays));
     s.diffuse_density = static_cast<float>(r.number("diffuse_density", s.diffuse_density, kDensityRange));

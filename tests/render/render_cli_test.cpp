@@ -1,5 +1,5 @@
 // `furgather render` as a user meets it: bad input and impossible settings give exit 2 (a device
-// limit 2 or 3, see below) with a message naming the problem and leave no file behind; a frame
+// limit 3) with a message naming the problem and leave no file behind; a frame
 // range writes one complete OpenEXR per frame whose channels and header OpenEXR itself reads
 // back; --preview, --quiet and the closing summary. Renders are tiny (32x24, 1 spp, 4 rays, a
 // 300-strand ball) so each takes well under a second on lavapipe.
@@ -109,8 +109,8 @@ TEST_F(RenderCli, BadInputExitsWithTwoTheMessageAndNoFile) {
         {"--diffuse-density nan", "--diffuse-density: must be a number in"},
         {"--specular-density inf", "--specular-density: must be a number in"},
         {"--diffuse-density 0", "--diffuse-density: must be a number in"},
-        {"--spp 0", "--spp: must be an integer in [1, 65536], got '0'"},
-        {"--spp 3", "samples per pixel must be a square number in [1, 256], got 3"},
+        {"--spp 0", "--spp: must be an integer in [1, 256], got '0'"},
+        {"--spp 3", "--spp: must be a square number (1, 4, 9, 16, ..., 256), got 3"},
         {"--min-points 0", "--min-points: must be an integer in [1, 4096], got '0'"},
         {"--min-points 100", "--min-points: must not exceed max-points (64)"},
         {"--cache maybe", "--cache: must be on or off, got 'maybe'"},
@@ -182,11 +182,8 @@ TEST_F(RenderCli, OutputThatIsADirectoryExitsWithTwoAndWritesNothing) {
 // at 4 spp needs 8 GiB of visibility records (8 bytes a sample); 2048 x 2048 at 1 spp fits its
 // 32 MiB of samples but not its 224 MiB of output pixels (56 bytes each); 16384 x 16384 at
 // 256 spp is more than 2^32 samples. Each must be refused before anything is written, with a
-// message that names the limit. Exceeding a device limit is a device failure (exit 3) in
-// core/error.h's terms, and the recommended behaviour is 3 with "lower the resolution or the
-// samples per pixel" in every case; today the renderer gives 2 for the samples checks (its
-// InputError) and 3 without the hint for the pixels, so the test accepts 2 or 3 and only
-// requires the limit to be named, until render/renderer.cpp settles it.
+// message that names the limit and says what to lower. Exceeding a device limit is a device
+// failure: exit 3 (core/error.h).
 TEST_F(RenderCli, RenderBeyondADeviceLimitFailsClearlyWithNoFile) {
     struct Case {
         const char* args;
@@ -200,8 +197,9 @@ TEST_F(RenderCli, RenderBeyondADeviceLimitFailsClearlyWithNoFile) {
     for (const Case& c : cases) {
         const RunResult r = render(std::string(c.args) + " -o " + (out_ / "x.exr").string() +
                                    " --preview " + (out_ / "x.png").string());
-        EXPECT_TRUE(r.exit_code == 2 || r.exit_code == 3) << c.args << ": " << r.exit_code << "\n"
-                                                          << r.output;
+        EXPECT_EQ(r.exit_code, 3) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find("lower the resolution or the samples per pixel"), std::string::npos)
+            << c.args << ": no hint\n" << r.output;
         EXPECT_TRUE(std::any_of(
             c.any_of.begin(), c.any_of.end(),
             [&](const std::string& w) { return r.output.find(w) != std::string::npos; }))

@@ -48,7 +48,8 @@ TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
     auto bad = [&](const char* key, const char* value, std::initializer_list<std::string> parts) {
         return throws_input_error([&] { apply_override(s, key, value); }, parts);
     };
-    EXPECT_TRUE(bad("spp", "0", {"--spp: must be an integer in [1, 65536], got '0'"}));
+    EXPECT_TRUE(bad("spp", "0", {"--spp: must be an integer in [1, 256], got '0'"}));
+    EXPECT_TRUE(bad("spp", "3", {"--spp: must be a square number"}));
     EXPECT_TRUE(bad("spp", "4x", {"--spp", "got '4x'"}));
     EXPECT_TRUE(bad("spp", "", {"--spp"}));
     EXPECT_TRUE(bad("diffuse-rays", "-3", {"--diffuse-rays"}));
