@@ -35,8 +35,11 @@ const char* kUsage =
     "\n"
     "exit codes: 0 success, 2 bad usage or input (or no Vulkan device), 3 device failure\n";
 
+// The subcommand being run, so a usage error prints that command's usage.
+std::string g_command;
+
 int run(std::vector<std::string> args) {
-    std::string command;
+    std::string& command = g_command;
     std::vector<std::string> rest;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -83,7 +86,8 @@ int main(int argc, char** argv) {
     try {
         return run(std::vector<std::string>(argv + 1, argv + argc));
     } catch (const fg::UsageError& e) {
-        std::fprintf(stderr, "furgather: %s\n\n%s", e.what(), kUsage);
+        std::fprintf(stderr, "furgather: %s\n\n%s", e.what(),
+                     g_command == "render" ? fg::cli::kRenderUsage : kUsage);
         return fg::kExitInput;
     } catch (const fg::InputError& e) {
         std::fprintf(stderr, "furgather: %s\n", e.what());
