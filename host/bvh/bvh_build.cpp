@@ -50,6 +50,7 @@ struct Box4 {
 // not depend on it, only the node order does, and it is a constant so that order is fixed.
 constexpr uint32_t kParallelSubtreeSize = 1u << 15;
 constexpr uint32_t kMaxBins = 64;
+constexpr uint32_t kMaxLeafSize = 15; // gpu::kBvhMaxLeafSize: the traversal packs a leaf in a word
 
 struct alignas(16) Ref {
     float lo[4]; // box corners as 4 floats (w = 0) for load4
@@ -89,7 +90,9 @@ class Builder {
 public:
     Builder(std::vector<Ref>& refs, const BuildOptions& o) : refs_(refs), o_(o) {
         o_.bins = std::clamp(o_.bins, 4u, kMaxBins);
-        o_.max_leaf_size = std::max(o_.max_leaf_size, 1u);
+        o_.max_leaf_size = std::clamp(o_.max_leaf_size, 1u, kMaxLeafSize);
+        // The fixed traversal stacks (GPU kBvhStackSize, host traverse.cpp) hold 64 levels.
+        o_.max_depth = std::clamp(o_.max_depth, 16u, 64u);
     }
 
     // Builds the subtree of `root` into `nodes` (root already allocated, its box set). With a

@@ -14,10 +14,10 @@ namespace fg::bvh {
 
 struct BuildOptions {
     uint32_t bins = 16;          // per axis, all three axes binned; 4..64
-    uint32_t max_leaf_size = 8;  // a leaf never holds more (unless primitives coincide: see .cpp)
+    uint32_t max_leaf_size = 8;  // a leaf never holds more; clamped to 15 (bvh_layout.h)
     float node_cost = 1.0f;      // SAH: cost of visiting a node relative to one primitive test
     float primitive_cost = 1.0f;
-    uint32_t max_depth = 64;     // the GPU traversal stack (kBvhStackSize) bounds it
+    uint32_t max_depth = 64;     // the GPU traversal stack (kBvhStackSize) bounds it; at most 64
     uint32_t threads = 1;        // 0: one per hardware thread
 };
 

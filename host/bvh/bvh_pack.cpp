@@ -2,11 +2,18 @@
 
 #include "bvh/segment_bvh.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace fg::bvh {
 namespace {
 
 void set_child(const Node& child, const std::vector<uint32_t>& gpu_index, glm::vec3& lo, glm::vec3& hi,
                uint32_t& ref, uint32_t& count, uint32_t host_index) {
+    // The traversal carries a leaf as one word: count in 4 bits, first primitive in 26.
+    if (child.leaf() && (child.count > gpu::kBvhMaxLeafSize || child.first + child.count > gpu::kBvhMaxPrimitives))
+        throw std::length_error("BVH leaf of " + std::to_string(child.count) + " primitives at " +
+                                std::to_string(child.first) + " exceeds the GPU layout's limits");
     lo = child.box.lo;
     hi = child.box.hi;
     ref = child.leaf() ? (gpu::kBvhLeafBit | child.first) : gpu_index[host_index];

@@ -14,10 +14,9 @@
 //   kBindingSkinNodes      uniform texel buffer RGBA32F (host: GpuBvh::nodes)
 //   kBindingSkinTriangles  uniform texel buffer RGBA32F (host: GpuBvh::prims)
 //
-// Traversal: per step one node (4 texels, both child boxes); leaf children are intersected at
-// once, inner children visited nearer first with the farther pushed on a local-array stack
-// (as fast as shared memory on lavapipe) together with its entry distance, so closest-hit
-// queries skip it once a nearer hit is found.
+// Traversal: per step one node (4 texels, both child boxes), children visited nearer first with
+// the farther pushed on a local-array stack (as fast as shared memory on lavapipe) together
+// with its entry distance, so closest-hit queries skip it once a nearer hit is found.
 #ifndef FG_BVH_SKIN_GLSL
 #define FG_BVH_SKIN_GLSL
 
@@ -55,48 +54,37 @@ SkinHit fg_skin_trace(vec3 origin, vec3 dir, float tmax, bool any) {
     uint stack_node[kBvhStackSize];
     float stack_entry[kBvhStackSize];
     uint sp = 0u;
-    uint node = 0u;
+    uint node = 0u; // an inner node, a packed leaf (fg_child) or kBvhTraversalDone
     for (;;) {
-        int base = int(node * kBvhNodeTexels);
-        vec4 l_lo = texelFetch(fg_skin_nodes, base);
-        vec4 l_hi = texelFetch(fg_skin_nodes, base + 1);
-        vec4 r_lo = texelFetch(fg_skin_nodes, base + 2);
-        vec4 r_hi = texelFetch(fg_skin_nodes, base + 3);
-        float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
-        float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
-        uint l_ref = floatBitsToUint(l_lo.w), r_ref = floatBitsToUint(r_lo.w);
-        bool l_visit = tl < hit.t, r_visit = tr < hit.t;
-        if (l_visit && (l_ref & kBvhLeafBit) != 0u) {
-            if (fg_skin_leaf(wr, l_ref & ~kBvhLeafBit, floatBitsToUint(l_hi.w), any, hit)) return hit;
-            l_visit = false;
+        // While-while (Aila and Laine 2009): inner nodes until this ray holds a leaf, so the
+        // lanes of a SIMD group intersect their leaves together.
+        while ((node & kBvhLeafBit) == 0u) {
+            int base = int(node * kBvhNodeTexels);
+            vec4 l_lo = texelFetch(fg_skin_nodes, base);
+            vec4 l_hi = texelFetch(fg_skin_nodes, base + 1);
+            vec4 r_lo = texelFetch(fg_skin_nodes, base + 2);
+            vec4 r_hi = texelFetch(fg_skin_nodes, base + 3);
+            float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
+            float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
+            uint l = fg_child(floatBitsToUint(l_lo.w), floatBitsToUint(l_hi.w));
+            uint r = fg_child(floatBitsToUint(r_lo.w), floatBitsToUint(r_hi.w));
+            bool l_visit = tl < hit.t, r_visit = tr < hit.t;
+            if (l_visit && r_visit) {
+                bool left_first = tl <= tr;
+                node = left_first ? l : r;
+                stack_node[sp] = left_first ? r : l;
+                stack_entry[sp] = left_first ? tr : tl;
+                ++sp;
+            } else if (l_visit || r_visit) {
+                node = l_visit ? l : r;
+            } else {
+                FG_BVH_POP(node, hit.t)
+            }
         }
-        if (r_visit && (r_ref & kBvhLeafBit) != 0u) {
-            if (fg_skin_leaf(wr, r_ref & ~kBvhLeafBit, floatBitsToUint(r_hi.w), any, hit)) return hit;
-            r_visit = false;
-        }
-        // A leaf hit above may have moved hit.t closer than the other child.
-        l_visit = l_visit && tl < hit.t;
-        r_visit = r_visit && tr < hit.t;
-        if (l_visit && r_visit) {
-            bool left_first = tl <= tr;
-            node = left_first ? l_ref : r_ref;
-            stack_node[sp] = left_first ? r_ref : l_ref;
-            stack_entry[sp] = left_first ? tr : tl;
-            ++sp;
-            continue;
-        }
-        if (l_visit || r_visit) {
-            node = l_visit ? l_ref : r_ref;
-            continue;
-        }
-        // Pop the next subtree still in front of the nearest hit.
-        bool found = false;
-        while (sp > 0u && !found) {
-            --sp;
-            found = stack_entry[sp] < hit.t;
-            node = stack_node[sp];
-        }
-        if (!found) break;
+        if (node == kBvhTraversalDone) break;
+        if (fg_skin_leaf(wr, fg_leaf_first(node), fg_leaf_count(node), any, hit)) return hit;
+        FG_BVH_POP(node, hit.t)
+        if (node == kBvhTraversalDone) break;
     }
     return hit;
 }

@@ -43,4 +43,28 @@ vec3 offset_ray_origin(vec3 p, vec3 n) {
     return mix(p_int, p + kFloatScale * n, lessThan(abs(p), vec3(kOrigin)));
 }
 
+// --- shared by the BVH traversals (bvh_skin.glsl, bvh_hair.glsl) ---
+// A leaf child travels through the traversal (and its stack) as one word: kBvhLeafBit, its
+// primitive count in bits 26-29 and its first primitive in bits 0-25 (bvh_pack.cpp checks
+// both fit). kBvhTraversalDone has bit 30 set, which no packed leaf has.
+const uint kBvhTraversalDone = 0xffffffffu;
+uint fg_child(uint ref, uint count) {
+    return (ref & kBvhLeafBit) != 0u ? (kBvhLeafBit | (count << 26) | (ref & 0x03ffffffu)) : ref;
+}
+uint fg_leaf_first(uint packed) { return packed & 0x03ffffffu; }
+uint fg_leaf_count(uint packed) { return (packed >> 26) & 15u; }
+
+// Pops the next subtree still in front of the nearest hit into NODE (kBvhTraversalDone when
+// none is left). Needs the traversal's stack_node, stack_entry and sp in scope.
+#define FG_BVH_POP(NODE, T)                                                                        \
+    {                                                                                              \
+        bool found_ = false;                                                                       \
+        while (sp > 0u && !found_) {                                                               \
+            --sp;                                                                                  \
+            found_ = stack_entry[sp] < (T);                                                        \
+            NODE = stack_node[sp];                                                                 \
+        }                                                                                          \
+        if (!found_) NODE = kBvhTraversalDone;                                                     \
+    }
+
 #endif

@@ -49,6 +49,10 @@ FG_CONST uint kHairSegmentTexels = 2;
 FG_CONST uint kBvhLeafBit = 0x80000000u;
 FG_CONST uint kBvhStackSize = 64;
 FG_CONST uint kBvhNoHit = 0xffffffffu; // primitive of a miss; also "ignore no strand"
+// The traversal carries a leaf child as one word (lib/ray.glsl, fg_child): at most 15
+// primitives, all below 2^26. The builder's leaves are at most BuildOptions::max_leaf_size.
+FG_CONST uint kBvhMaxLeafSize = 15;
+FG_CONST uint kBvhMaxPrimitives = 1u << 26;
 
 // Host mirrors of the texels above, for packing (GLSL reads texels, not these structs).
 struct BvhNodeGpu {
