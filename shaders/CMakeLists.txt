@@ -8,7 +8,6 @@ furgather_shader(NAME skin_tiles SOURCE passes/skin_tiles.comp)
 furgather_shader(NAME visibility_hair SOURCE passes/visibility_hair.comp)
 furgather_shader(NAME request SOURCE passes/request.comp)
 furgather_shader(NAME compact SOURCE passes/compact.comp)
-furgather_shader(NAME gather_size SOURCE passes/gather_size.comp)
 furgather_shader(NAME gather SOURCE passes/gather.comp)
 furgather_shader(NAME resolve SOURCE passes/resolve.comp)
 

@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <optional>
 #include <string_view>
+#include <unistd.h>
 
 namespace fg::cli {
 
@@ -214,9 +215,14 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
                  (unsigned long long)(c.diffuse_gathered + c.specular_gathered));
     std::fprintf(err, "  strands            %u, %u culled (outside the frame)\n", s.strands,
                  s.culled_strands);
-    std::fprintf(err, "  skipped work       %s%s%s\n", s.skin_pass ? "" : "skin passes (no skin); ",
-                 s.specular ? "" : "specular gathers (no specular rays or Ks = 0); ",
-                 s.gather_pass ? "" : "cache passes (reference mode or no hair)");
+    std::string skipped;
+    if (!s.skin_pass) skipped += "skin passes (no skin); ";
+    if (!s.specular) skipped += "specular gathers (no specular rays or Ks = 0); ";
+    if (!s.gather_pass) skipped += "cache passes (reference mode or no hair); ";
+    if (s.culled_strands) skipped += "cache points of strands outside the frame; ";
+    if (s.counters.skipped_rays) skipped += "rays through nearly opaque fur; ";
+    std::fprintf(err, "  skipped work       %s\n",
+                 skipped.empty() ? "none: the scene uses every pass" : skipped.c_str());
     std::fprintf(err, "  peak device memory %.1f MiB on %s\n",
                  double(s.peak_device_bytes) / (1024.0 * 1024.0), ctx.info().name.c_str());
 }
@@ -285,7 +291,16 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     for (int f = first; f <= last; ++f) {
         if (!args.quiet)
             std::fprintf(err, "furgather: rendering frame %d (%d of %d)\n", f, f - first + 1, frames);
-        render::Frame frame = renderer.render(render::camera_for_frame(sc, f), f);
+        // A progress bar on a terminal; logs (not a TTY) get only the per-frame lines.
+        const bool bar = !args.quiet && isatty(fileno(err));
+        render::Frame frame = renderer.render(render::camera_for_frame(sc, f), f, [&](double done) {
+            if (!bar) return;
+            const int width = 40, filled = int(done * width + 0.5);
+            std::fprintf(err, "\r  frame %d [%s%s] %3d%%", f, std::string(filled, '#').c_str(),
+                         std::string(width - filled, ' ').c_str(), int(done * 100.0 + 0.5));
+            if (done >= 1.0) std::fputc('\n', err);
+            std::fflush(err);
+        });
         // A render the validation layers objected to is not written: exit 3, no file.
         if (ctx.validation_message_count() > 0)
             throw DeviceError(std::to_string(ctx.validation_message_count()) +

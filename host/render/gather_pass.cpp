@@ -21,10 +21,9 @@ GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}
 
-void GatherPass::record(vk::CommandBatch& batch, const vk::Buffer& gather_list) const {
-    gpu::PassPush push{0, 0, 0, 0};
-    batch.dispatch_indirect(pass_.set(), &push, sizeof(push), gather_list,
-                            gpu::kGatherIndirectOffset, "gather");
+void GatherPass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const {
+    gpu::PassPush push{first, count, 0, 0};
+    batch.dispatch(pass_.set(), push, vk::group_count(count, gpu::kRenderGroupSize), 1, 1, "gather");
 }
 
 } // namespace fg::render

@@ -50,7 +50,7 @@ private:
     Pass pass_;
 };
 
-// Pass 4: requested entries -> gather list, and the gather's indirect dispatch size.
+// Pass 4: requested entries -> gather list.
 class CompactPass {
 public:
     CompactPass(vk::Context& ctx);
@@ -58,7 +58,7 @@ public:
     void record(vk::CommandBatch& batch, const FrameShape& shape) const;
 
 private:
-    Pass compact_, size_;
+    Pass compact_;
 };
 
 // Pass 5: cone-shell gathers for every listed cache entry.
@@ -66,7 +66,8 @@ class GatherPass {
 public:
     GatherPass(vk::Context& ctx, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
-    void record(vk::CommandBatch& batch, const vk::Buffer& gather_list) const;
+    // Gathers list slots [first, first + count).
+    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const;
 
 private:
     Pass pass_;

@@ -165,7 +165,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.requests = vk::Buffer(ctx_, uint64_t(entries) * 4, storage, vk::MemoryUse::Device,
                                 "cache requests");
         f.gather_list = vk::Buffer(ctx_, sizeof(gpu::GatherListHeader) + uint64_t(entries) * 4,
-                                   storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                                   storage,
                                    vk::MemoryUse::Device, "gather list");
         f.cache_texel = {};
         f.cache_values = vk::Buffer(ctx_, uint64_t(entries) * 16,
@@ -212,7 +212,7 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     return u;
 }
 
-Frame Renderer::render(const CameraDesc& desc, int frame_number) {
+Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress& progress) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     const Camera camera = Camera::from(desc);
@@ -272,19 +272,54 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number) {
     const auto t1 = clock::now();
 
     FrameShape shape{camera.width, camera.height, quality_.spp, u.point_count, entries};
-    vk::CommandBatch batch(ctx_, "frame");
-    batch.fill(f.counters, 0u);
-    visibility_->record(batch, shape, f.samples_buffer);
+    std::vector<vk::PassTiming> timings;
+    auto run = [&](vk::CommandBatch& b) {
+        b.submit_and_wait();
+        for (const auto& t : b.timings()) {
+            auto same = std::find_if(timings.begin(), timings.end(),
+                                     [&](const vk::PassTiming& x) { return x.label == t.label; });
+            if (same != timings.end()) same->milliseconds += t.milliseconds;
+            else timings.push_back(t);
+        }
+    };
+    auto report = [&](double fraction) {
+        if (progress) progress(fraction);
+    };
+    // Visibility and requests; then the gather in chunks of the list (the host learns its
+    // length here), so long frames report progress; then the resolve.
     const bool gathers = request_ && entries > 0;
-    if (gathers) {
-        batch.fill(f.requests, 0u);
-        batch.fill(f.gather_list, 0u);
-        request_->record(batch, shape);
-        compact_->record(batch, shape);
-        gather_->record(batch, f.gather_list);
+    {
+        vk::CommandBatch batch(ctx_, "visibility");
+        batch.fill(f.counters, 0u);
+        visibility_->record(batch, shape, f.samples_buffer);
+        if (gathers) {
+            batch.fill(f.requests, 0u);
+            batch.fill(f.gather_list, 0u);
+            request_->record(batch, shape);
+            compact_->record(batch, shape);
+        }
+        run(batch);
     }
-    resolve_->record(batch, shape);
-    batch.submit_and_wait();
+    report(0.1);
+    uint32_t requested = 0;
+    if (gathers) {
+        gpu::GatherListHeader header{};
+        f.gather_list.download(&header, sizeof(header));
+        requested = header.count;
+        const uint32_t chunk = std::max<uint32_t>(16384, (requested + 15) / 16);
+        for (uint32_t first = 0; first < requested; first += chunk) {
+            vk::CommandBatch batch(ctx_, "gather");
+            gather_->record(batch, first, std::min(chunk, requested - first));
+            run(batch);
+            report(0.1 + 0.8 * double(std::min(requested, first + chunk)) / double(requested));
+        }
+    }
+    {
+        vk::CommandBatch batch(ctx_, "resolve");
+        resolve_->record(batch, shape);
+        run(batch);
+    }
+    report(1.0);
 
     Frame out;
     out.width = camera.width;
@@ -292,13 +327,9 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number) {
     out.pixels.resize(pixels);
     f.pixel_buffer.download(out.pixels.data(), uint64_t(pixels) * sizeof(gpu::PixelOut));
     FrameStats& s = out.stats;
-    s.passes = batch.timings();
+    s.passes = timings;
     f.counters.download(&s.counters, sizeof(s.counters));
-    if (gathers) {
-        gpu::GatherListHeader header{};
-        f.gather_list.download(&header, sizeof(header));
-        s.requested_entries = header.count;
-    }
+    s.requested_entries = requested;
     s.strands = static_cast<uint32_t>(hair.strand_count());
     s.culled_strands = plan.culled_strands;
     s.diffuse_entries = plan.diffuse_entries;

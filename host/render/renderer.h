@@ -7,6 +7,7 @@
 #include "vk/buffer.h"
 #include "vk/command_batch.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,8 +44,10 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // Called with the fraction of the frame done (0 to 1) after each submission.
+    using Progress = std::function<void(double)>;
     // `frame` numbers the frame of a sequence; only the random-rays variant looks at it.
-    Frame render(const CameraDesc& camera, int frame = 1);
+    Frame render(const CameraDesc& camera, int frame = 1, const Progress& progress = {});
 
     // Reference mode: no cache, every hair sample gathers with these ray counts.
     bool reference() const { return !quality_.use_cache; }

@@ -30,13 +30,12 @@ void CommandBatch::barrier() {
     VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     mb.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
     mb.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
-                       VK_ACCESS_INDIRECT_COMMAND_READ_BIT |
                        VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT |
                        VK_ACCESS_HOST_READ_BIT;
     constexpr VkPipelineStageFlags stages =
         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT;
     vkCmdPipelineBarrier(cmd_.buffer(), stages,
-                         stages | VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
+                         stages | VK_PIPELINE_STAGE_HOST_BIT,
                          0, 1, &mb, 0, nullptr, 0, nullptr);
 }
 
@@ -86,15 +85,6 @@ void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t
     VkCommandBuffer cmd = prepare(set, push, push_bytes);
     begin_pass(label, set.pipeline().name());
     vkCmdDispatch(cmd, gx, gy, gz);
-    end_pass(label);
-}
-
-void CommandBatch::dispatch_indirect(const DescriptorSet& set, const void* push,
-                                     uint32_t push_bytes, const Buffer& args, VkDeviceSize offset,
-                                     const char* label) {
-    VkCommandBuffer cmd = prepare(set, push, push_bytes);
-    begin_pass(label, set.pipeline().name());
-    vkCmdDispatchIndirect(cmd, args.handle(), offset);
     end_pass(label);
 }
 

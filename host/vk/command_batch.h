@@ -35,9 +35,6 @@ public:
                   uint32_t groups_y = 1, uint32_t groups_z = 1, const char* label = nullptr) {
         dispatch(set, &push, sizeof(Push), groups_x, groups_y, groups_z, label);
     }
-    // Dispatch whose workgroup counts the device wrote: three uint32 at `offset` in `args`.
-    void dispatch_indirect(const DescriptorSet& set, const void* push, uint32_t push_bytes,
-                           const Buffer& args, VkDeviceSize offset, const char* label = nullptr);
     void fill(const Buffer& buffer, uint32_t value);
 
     void submit_and_wait();

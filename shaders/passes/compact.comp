@@ -1,7 +1,7 @@
 #version 460
-// Pass 4: compaction. Every requested cache entry is appended to the gather list, and the last
-// workgroup to finish writes the indirect dispatch size. The list's order varies with thread
-// timing, but each entry's value depends only on the entry, so the image does not.
+// Pass 4: compaction. Every requested cache entry is appended to the gather list. The list's
+// order varies with thread timing, but each entry's value depends only on the entry, so the
+// image does not.
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require

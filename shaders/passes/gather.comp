@@ -23,7 +23,9 @@ layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCoun
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void main() {
-    uint slot = gl_GlobalInvocationID.x;
+    // This chunk of the list: [first_item, first_item + item_count).
+    if (gl_GlobalInvocationID.x >= push.item_count) return;
+    uint slot = push.first_item + gl_GlobalInvocationID.x;
     if (slot >= header.count) return;
     uint e = entries[slot];
     uint strand = texelFetch(entry_owner, int(e)).x;

@@ -6,7 +6,7 @@
 //     skin_tiles        farthest skin depth per 8x8 tile           -> skin tiles
 //   2 visibility_hair   hair segments rasterized, 64-bit atomicMin -> samples
 //   3 request           each hair sample marks the cache points it reads -> requests
-//   4 compact           requested cache points -> gather list + indirect dispatch size
+//   4 compact           requested cache points -> gather list (the host reads its count)
 //   5 gather            cone-shell gathers per listed point        -> cache values
 //   6 resolve           cache interpolation (two levels), skin shading, pixel filter -> image
 //
@@ -126,15 +126,16 @@ FG_CHECK_SIZE(StrandCacheTexel, 16);
 // And RGBA32F: N_O.xyz, strand length.
 // Per point, static, RGBA32F texels: (P.xyz, radius), (frame x.xyz, s), (tangent.xyz, h_O).
 
-// The gather list: a count, then entry indices. Storage buffer.
+// The gather list: a count, then entry indices. Storage buffer. The host reads the count back
+// and dispatches the gather in chunks (a progress bar, and no single submission that runs for
+// minutes on a CPU device).
 struct GatherListHeader {
     uint count;
-    uint groups_x; // indirect dispatch: ceil(count / kRenderGroupSize), 1, 1
-    uint groups_y;
-    uint groups_z;
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 FG_CHECK_SIZE(GatherListHeader, 16);
-FG_CONST uint kGatherIndirectOffset = 4; // bytes: groups_x
 
 // What the passes did, counted on the device (storage buffer, 64-bit atomicAdd once per
 // invocation, so a film-resolution reference render cannot overflow them).
