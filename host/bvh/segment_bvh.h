@@ -17,11 +17,14 @@
 
 namespace fg::bvh {
 
-// Leaves of at most 4 segments: thin diagonal segments have loose boxes, so the SAH wants
-// small leaves anyway.
+// Leaves of up to 8 segments with a node step priced at 2 segment tests: on lavapipe this
+// traces the furball as fast as 1:1 pricing (whose leaves average 1.3 segments) with half the
+// nodes, so the build takes ~20% less time and the nodes half the memory (measured,
+// docs/benchmarks.md).
 inline BuildOptions segment_build_options() {
     BuildOptions o;
-    o.max_leaf_size = 4;
+    o.max_leaf_size = 8;
+    o.node_cost = 2.0f;
     return o;
 }
 
