@@ -46,9 +46,9 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
     const image::Image b = image::read_exr(files[1]);
     const image::CompareResult r = image::compare_images(a, b, options, files[0], files[1]);
     std::fprintf(out, "relative RMSE %.6g\nmean abs error %.6g\nmax error %.6g\n"
-                      "over threshold %.6g (threshold %g)\npixels %zu\n",
+                      "over threshold %.6g (threshold %g)\nmean %.6g (reference %.6g)\npixels %zu\n",
                  r.relative_rmse, r.mean_abs_error, r.max_error, r.fraction_over_threshold,
-                 options.threshold, r.pixels);
+                 options.threshold, r.mean_a, r.mean_b, r.pixels);
     return 0;
 }
 

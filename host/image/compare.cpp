@@ -37,7 +37,7 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
     const std::vector<float>* mask_b = masked ? &plane(b, options.mask_channel, b_name) : nullptr;
 
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    double sum_sq_diff = 0.0, sum_sq_ref = 0.0, sum_abs = 0.0;
+    double sum_sq_diff = 0.0, sum_sq_ref = 0.0, sum_abs = 0.0, sum_a = 0.0, sum_b = 0.0;
     std::size_t over = 0;
     CompareResult r;
     for (std::size_t p = 0; p < a.pixel_count(); ++p) {
@@ -53,6 +53,7 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
             sum_sq_diff += d * d;
             sum_sq_ref += std::isfinite(vb) ? vb * vb : 0.0;
             sum_abs += d;
+            if (std::isfinite(va) && std::isfinite(vb)) sum_a += va, sum_b += vb;
             pixel_max = std::max(pixel_max, d);
         }
         r.max_error = std::max(r.max_error, pixel_max);
@@ -62,6 +63,8 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareOption
     r.relative_rmse = sum_sq_diff == 0.0 ? 0.0 : sum_sq_ref == 0.0 ? kInf : std::sqrt(sum_sq_diff / sum_sq_ref);
     r.mean_abs_error = sum_abs / double(r.pixels * pa.size());
     r.fraction_over_threshold = double(over) / double(r.pixels);
+    r.mean_a = sum_a / double(r.pixels * pa.size());
+    r.mean_b = sum_b / double(r.pixels * pa.size());
     return r;
 }
 

@@ -34,6 +34,7 @@ struct CompareResult {
     double mean_abs_error = 0.0;
     double max_error = 0.0;
     double fraction_over_threshold = 0.0;
+    double mean_a = 0.0, mean_b = 0.0; // over the selected (finite) samples: a bias shows here
     std::size_t pixels = 0; // selected pixels
 };
 

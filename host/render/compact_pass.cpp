@@ -12,9 +12,7 @@ CompactPass::CompactPass(vk::Context& ctx)
 void CompactPass::bind(const ResourceTable& table) { compact_.bind(table); }
 
 void CompactPass::record(vk::CommandBatch& batch, const FrameShape& shape) const {
-    const uint32_t groups = vk::group_count(shape.cache_entries, gpu::kRenderGroupSize);
-    gpu::PassPush push{0, shape.cache_entries, 0, 0};
-    batch.dispatch(compact_.set(), push, groups, 1, 1, "compact");
+    compact_.dispatch(batch, shape.cache_entries, {}, false, "compact");
 }
 
 } // namespace fg::render

@@ -22,8 +22,7 @@ GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
             spec, uint32_t(sizeof(gpu::PassPush))) {}
 
 void GatherPass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const {
-    gpu::PassPush push{first, count, 0, 0};
-    batch.dispatch(pass_.set(), push, vk::group_count(count, gpu::kRenderGroupSize), 1, 1, "gather");
+    pass_.dispatch(batch, count, {first, 0, 0, 0}, false, "gather");
 }
 
 } // namespace fg::render

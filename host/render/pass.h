@@ -2,6 +2,7 @@
 // A render pass on the host: its compute pipeline (specialized for the scene) and its
 // descriptor set, rebound from the ResourceTable whenever the frame's buffers change.
 #include "render/resource_table.h"
+#include "render_layout.h"
 #include "vk/pipeline.h"
 
 #include <memory>
@@ -10,7 +11,8 @@
 
 namespace fg::vk {
 class Context;
-}
+class CommandBatch;
+} // namespace fg::vk
 
 namespace fg::render {
 
@@ -20,11 +22,17 @@ public:
          std::vector<vk::Binding> bindings, std::vector<uint32_t> specialization,
          uint32_t push_bytes);
     void bind(const ResourceTable& table) { table.bind_all(*set_); }
+    // Workgroups of gpu::kRenderGroupSize for `items`, as a 2D grid past the device's
+    // per-dimension limit (dispatch.glsl reads it back as one range). Sets push.item_count to
+    // `items` and, with `interleave`, push.pass_arg0 to the group stride pass_item() takes.
+    void dispatch(vk::CommandBatch& batch, uint32_t items, gpu::PassPush push, bool interleave,
+                  const char* label) const;
     const vk::DescriptorSet& set() const { return *set_; }
     const std::string& name() const { return name_; }
 
 private:
     std::string name_;
+    uint32_t max_groups_x_ = 0;
     std::unique_ptr<vk::ComputePipeline> pipeline_;
     std::unique_ptr<vk::DescriptorSet> set_;
 };

@@ -15,9 +15,7 @@ RequestPass::RequestPass(vk::Context& ctx, const Specialization& spec)
             spec, uint32_t(sizeof(gpu::PassPush))) {}
 
 void RequestPass::record(vk::CommandBatch& batch, const FrameShape& shape) const {
-    const uint32_t groups = vk::group_count(shape.samples(), gpu::kRenderGroupSize);
-    gpu::PassPush push{0, uint32_t(shape.samples()), interleave_stride(groups), 0};
-    batch.dispatch(pass_.set(), push, groups, 1, 1, "request");
+    pass_.dispatch(batch, uint32_t(shape.samples()), {}, true, "request");
 }
 
 } // namespace fg::render

@@ -22,10 +22,7 @@ ResolvePass::ResolvePass(vk::Context& ctx, const Specialization& spec)
             spec, uint32_t(sizeof(gpu::PassPush))) {}
 
 void ResolvePass::record(vk::CommandBatch& batch, const FrameShape& shape) const {
-    const uint32_t pixels = shape.width * shape.height;
-    const uint32_t groups = vk::group_count(pixels, gpu::kRenderGroupSize);
-    gpu::PassPush push{0, pixels, interleave_stride(groups), 0};
-    batch.dispatch(pass_.set(), push, groups, 1, 1, "resolve");
+    pass_.dispatch(batch, shape.width * shape.height, {}, true, "resolve");
 }
 
 } // namespace fg::render

@@ -40,19 +40,11 @@ void VisibilityPass::record(vk::CommandBatch& batch, const FrameShape& shape,
     // Empty records first; the skin pass overwrites every sample, so it needs no clear.
     if (!skin_) batch.fill(samples, 0xffffffffu);
     if (skin_) {
-        const uint32_t groups = vk::group_count(shape.samples(), gpu::kRenderGroupSize);
-        gpu::PassPush push{0, uint32_t(shape.samples()), interleave_stride(groups), 0};
-        batch.dispatch(skin_->set(), push, groups, 1, 1, "visibility skin");
-        const uint32_t tiles = shape.skin_tiles();
-        gpu::PassPush tpush{0, tiles, 0, 0};
-        batch.dispatch(tiles_->set(), tpush, vk::group_count(tiles, gpu::kRenderGroupSize), 1, 1,
-                       "skin tiles");
+        skin_->dispatch(batch, uint32_t(shape.samples()), {}, true, "visibility skin");
+        tiles_->dispatch(batch, shape.skin_tiles(), {}, false, "skin tiles");
     }
-    if (hair_ && shape.point_count > 1) {
-        const uint32_t groups = vk::group_count(shape.point_count, gpu::kRenderGroupSize);
-        gpu::PassPush push{0, shape.point_count, interleave_stride(groups), 0};
-        batch.dispatch(hair_->set(), push, groups, 1, 1, "visibility hair");
-    }
+    if (hair_ && shape.point_count > 1)
+        hair_->dispatch(batch, shape.point_count, {}, true, "visibility hair");
 }
 
 } // namespace fg::render

@@ -6,6 +6,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "render_layout.h"
+#include "dispatch.glsl"
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingRequests) readonly buffer Requests { uint requests[]; };
@@ -16,7 +17,7 @@ layout(scalar, set = 0, binding = kBindingGatherList) buffer GatherList {
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void main() {
-    uint e = gl_GlobalInvocationID.x;
+    uint e = pass_item(1u);
     if (e >= push.item_count) return;
     if (requests[e] == 0u) return;
     uint slot = atomicAdd(header.count, 1u);

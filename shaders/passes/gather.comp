@@ -24,8 +24,9 @@ layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void main() {
     // This chunk of the list: [first_item, first_item + item_count).
-    if (gl_GlobalInvocationID.x >= push.item_count) return;
-    uint slot = push.first_item + gl_GlobalInvocationID.x;
+    uint item = pass_item(1u);
+    if (item >= push.item_count) return;
+    uint slot = push.first_item + item;
     if (slot >= header.count) return;
     uint e = entries[slot];
     uint strand = texelFetch(entry_owner, int(e)).x;

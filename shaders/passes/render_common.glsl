@@ -5,6 +5,7 @@
 #ifndef FG_RENDER_COMMON_GLSL
 #define FG_RENDER_COMMON_GLSL
 #include "render_layout.h"
+#include "dispatch.glsl"
 
 layout(constant_id = kSpecHasSkin) const bool HAS_SKIN = false;
 layout(constant_id = kSpecOcclusionMode) const uint OCCLUSION_MODE = kOcclusionVolumetric;
@@ -153,11 +154,6 @@ vec4 segment_sample(ScreenSegment seg, vec2 sample_px) {
     return vec4(mix(seg.t0, seg.t1, tw), d2, radius_px, max(surface, frame.near_depth));
 }
 
-// Workgroups of a dispatch are split statically across lavapipe's threads; visiting them in a
-// strided order spreads uneven work (front vs back of the fur) over every thread.
-uint interleaved_group(uint group, uint group_count, uint stride) {
-    return uint((uint64_t(group) * uint64_t(stride)) % uint64_t(group_count));
-}
 
 // Normalized arc length of a point on segment (i, i + 1) at parameter t.
 float hair_s(uint i, float t) {

@@ -20,8 +20,7 @@ void mark(uint tile, float s, uint n, float f) {
 }
 
 void main() {
-    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
-    uint index = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
     uvec2 record = texelFetch(sample_records, int(index)).xy;
     uint primitive = record_primitive(record);

@@ -30,8 +30,7 @@ vec3 cache_lookup(uint tile, float s, uint n, float f) {
 }
 
 void main() {
-    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
-    uint index = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
     uvec2 pixel = uvec2(index % frame.resolution.x, index / frame.resolution.x);
 

@@ -13,7 +13,7 @@ layout(scalar, set = 0, binding = kBindingSkinTiles) writeonly buffer Tiles { fl
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void main() {
-    uint tile = gl_GlobalInvocationID.x;
+    uint tile = pass_item(1u);
     if (tile >= push.item_count) return;
     uint tiles_x = (frame.resolution.x + kSkinTileSize - 1u) / kSkinTileSize;
     uvec2 origin = uvec2(tile % tiles_x, tile / tiles_x) * kSkinTileSize;

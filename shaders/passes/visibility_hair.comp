@@ -19,8 +19,7 @@ layout(push_constant, scalar) uniform Push { PassPush push; };
 const uint kMaxPixelsPerSegment = 1u << 18;
 
 void main() {
-    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
-    uint i = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    uint i = pass_item(push.pass_arg0);
     if (i + 1u >= frame.point_count) return;
     if (texelFetch(point_strand, int(i)).x != texelFetch(point_strand, int(i + 1u)).x) return;
     ScreenSegment seg;

@@ -12,8 +12,7 @@ layout(scalar, set = 0, binding = kBindingSamples) writeonly buffer Samples { ui
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void main() {
-    uint group = interleaved_group(gl_WorkGroupID.x, gl_NumWorkGroups.x, push.pass_arg0);
-    uint index = group * kRenderGroupSize + gl_LocalInvocationID.x;
+    uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
     uint k = index % frame.spp;
     uint pixel_index = index / frame.spp;

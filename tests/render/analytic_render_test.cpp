@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <numeric>
 
 namespace fg::test {
 namespace {
@@ -67,6 +68,35 @@ TEST_F(AnalyticRender, FurnaceGivesKdPlusKs) {
         }
         EXPECT_GT(n, 100u) << v.name << ": too few hair pixels to mean anything";
     }
+}
+
+// More samples than one dispatch dimension can hold (65535 groups of 64 on lavapipe): the
+// passes run as a 2D grid and still cover every sample exactly once.
+TEST_F(AnalyticRender, FramesBeyondOneDispatchDimensionRenderCompletely) {
+    scene::Groom g = straight_strand({-0.3f, -0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 1.0f, 0.04f);
+    auto t = make_test_scene(g, std::nullopt, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
+    t->scene.occlusion.mode = render::OcclusionMode::None;
+    t->quality.diffuse_rays = 4;
+    t->quality.specular_rays = 4;
+    const uint32_t w = 1100, h = 1000; // 4.4M samples at 4 spp: 68750 groups
+    ASSERT_GT(uint64_t(w) * h * t->quality.spp / gpu::kRenderGroupSize,
+              uint64_t(ctx().info().limits.maxComputeWorkGroupCount[0]));
+    render::Renderer r(ctx(), t->scene, t->quality);
+    const Frame f = r.render(side_camera({0, 0, 4}, {0, 0, 0}, 20.0f, w, h));
+    const glm::vec3 expect = t->scene.hair_material.kd + t->scene.hair_material.ks;
+    std::size_t hair = 0;
+    for (const auto& p : f.pixels) {
+        if (p.hair_coverage < 1.0f) continue;
+        ++hair;
+        ASSERT_NEAR(p.beauty.g, expect.g, 0.01 * expect.g);
+    }
+    EXPECT_GT(hair, 10000u);
+    // Every sample was resolved: coverage counts add up to the samples that hit hair.
+    EXPECT_EQ(f.stats.counters.hair_samples,
+              uint64_t(std::llround(std::accumulate(f.pixels.begin(), f.pixels.end(), 0.0,
+                                                    [](double a, const gpu::PixelOut& p) {
+                                                        return a + p.hair_coverage * 4.0;
+                                                    }))));
 }
 
 // L_d at height h of a strand standing on a flat skin along N_O, lit by a constant unit
