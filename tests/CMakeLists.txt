@@ -17,6 +17,7 @@ add_executable(furgather_tests
     render/render_cli_test.cpp
     render/coherence_render_test.cpp
     render/reference_render_test.cpp
+    render/occlusion_mode_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp
