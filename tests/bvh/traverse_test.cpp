@@ -74,13 +74,16 @@ TEST_P(HostTraversal, ClosestPointEqualsBruteForce) {
             p = mesh.positions[t[0]] + 0.01f * glm::length(hi - lo) * random_direction(rng);
         }
         const bvh::SurfacePoint a = bvh::closest_point(b, mesh, p), e = bvh::brute_closest_point(mesh, p);
-        // Equal distances; where two triangles share the closest point (an edge or a vertex)
-        // each computes it, so positions agree within rounding of the coordinates.
+        // Equal distances. The same triangle gives the same point; a different one is a tie:
+        // a shared edge or vertex (the same point up to rounding) or two distinct surfaces
+        // equally far (Sintel has such points), so only check that the BVH's point really lies
+        // at that distance, within rounding of the coordinates.
         ASSERT_EQ(a.distance, e.distance) << "point " << i;
         if (a.triangle == e.triangle) {
             ASSERT_EQ(a.position, e.position) << "point " << i;
         } else {
-            ASSERT_LE(glm::length(a.position - e.position), 1e-6f * (glm::length(e.position) + e.distance)) << "point " << i;
+            ASSERT_NEAR(glm::length(a.position - p), a.distance,
+                        1e-6f * (glm::length(p) + a.distance)) << "point " << i;
         }
         ASSERT_NEAR(a.barycentric.x + a.barycentric.y + a.barycentric.z, 1.0f, 1e-5f);
     }
