@@ -101,7 +101,8 @@ public:
     void build(std::vector<Node>& nodes, Task root, std::vector<Deferred>* deferred) const;
 
 private:
-    // The SAH split of a task: axis, bin boundary, child boxes. false: make a leaf.
+    // The best SAH split of a task: axis (-1: none possible), the bin it splits before, and
+    // its cost in the units of BuildOptions (node_cost + primitive_cost x area-weighted counts).
     struct Split {
         int axis = -1;
         uint32_t bin = 0;
