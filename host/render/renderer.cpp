@@ -330,6 +330,16 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.passes = timings;
     f.counters.download(&s.counters, sizeof(s.counters));
     s.requested_entries = requested;
+    // The resolve counts the samples it finished. On lavapipe (Mesa 22.3) the reference path
+    // (gathers inside the per-pixel sample loop, with skin BVH traversal) loses invocations at
+    // more than one sample per pixel; refuse such a frame instead of writing a wrong image.
+    if (s.counters.resolved_samples != samples)
+        throw DeviceError("render: the resolve pass finished " +
+                          std::to_string(s.counters.resolved_samples) + " of " +
+                          std::to_string(samples) + " samples" +
+                          (quality_.use_cache ? "" : " (a known failure of --reference with more "
+                                                     "than 1 sample per pixel on lavapipe: use "
+                                                     "--spp 1)"));
     s.strands = static_cast<uint32_t>(hair.strand_count());
     s.culled_strands = plan.culled_strands;
     s.diffuse_entries = plan.diffuse_entries;

@@ -42,7 +42,9 @@ void main() {
     uint strand_id = 0xffffffffu;
     uint64_t rays = 0ul, skipped_rays = 0ul, skin_rays = 0ul;
 
+    uint resolved = 0u;
     for (uint k = 0u; k < frame.spp; ++k) {
+        ++resolved;
         vec2 sp = sample_position(pixel, k);
         vec3 dir = camera_ray(sp);
         uvec2 record = texelFetch(sample_records, int(sample_index(pixel, k))).xy;
@@ -101,6 +103,7 @@ void main() {
     pixels[index] = o;
 
     FG_COUNT(counters.hair_samples, on_hair);
+    FG_COUNT(counters.resolved_samples, resolved);
     FG_COUNT(counters.skin_samples, on_skin);
     FG_COUNT(counters.gather_rays, rays);
     FG_COUNT(counters.skipped_rays, skipped_rays);

@@ -147,7 +147,7 @@ struct RenderCounters {
     uint64_t skin_samples;      // samples that hit skin
     uint64_t diffuse_gathered;  // cache entries gathered
     uint64_t specular_gathered;
-    uint64_t pad;
+    uint64_t resolved_samples;  // samples the resolve finished: must equal the frame's samples
 };
 FG_CHECK_SIZE(RenderCounters, 64);
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters

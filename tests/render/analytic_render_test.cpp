@@ -91,6 +91,7 @@ TEST_F(AnalyticRender, FramesBeyondOneDispatchDimensionRenderCompletely) {
         ASSERT_NEAR(p.beauty.g, expect.g, 0.01 * expect.g);
     }
     EXPECT_GT(hair, 10000u);
+    EXPECT_EQ(f.stats.counters.resolved_samples, uint64_t(w) * h * t->quality.spp);
     // Every sample was resolved: coverage counts add up to the samples that hit hair.
     EXPECT_EQ(f.stats.counters.hair_samples,
               uint64_t(std::llround(std::accumulate(f.pixels.begin(), f.pixels.end(), 0.0,
