@@ -71,6 +71,7 @@ add_library(furgather_core STATIC
     render/request_pass.cpp
     render/compact_pass.cpp
     render/gather_pass.cpp
+    render/reference_pass.cpp
     render/resolve_pass.cpp
     render/renderer.cpp
     render/frame_image.cpp

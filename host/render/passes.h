@@ -73,6 +73,18 @@ private:
     Pass pass_;
 };
 
+// Reference mode, instead of passes 3-5: gathers per hair sample and lobe.
+class ReferencePass {
+public:
+    ReferencePass(vk::Context& ctx, const Specialization& spec);
+    void bind(const ResourceTable& table) { pass_.bind(table); }
+    // Items [first, first + count) of the 2 * samples (sample, lobe) pairs.
+    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const;
+
+private:
+    Pass pass_;
+};
+
 // Pass 6: samples -> pixels (cache interpolation or reference gathers, skin shading, filter).
 class ResolvePass {
 public:

@@ -33,6 +33,9 @@ struct Renderer::PerFrame {
     vk::Buffer samples_buffer;
     vk::TexelView samples_texel;
     vk::Buffer requests, gather_list, cache_values, pixel_buffer, counters, skin_tiles;
+    vk::Buffer reference_values; // reference mode: vec4 per sample and lobe
+    vk::TexelView reference_texel;
+    uint32_t reference_samples = 0;
     vk::TexelView cache_texel;
 };
 
@@ -111,6 +114,7 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         compact_ = std::make_unique<CompactPass>(ctx);
         gather_ = std::make_unique<GatherPass>(ctx, spec_);
     }
+    if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(ctx, spec_);
     resolve_ = std::make_unique<ResolvePass>(ctx, spec_);
 }
 
@@ -127,7 +131,9 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         uint64_t bytes;
     } needs[] = {{"visibility records (8 bytes per sample)", uint64_t(samples) * 8},
                  {"pixels (56 bytes per pixel)", uint64_t(pixels) * sizeof(gpu::PixelOut)},
-                 {"cache values (16 bytes per cache point)", uint64_t(std::max(entries, 1u)) * 16}};
+                 {"cache values (16 bytes per cache point)", uint64_t(std::max(entries, 1u)) * 16},
+                 {"reference values (32 bytes per sample)",
+                  quality_.use_cache ? 0 : uint64_t(samples) * 32}};
     for (const auto& n : needs)
         if (n.bytes > limit)
             throw DeviceError("render: the " + std::string(n.what) + " need " +
@@ -174,6 +180,17 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.cache_texel = vk::TexelView(ctx_, f.cache_values, VK_FORMAT_R32G32B32A32_SFLOAT,
                                       "cache values texel");
         f.entries = entries;
+    }
+    // Reference mode's per-sample values; a one-texel stand-in otherwise (the resolve binds it).
+    const uint32_t ref_samples = quality_.use_cache ? 1u : samples;
+    if (ref_samples > f.reference_samples) {
+        f.reference_texel = {};
+        f.reference_values = vk::Buffer(ctx_, uint64_t(ref_samples) * 32,
+                                        storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                        vk::MemoryUse::Device, "reference values");
+        f.reference_texel = vk::TexelView(ctx_, f.reference_values, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                          "reference values texel");
+        f.reference_samples = ref_samples;
     }
     if (!f.counters.valid())
         f.counters = vk::Buffer(ctx_, sizeof(gpu::RenderCounters), storage, vk::MemoryUse::Device,
@@ -262,12 +279,15 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     table_.set(gpu::kBindingPixels, f.pixel_buffer);
     table_.set(gpu::kBindingCounters, f.counters);
     table_.set(gpu::kBindingSkinTiles, f.skin_tiles);
+    table_.set(gpu::kBindingReferenceValues, f.reference_values);
+    table_.set(gpu::kBindingReferenceTexel, f.reference_texel);
     visibility_->bind(table_);
     if (request_) {
         request_->bind(table_);
         compact_->bind(table_);
         gather_->bind(table_);
     }
+    if (reference_) reference_->bind(table_);
     resolve_->bind(table_);
     const auto t1 = clock::now();
 
@@ -314,6 +334,16 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             report(0.1 + 0.8 * double(std::min(requested, first + chunk)) / double(requested));
         }
     }
+    if (reference_ && has_hair_) {
+        const uint32_t pairs = samples * 2;
+        const uint32_t chunk = std::max<uint32_t>(65536, (pairs + 15) / 16);
+        for (uint32_t first = 0; first < pairs; first += chunk) {
+            vk::CommandBatch batch(ctx_, "reference gather");
+            reference_->record(batch, first, std::min(chunk, pairs - first));
+            run(batch);
+            report(0.1 + 0.8 * double(std::min(pairs, first + chunk)) / double(pairs));
+        }
+    }
     {
         vk::CommandBatch batch(ctx_, "resolve");
         resolve_->record(batch, shape);
@@ -330,16 +360,13 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.passes = timings;
     f.counters.download(&s.counters, sizeof(s.counters));
     s.requested_entries = requested;
-    // The resolve counts the samples it finished. On lavapipe (Mesa 22.3) the reference path
-    // (gathers inside the per-pixel sample loop, with skin BVH traversal) loses invocations at
-    // more than one sample per pixel; refuse such a frame instead of writing a wrong image.
+    // The resolve counts the samples it finished: on lavapipe (Mesa 22.3) reference gathers
+    // inside its per-pixel sample loop used to lose invocations (reference_gather.comp now runs
+    // them per sample). Refuse any frame that lost samples rather than write a wrong image.
     if (s.counters.resolved_samples != samples)
         throw DeviceError("render: the resolve pass finished " +
                           std::to_string(s.counters.resolved_samples) + " of " +
-                          std::to_string(samples) + " samples" +
-                          (quality_.use_cache ? "" : " (a known failure of --reference with more "
-                                                     "than 1 sample per pixel on lavapipe: use "
-                                                     "--spp 1)"));
+                          std::to_string(samples) + " samples (the device dropped work)");
     s.strands = static_cast<uint32_t>(hair.strand_count());
     s.culled_strands = plan.culled_strands;
     s.diffuse_entries = plan.diffuse_entries;

@@ -71,6 +71,7 @@ private:
     std::unique_ptr<RequestPass> request_;
     std::unique_ptr<CompactPass> compact_;
     std::unique_ptr<GatherPass> gather_;
+    std::unique_ptr<ReferencePass> reference_;
     std::unique_ptr<ResolvePass> resolve_;
 };
 

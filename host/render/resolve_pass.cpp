@@ -15,6 +15,7 @@ ResolvePass::ResolvePass(vk::Context& ctx, const Specialization& spec)
                 for (auto x : environment_bindings()) b.push_back(x);
                 b.push_back(texel(gpu::kBindingSamplesTexel));
                 b.push_back(texel(gpu::kBindingCacheTexel));
+                b.push_back(texel(gpu::kBindingReferenceTexel));
                 b.push_back(storage(gpu::kBindingPixels));
                 b.push_back(storage(gpu::kBindingCounters));
                 return b;

@@ -16,6 +16,7 @@
 layout(local_size_x = kRenderGroupSize) in;
 layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
 layout(set = 0, binding = kBindingCacheTexel) uniform samplerBuffer cache_values;
+layout(set = 0, binding = kBindingReferenceTexel) uniform samplerBuffer reference_values;
 layout(scalar, set = 0, binding = kBindingPixels) writeonly buffer Pixels { PixelOut pixels[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 layout(push_constant, scalar) uniform Push { PassPush push; };
@@ -40,7 +41,7 @@ void main() {
     uint side = uint(sqrt(float(frame.spp)) + 0.5);
     uint centre = (side / 2u) * side + side / 2u;
     uint strand_id = 0xffffffffu;
-    uint64_t rays = 0ul, skipped_rays = 0ul, skin_rays = 0ul;
+    uint64_t skin_rays = 0ul;
 
     uint resolved = 0u;
     for (uint k = 0u; k < frame.spp; ++k) {
@@ -69,15 +70,10 @@ void main() {
         uint strand = texelFetch(point_strand, int(primitive)).x;
         if (k == centre) strand_id = strand;
         vec3 ld, ls;
-        if (REFERENCE) {
-            HairPoint hp = hair_point_at(strand, primitive, hit.x);
-            uint traced = 0u, skipped = 0u;
-            ld = gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
-            ls = HAS_SPECULAR ? gather_specular(hp, normalize(frame.eye - hp.p),
-                                                frame.specular_rays, traced, skipped)
-                              : vec3(0.0);
-            rays += uint64_t(traced);
-            skipped_rays += uint64_t(skipped);
+        if (REFERENCE) { // gathered per sample by reference_gather.comp
+            uint pair = 2u * sample_index(pixel, k);
+            ld = texelFetch(reference_values, int(pair)).rgb;
+            ls = HAS_SPECULAR ? texelFetch(reference_values, int(pair + 1u)).rgb : vec3(0.0);
         } else {
             float s = hair_s(primitive, hit.x);
             StrandCache c = strand_cache_of(strand);
@@ -105,7 +101,5 @@ void main() {
     FG_COUNT(counters.hair_samples, on_hair);
     FG_COUNT(counters.resolved_samples, resolved);
     FG_COUNT(counters.skin_samples, on_skin);
-    FG_COUNT(counters.gather_rays, rays);
-    FG_COUNT(counters.skipped_rays, skipped_rays);
     FG_COUNT(counters.skin_shading_rays, skin_rays);
 }

@@ -8,6 +8,7 @@
 //   3 request           each hair sample marks the cache points it reads -> requests
 //   4 compact           requested cache points -> gather list (the host reads its count)
 //   5 gather            cone-shell gathers per listed point        -> cache values
+//     reference_gather  reference mode instead of 3-5: per sample and lobe -> reference values
 //   6 resolve           cache interpolation (two levels), skin shading, pixel filter -> image
 //
 // A sample's visibility record packs view depth (float bits, positive so ordered as uint) in
@@ -152,6 +153,8 @@ struct RenderCounters {
 FG_CHECK_SIZE(RenderCounters, 64);
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters
 FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it
+FG_CONST uint kBindingReferenceValues = 35; // storage vec4 per sample and lobe (reference mode)
+FG_CONST uint kBindingReferenceTexel = 36;  // the same buffer as texel RGBA32F (resolve reads)
 
 // Screen tiles of the skin's depth bound: hair wholly behind the skin of every tile it covers
 // is not rasterized at all (the back of a furball is half its segments).

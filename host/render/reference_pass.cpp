@@ -1,0 +1,25 @@
+// Reference mode (shaders/passes/reference_gather.comp).
+#include "render/passes.h"
+#include "vk/command_batch.h"
+
+namespace fg::render {
+
+ReferencePass::ReferencePass(vk::Context& ctx, const Specialization& spec)
+    : pass_(ctx, "reference gather", "reference_gather",
+            [] {
+                auto b = hair_bindings();
+                for (auto x : skin_bindings()) b.push_back(x);
+                for (auto x : hair_bvh_bindings()) b.push_back(x);
+                for (auto x : environment_bindings()) b.push_back(x);
+                b.push_back(texel(gpu::kBindingSamplesTexel));
+                b.push_back(storage(gpu::kBindingReferenceValues));
+                b.push_back(storage(gpu::kBindingCounters));
+                return b;
+            }(),
+            spec, uint32_t(sizeof(gpu::PassPush))) {}
+
+void ReferencePass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const {
+    pass_.dispatch(batch, count, {first, 0, 0, 0}, false, "reference gather");
+}
+
+} // namespace fg::render

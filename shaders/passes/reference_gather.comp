@@ -1,0 +1,46 @@
+#version 460
+// Reference mode (no cache), instead of passes 3-5: one invocation per hair sample and lobe
+// gathers at the sample's own point on the strand with the reference ray count. Kept out of the
+// resolve's per-pixel sample loop on purpose: lavapipe (Mesa 22.3) loses invocations when BVH
+// traversal runs inside that loop, and this layout mirrors the gather pass, which does not.
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#include "render_common.glsl"
+#include "hair_point.glsl"
+#include "hair_gather.glsl"
+
+layout(local_size_x = kRenderGroupSize) in;
+layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
+layout(scalar, set = 0, binding = kBindingReferenceValues) writeonly buffer Values { vec4 reference_values[]; };
+layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
+layout(push_constant, scalar) uniform Push { PassPush push; };
+
+void main() {
+    // Items [first_item, first_item + item_count) of 2 * samples: (sample, lobe) pairs.
+    uint item = pass_item(1u);
+    if (item >= push.item_count) return;
+    uint pair = push.first_item + item;
+    uint index = pair / 2u;
+    bool specular = (pair & 1u) != 0u;
+    uvec2 record = texelFetch(sample_records, int(index)).xy;
+    uint primitive = record_primitive(record);
+    if (primitive == kPrimitiveNone || (primitive & kPrimitiveSkinBit) != 0u) return;
+    uint k = index % frame.spp;
+    uint pixel_index = index / frame.spp;
+    uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+    ScreenSegment seg;
+    if (!screen_segment(primitive, seg)) return;
+    vec4 hit = segment_sample(seg, sample_position(pixel, k));
+    HairPoint hp = hair_point_at(texelFetch(point_strand, int(primitive)).x, primitive, hit.x);
+    uint traced = 0u, skipped = 0u;
+    vec3 value = vec3(0.0);
+    if (!specular) value = gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
+    else if (HAS_SPECULAR)
+        value = gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, traced, skipped);
+    reference_values[pair] = vec4(value, 1.0);
+    FG_COUNT(counters.gather_rays, traced);
+    FG_COUNT(counters.skipped_rays, skipped);
+}
