@@ -259,7 +259,8 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
 
     scene::Scene sc;
     if (args.scene) {
-        sc = scene::load_scene(*args.scene);
+        // The description only: assets load once, below, after the outputs are checked.
+        sc = scene::load_scene_description(*args.scene);
     } else {
         sc = scene::parse_scene_description(scene::default_scene_json(), std::filesystem::current_path(),
                                             "built-in furball");
