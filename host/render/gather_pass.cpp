@@ -7,12 +7,7 @@ namespace fg::render {
 GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "gather", "gather",
             [&] {
-                auto b = hair_bindings();
-                // The GLSL declares both BVHs; absent ones get dummy views (scene_upload.h)
-                // and specialization constants keep their traversal out of the program.
-                for (auto x : skin_bindings()) b.push_back(x);
-                for (auto x : hair_bvh_bindings()) b.push_back(x);
-                for (auto x : environment_bindings()) b.push_back(x);
+                auto b = gathering_bindings();
                 b.push_back(texel(gpu::kBindingEntryOwner));
                 b.push_back(storage(gpu::kBindingGatherList));
                 b.push_back(storage(gpu::kBindingCacheValues));

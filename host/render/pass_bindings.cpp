@@ -24,4 +24,11 @@ std::vector<vk::Binding> hair_bvh_bindings() {
 
 std::vector<vk::Binding> environment_bindings() { return {texel(gpu::kBindingEnvironmentMap)}; }
 
+std::vector<vk::Binding> gathering_bindings() {
+    auto b = hair_bindings();
+    for (auto list : {skin_bindings(), hair_bvh_bindings(), environment_bindings()})
+        b.insert(b.end(), list.begin(), list.end());
+    return b;
+}
+
 } // namespace fg::render

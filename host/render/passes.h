@@ -102,5 +102,8 @@ std::vector<vk::Binding> hair_bindings();
 std::vector<vk::Binding> skin_bindings();
 std::vector<vk::Binding> hair_bvh_bindings();
 std::vector<vk::Binding> environment_bindings();
+// Everything a pass that gathers declares: hair, both BVHs (dummies where the scene lacks one;
+// specialization constants keep their traversal out of the program) and the environment.
+std::vector<vk::Binding> gathering_bindings();
 
 } // namespace fg::render

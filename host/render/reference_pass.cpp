@@ -7,10 +7,7 @@ namespace fg::render {
 ReferencePass::ReferencePass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "reference gather", "reference_gather",
             [] {
-                auto b = hair_bindings();
-                for (auto x : skin_bindings()) b.push_back(x);
-                for (auto x : hair_bvh_bindings()) b.push_back(x);
-                for (auto x : environment_bindings()) b.push_back(x);
+                auto b = gathering_bindings();
                 b.push_back(texel(gpu::kBindingSamplesTexel));
                 b.push_back(storage(gpu::kBindingReferenceValues));
                 b.push_back(storage(gpu::kBindingCounters));

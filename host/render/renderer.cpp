@@ -30,13 +30,11 @@ struct Renderer::PerFrame {
     uint32_t samples = 0, pixels = 0, entries = 0; // capacities
     vk::Buffer uniforms;
     vk::TexelBuffer strand_cache, entry_owner;
-    vk::Buffer samples_buffer;
-    vk::TexelView samples_texel;
-    vk::Buffer requests, gather_list, cache_values, pixel_buffer, counters, skin_tiles;
-    vk::Buffer reference_values; // reference mode: vec4 per sample and lobe
-    vk::TexelView reference_texel;
+    vk::TexelBuffer samples_buffer;   // written as storage u64, read as RG32UI texels
+    vk::Buffer requests, gather_list, pixel_buffer, counters, skin_tiles;
+    vk::TexelBuffer cache_values;     // vec4 per cache entry
+    vk::TexelBuffer reference_values; // reference mode: vec4 per sample and lobe
     uint32_t reference_samples = 0;
-    vk::TexelView cache_texel;
 };
 
 namespace {
@@ -150,12 +148,9 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.uniforms = vk::Buffer(ctx_, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 vk::MemoryUse::Device, "frame uniforms");
     if (samples > f.samples) {
-        f.samples_texel = {};
-        f.samples_buffer = vk::Buffer(ctx_, uint64_t(samples) * 8,
-                                      storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                      vk::MemoryUse::Device, "visibility samples");
-        f.samples_texel = vk::TexelView(ctx_, f.samples_buffer, VK_FORMAT_R32G32_UINT,
-                                        "visibility samples texel");
+        f.samples_buffer = {};
+        f.samples_buffer = vk::TexelBuffer::allocate(ctx_, uint64_t(samples) * 8, VK_FORMAT_R32G32_UINT,
+                                                     "visibility samples", storage);
         f.samples = samples;
     }
     if (pixels > f.pixels) {
@@ -173,23 +168,18 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.gather_list = vk::Buffer(ctx_, sizeof(gpu::GatherListHeader) + uint64_t(entries) * 4,
                                    storage,
                                    vk::MemoryUse::Device, "gather list");
-        f.cache_texel = {};
-        f.cache_values = vk::Buffer(ctx_, uint64_t(entries) * 16,
-                                    storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                    vk::MemoryUse::Device, "cache values");
-        f.cache_texel = vk::TexelView(ctx_, f.cache_values, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                      "cache values texel");
+        f.cache_values = {};
+        f.cache_values = vk::TexelBuffer::allocate(ctx_, uint64_t(entries) * 16,
+                                                   VK_FORMAT_R32G32B32A32_SFLOAT, "cache values", storage);
         f.entries = entries;
     }
     // Reference mode's per-sample values; a one-texel stand-in otherwise (the resolve binds it).
     const uint32_t ref_samples = quality_.use_cache ? 1u : samples;
     if (ref_samples > f.reference_samples) {
-        f.reference_texel = {};
-        f.reference_values = vk::Buffer(ctx_, uint64_t(ref_samples) * 32,
-                                        storage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                        vk::MemoryUse::Device, "reference values");
-        f.reference_texel = vk::TexelView(ctx_, f.reference_values, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                          "reference values texel");
+        f.reference_values = {};
+        f.reference_values = vk::TexelBuffer::allocate(ctx_, uint64_t(ref_samples) * 32,
+                                                       VK_FORMAT_R32G32B32A32_SFLOAT,
+                                                       "reference values", storage);
         f.reference_samples = ref_samples;
     }
     if (!f.counters.valid())
@@ -270,17 +260,17 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     table_.set(gpu::kBindingFrame, f.uniforms);
     table_.set(gpu::kBindingStrandCache, f.strand_cache.view);
     table_.set(gpu::kBindingEntryOwner, f.entry_owner.view);
-    table_.set(gpu::kBindingSamples, f.samples_buffer);
-    table_.set(gpu::kBindingSamplesTexel, f.samples_texel);
+    table_.set(gpu::kBindingSamples, f.samples_buffer.buffer);
+    table_.set(gpu::kBindingSamplesTexel, f.samples_buffer.view);
     table_.set(gpu::kBindingRequests, f.requests);
     table_.set(gpu::kBindingGatherList, f.gather_list);
-    table_.set(gpu::kBindingCacheValues, f.cache_values);
-    table_.set(gpu::kBindingCacheTexel, f.cache_texel);
+    table_.set(gpu::kBindingCacheValues, f.cache_values.buffer);
+    table_.set(gpu::kBindingCacheTexel, f.cache_values.view);
     table_.set(gpu::kBindingPixels, f.pixel_buffer);
     table_.set(gpu::kBindingCounters, f.counters);
     table_.set(gpu::kBindingSkinTiles, f.skin_tiles);
-    table_.set(gpu::kBindingReferenceValues, f.reference_values);
-    table_.set(gpu::kBindingReferenceTexel, f.reference_texel);
+    table_.set(gpu::kBindingReferenceValues, f.reference_values.buffer);
+    table_.set(gpu::kBindingReferenceTexel, f.reference_values.view);
     visibility_->bind(table_);
     if (request_) {
         request_->bind(table_);
@@ -311,7 +301,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     {
         vk::CommandBatch batch(ctx_, "visibility");
         batch.fill(f.counters, 0u);
-        visibility_->record(batch, shape, f.samples_buffer);
+        visibility_->record(batch, shape, f.samples_buffer.buffer);
         if (gathers) {
             batch.fill(f.requests, 0u);
             batch.fill(f.gather_list, 0u);

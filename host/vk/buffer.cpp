@@ -189,6 +189,15 @@ TexelView& TexelView::operator=(TexelView&& o) noexcept {
 
 namespace fg::vk {
 
+TexelBuffer TexelBuffer::allocate(Context& ctx, std::size_t bytes, VkFormat format,
+                                  const std::string& name, VkBufferUsageFlags extra_usage) {
+    TexelBuffer t;
+    t.buffer = Buffer(ctx, std::max(bytes, std::size_t(texel_size(format))),
+                      VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | extra_usage, MemoryUse::Device, name);
+    t.view = TexelView(ctx, t.buffer, format, name + " view");
+    return t;
+}
+
 TexelBuffer TexelBuffer::create(Context& ctx, const void* data, std::size_t bytes, VkFormat format,
                                 const std::string& name, VkBufferUsageFlags extra_usage) {
     const std::size_t texel = texel_size(format);

@@ -86,6 +86,10 @@ struct TexelBuffer {
     // binding must hold a valid view). `extra_usage` adds e.g. STORAGE for buffers a pass writes.
     static TexelBuffer create(Context& ctx, const void* data, std::size_t bytes, VkFormat format,
                               const std::string& name, VkBufferUsageFlags extra_usage = 0);
+    // An uninitialized buffer of `bytes` with its view: for arrays a pass writes (storage,
+    // through `extra_usage`) and later passes read as texels.
+    static TexelBuffer allocate(Context& ctx, std::size_t bytes, VkFormat format,
+                                const std::string& name, VkBufferUsageFlags extra_usage);
     template <class T>
     static TexelBuffer create(Context& ctx, std::span<const T> data, VkFormat format,
                               const std::string& name, VkBufferUsageFlags extra_usage = 0) {
