@@ -72,6 +72,7 @@ add_library(furgather_core STATIC
     render/compact_pass.cpp
     render/gather_pass.cpp
     render/reference_pass.cpp
+    render/skin_shade_pass.cpp
     render/resolve_pass.cpp
     render/renderer.cpp
     render/frame_image.cpp

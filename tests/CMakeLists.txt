@@ -18,6 +18,7 @@ add_executable(furgather_tests
     render/coherence_render_test.cpp
     render/reference_render_test.cpp
     render/occlusion_mode_test.cpp
+    render/skin_shading_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp

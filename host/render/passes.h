@@ -1,6 +1,7 @@
 #pragma once
 // The host side of each render pass (shaders/passes/<name>.comp), one class per file:
-// visibility_pass.cpp, request_pass.cpp, compact_pass.cpp, gather_pass.cpp, resolve_pass.cpp.
+// visibility_pass.cpp, request_pass.cpp, compact_pass.cpp, gather_pass.cpp, reference_pass.cpp,
+// skin_shade_pass.cpp, resolve_pass.cpp.
 // Each knows its bindings and its dispatch size; the Renderer owns the buffers and the order.
 #include "render/pass.h"
 #include "render_layout.h"
@@ -85,7 +86,19 @@ private:
     Pass pass_;
 };
 
-// Pass 6: samples -> pixels (cache interpolation or reference gathers, skin shading, filter).
+// Skin samples gather their own rays (pass 5b, only when the scene has skin).
+class SkinShadePass {
+public:
+    SkinShadePass(vk::Context& ctx, const Specialization& spec);
+    void bind(const ResourceTable& table) { pass_.bind(table); }
+    // Samples [first, first + count).
+    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const;
+
+private:
+    Pass pass_;
+};
+
+// Pass 6: samples -> pixels (cache interpolation or reference gathers, skin values, filter).
 class ResolvePass {
 public:
     ResolvePass(vk::Context& ctx, const Specialization& spec);

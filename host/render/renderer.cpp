@@ -34,7 +34,8 @@ struct Renderer::PerFrame {
     vk::Buffer requests, gather_list, pixel_buffer, counters, skin_tiles;
     vk::TexelBuffer cache_values;     // vec4 per cache entry
     vk::TexelBuffer reference_values; // reference mode: vec4 per sample and lobe
-    uint32_t reference_samples = 0;
+    vk::TexelBuffer skin_values;      // with skin: vec4 per sample
+    uint32_t reference_samples = 0, skin_samples = 0;
 };
 
 namespace {
@@ -113,6 +114,7 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         gather_ = std::make_unique<GatherPass>(ctx, spec_);
     }
     if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(ctx, spec_);
+    if (has_skin_) skin_shade_ = std::make_unique<SkinShadePass>(ctx, spec_);
     resolve_ = std::make_unique<ResolvePass>(ctx, spec_);
 }
 
@@ -131,7 +133,8 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                  {"pixels (56 bytes per pixel)", uint64_t(pixels) * sizeof(gpu::PixelOut)},
                  {"cache values (16 bytes per cache point)", uint64_t(std::max(entries, 1u)) * 16},
                  {"reference values (32 bytes per sample)",
-                  quality_.use_cache ? 0 : uint64_t(samples) * 32}};
+                  quality_.use_cache ? 0 : uint64_t(samples) * 32},
+                 {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0}};
     for (const auto& n : needs)
         if (n.bytes > limit)
             throw DeviceError("render: the " + std::string(n.what) + " need " +
@@ -181,6 +184,15 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                                                        VK_FORMAT_R32G32B32A32_SFLOAT,
                                                        "reference values", storage);
         f.reference_samples = ref_samples;
+    }
+    // Skin radiance per sample; a one-texel stand-in without skin (the resolve binds it).
+    const uint32_t skin_samples = has_skin_ ? samples : 1u;
+    if (skin_samples > f.skin_samples) {
+        f.skin_values = {};
+        f.skin_values = vk::TexelBuffer::allocate(ctx_, uint64_t(skin_samples) * 16,
+                                                  VK_FORMAT_R32G32B32A32_SFLOAT, "skin values",
+                                                  storage);
+        f.skin_samples = skin_samples;
     }
     if (!f.counters.valid())
         f.counters = vk::Buffer(ctx_, sizeof(gpu::RenderCounters), storage, vk::MemoryUse::Device,
@@ -271,6 +283,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     table_.set(gpu::kBindingSkinTiles, f.skin_tiles);
     table_.set(gpu::kBindingReferenceValues, f.reference_values.buffer);
     table_.set(gpu::kBindingReferenceTexel, f.reference_values.view);
+    table_.set(gpu::kBindingSkinValues, f.skin_values.buffer);
+    table_.set(gpu::kBindingSkinTexel, f.skin_values.view);
     visibility_->bind(table_);
     if (request_) {
         request_->bind(table_);
@@ -278,6 +292,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         gather_->bind(table_);
     }
     if (reference_) reference_->bind(table_);
+    if (skin_shade_) skin_shade_->bind(table_);
     resolve_->bind(table_);
     const auto t1 = clock::now();
 
@@ -296,7 +311,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         if (progress) progress(fraction);
     };
     // Visibility and requests; then the gather in chunks of the list (the host learns its
-    // length here), so long frames report progress; then the resolve.
+    // length here), so long frames report progress; then skin shading; then the resolve.
     const bool gathers = request_ && entries > 0;
     {
         vk::CommandBatch batch(ctx_, "visibility");
@@ -311,6 +326,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         run(batch);
     }
     report(0.1);
+    // Progress: visibility to 10%, the gathers to 90% (to 80% when skin shading follows).
+    const double gathers_end = skin_shade_ ? 0.8 : 0.9;
     uint32_t requested = 0;
     if (gathers) {
         gpu::GatherListHeader header{};
@@ -321,7 +338,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             vk::CommandBatch batch(ctx_, "gather");
             gather_->record(batch, first, std::min(chunk, requested - first));
             run(batch);
-            report(0.1 + 0.8 * double(std::min(requested, first + chunk)) / double(requested));
+            report(0.1 + (gathers_end - 0.1) * double(std::min(requested, first + chunk)) / double(requested));
         }
     }
     if (reference_ && has_hair_) {
@@ -331,7 +348,16 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             vk::CommandBatch batch(ctx_, "reference gather");
             reference_->record(batch, first, std::min(chunk, pairs - first));
             run(batch);
-            report(0.1 + 0.8 * double(std::min(pairs, first + chunk)) / double(pairs));
+            report(0.1 + (gathers_end - 0.1) * double(std::min(pairs, first + chunk)) / double(pairs));
+        }
+    }
+    if (skin_shade_) {
+        const uint32_t chunk = std::max<uint32_t>(65536, (samples + 7) / 8);
+        for (uint32_t first = 0; first < samples; first += chunk) {
+            vk::CommandBatch batch(ctx_, "skin shade");
+            skin_shade_->record(batch, first, std::min(chunk, samples - first));
+            run(batch);
+            report(0.8 + 0.1 * double(std::min(samples, first + chunk)) / double(samples));
         }
     }
     {

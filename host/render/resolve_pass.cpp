@@ -7,10 +7,13 @@ namespace fg::render {
 ResolvePass::ResolvePass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "resolve", "resolve",
             [&] {
-                auto b = gathering_bindings();
+                // Traces nothing: hair and the environment, no BVH.
+                auto b = hair_bindings();
+                for (auto e : environment_bindings()) b.push_back(e);
                 b.push_back(texel(gpu::kBindingSamplesTexel));
                 b.push_back(texel(gpu::kBindingCacheTexel));
                 b.push_back(texel(gpu::kBindingReferenceTexel));
+                b.push_back(texel(gpu::kBindingSkinTexel));
                 b.push_back(storage(gpu::kBindingPixels));
                 b.push_back(storage(gpu::kBindingCounters));
                 return b;

@@ -6,10 +6,7 @@
 #ifndef FG_HAIR_GATHER_GLSL
 #define FG_HAIR_GATHER_GLSL
 
-#define FG_ENVIRONMENT_PARAMS frame.environment
-#define FG_ENVIRONMENT_KIND ENVIRONMENT_KIND
-layout(constant_id = kSpecEnvironmentKind) const uint ENVIRONMENT_KIND = kEnvironmentSky;
-#include "lib/environment.glsl"
+#include "render_environment.glsl"
 #include "lib/lobes.glsl"
 #include "lib/volumetric_occlusion.glsl"
 #include "lib/bvh_skin.glsl"

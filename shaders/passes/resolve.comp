@@ -1,8 +1,9 @@
 #version 460
 // Pass 6: resolve. Per pixel, each sample becomes radiance: background from the environment,
-// skin from its own gathers, hair from the shading cache (two levels blended, DESIGN.md 1.6)
-// or, in reference mode, from gathers at the sample itself. A box filter over the pixel's
-// samples, summed in a fixed order: the image is the same bit for bit on any thread count.
+// skin from skin_shade's gathers, hair from the shading cache (two levels blended, DESIGN.md
+// 1.6) or, in reference mode, from gathers at the sample itself. No ray is traced here. A box
+// filter over the pixel's samples, summed in a fixed order: the image is the same bit for bit
+// on any thread count.
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -10,13 +11,13 @@
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "render_common.glsl"
 #include "hair_point.glsl"
-#include "hair_gather.glsl"
-#include "skin_shading.glsl"
+#include "render_environment.glsl"
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
 layout(set = 0, binding = kBindingCacheTexel) uniform samplerBuffer cache_values;
 layout(set = 0, binding = kBindingReferenceTexel) uniform samplerBuffer reference_values;
+layout(set = 0, binding = kBindingSkinTexel) uniform samplerBuffer skin_values;
 layout(scalar, set = 0, binding = kBindingPixels) writeonly buffer Pixels { PixelOut pixels[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 layout(push_constant, scalar) uniform Push { PassPush push; };
@@ -37,11 +38,10 @@ void main() {
 
     vec3 beauty = vec3(0.0), diffuse = vec3(0.0), specular = vec3(0.0);
     float depth = uintBitsToFloat(0x7f800000u); // +inf: nothing hit
-    uint covered = 0u, on_hair = 0u, on_skin = 0u;
+    uint covered = 0u, on_hair = 0u;
     uint side = uint(sqrt(float(frame.spp)) + 0.5);
     uint centre = (side / 2u) * side + side / 2u;
-    uint strand_id = 0xffffffffu;
-    uint64_t skin_rays = 0ul;
+    uint strand_id = 0xffffffffu, centre_points = 0u;
 
     uint resolved = 0u;
     for (uint k = 0u; k < frame.spp; ++k) {
@@ -58,8 +58,7 @@ void main() {
         float z = record_depth(record);
         depth = min(depth, z);
         if ((primitive & kPrimitiveSkinBit) != 0u) {
-            ++on_skin;
-            vec3 c = shade_skin(primitive & ~kPrimitiveSkinBit, dir, z, pixel, k, skin_rays);
+            vec3 c = HAS_SKIN ? texelFetch(skin_values, int(sample_index(pixel, k))).rgb : vec3(0.0);
             beauty += c;
             diffuse += c;
             continue;
@@ -68,7 +67,11 @@ void main() {
         ScreenSegment seg;
         vec4 hit = screen_segment(primitive, seg) ? segment_sample(seg, sp) : vec4(0.0);
         uint strand = texelFetch(point_strand, int(primitive)).x;
-        if (k == centre) strand_id = strand;
+        StrandCache c = strand_cache_of(strand);
+        if (k == centre) {
+            strand_id = strand;
+            centre_points = c.diffuse_tile != kNoTile ? c.n_d + 1u : 0u;
+        }
         vec3 ld, ls;
         if (REFERENCE) { // gathered per sample by reference_gather.comp
             uint pair = 2u * sample_index(pixel, k);
@@ -76,7 +79,6 @@ void main() {
             ls = HAS_SPECULAR ? texelFetch(reference_values, int(pair + 1u)).rgb : vec3(0.0);
         } else {
             float s = hair_s(primitive, hit.x);
-            StrandCache c = strand_cache_of(strand);
             ld = c.diffuse_tile != kNoTile ? cache_lookup(c.diffuse_tile, s, c.n_d, c.f_d) : vec3(0.0);
             ls = (HAS_SPECULAR && c.specular_tile != kNoTile)
                      ? cache_lookup(c.specular_tile, s, c.n_s, c.f_s) : vec3(0.0);
@@ -95,11 +97,9 @@ void main() {
     o.depth = depth;
     o.strand = strand_id;
     o.hair_coverage = float(on_hair) * inv;
-    o.cache_points = 0u;
+    o.cache_points = centre_points;
     pixels[index] = o;
 
     FG_COUNT(counters.hair_samples, on_hair);
     FG_COUNT(counters.resolved_samples, resolved);
-    FG_COUNT(counters.skin_samples, on_skin);
-    FG_COUNT(counters.skin_shading_rays, skin_rays);
 }

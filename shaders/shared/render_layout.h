@@ -9,7 +9,8 @@
 //   4 compact           requested cache points -> gather list (the host reads its count)
 //   5 gather            cone-shell gathers per listed point        -> cache values
 //     reference_gather  reference mode instead of 3-5: per sample and lobe -> reference values
-//   6 resolve           cache interpolation (two levels), skin shading, pixel filter -> image
+//     skin_shade        skin samples gather their own rays            -> skin values
+//   6 resolve           cache interpolation (two levels), skin values, pixel filter -> image
 //
 // A sample's visibility record packs view depth (float bits, positive so ordered as uint) in
 // the high word and the primitive in the low word, so atomicMin keeps the nearest hit and breaks
@@ -143,9 +144,9 @@ FG_CHECK_SIZE(GatherListHeader, 16);
 struct RenderCounters {
     uint64_t gather_rays;       // rays traced by the gather pass (by resolve in reference mode)
     uint64_t skipped_rays;      // rays whose volumetric transmittance made tracing pointless
-    uint64_t skin_shading_rays; // rays of the skin's own gathers
+    uint64_t skin_shading_rays; // rays of the skin's own gathers (skin_shade)
     uint64_t hair_samples;      // samples that hit hair
-    uint64_t skin_samples;      // samples that hit skin
+    uint64_t skin_samples;      // samples that hit skin (counted by skin_shade)
     uint64_t diffuse_gathered;  // cache entries gathered
     uint64_t specular_gathered;
     uint64_t resolved_samples;  // samples the resolve finished: must equal the frame's samples
@@ -155,6 +156,8 @@ FG_CONST uint kBindingCounters = 33; // storage RenderCounters
 FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it
 FG_CONST uint kBindingReferenceValues = 35; // storage vec4 per sample and lobe (reference mode)
 FG_CONST uint kBindingReferenceTexel = 36;  // the same buffer as texel RGBA32F (resolve reads)
+FG_CONST uint kBindingSkinValues = 37;      // storage vec4 per sample: skin radiance (skin_shade)
+FG_CONST uint kBindingSkinTexel = 38;       // the same buffer as texel RGBA32F (resolve reads)
 
 // Screen tiles of the skin's depth bound: hair wholly behind the skin of every tile it covers
 // is not rasterized at all (the back of a furball is half its segments).
@@ -168,7 +171,7 @@ struct PixelOut {
     vec3 specular;     // Ks * L_s
     uint strand;       // strand id at the pixel centre sample, 0xffffffff when none
     float hair_coverage; // fraction of samples on hair
-    uint cache_points;  // cache points the pixel's samples read (for the cache heat map)
+    uint cache_points;  // N + 1 diffuse cache points of the centre sample's strand, 0: none
 };
 FG_CHECK_SIZE(PixelOut, 56);
 

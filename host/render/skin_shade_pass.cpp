@@ -1,0 +1,22 @@
+// Pass 5b (shaders/passes/skin_shade.comp).
+#include "render/passes.h"
+#include "vk/command_batch.h"
+
+namespace fg::render {
+
+SkinShadePass::SkinShadePass(vk::Context& ctx, const Specialization& spec)
+    : pass_(ctx, "skin shade", "skin_shade",
+            [] {
+                auto b = gathering_bindings();
+                b.push_back(texel(gpu::kBindingSamplesTexel));
+                b.push_back(storage(gpu::kBindingSkinValues));
+                b.push_back(storage(gpu::kBindingCounters));
+                return b;
+            }(),
+            spec, uint32_t(sizeof(gpu::PassPush))) {}
+
+void SkinShadePass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const {
+    pass_.dispatch(batch, count, {first, 0, 0, 0}, true, "skin shade");
+}
+
+} // namespace fg::render

@@ -1,0 +1,41 @@
+#version 460
+// Pass 5b: skin shading. One invocation per camera sample; a skin sample gathers its own rays
+// (skin_shading.glsl) and leaves its radiance for the resolve. Kept out of the resolve's
+// per-pixel sample loop on purpose, like reference_gather.comp: lavapipe (Mesa 22.3) lost
+// invocations when BVH traversal ran inside that loop.
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
+#extension GL_EXT_shader_atomic_int64 : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#include "render_common.glsl"
+#include "hair_point.glsl"
+#include "hair_gather.glsl"
+#include "skin_shading.glsl"
+
+layout(local_size_x = kRenderGroupSize) in;
+layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
+layout(scalar, set = 0, binding = kBindingSkinValues) writeonly buffer SkinValues { vec4 skin_values[]; };
+layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
+layout(push_constant, scalar) uniform Push { PassPush push; };
+
+void main() {
+    // Samples [first_item, first_item + item_count), interleaved: skin is not spread evenly.
+    uint item = pass_item(push.pass_arg0);
+    if (item >= push.item_count) return;
+    uint index = push.first_item + item;
+    uvec2 record = texelFetch(sample_records, int(index)).xy;
+    uint primitive = record_primitive(record);
+    bool on_skin = primitive != kPrimitiveNone && (primitive & kPrimitiveSkinBit) != 0u;
+    uint64_t rays = 0ul;
+    if (on_skin) {
+        uint k = index % frame.spp;
+        uint pixel_index = index / frame.spp;
+        uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+        vec3 dir = camera_ray(sample_position(pixel, k));
+        vec3 c = shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, rays);
+        skin_values[index] = vec4(c, 1.0);
+    }
+    FG_COUNT(counters.skin_samples, on_skin ? 1u : 0u);
+    FG_COUNT(counters.skin_shading_rays, rays);
+}

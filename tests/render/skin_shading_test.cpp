@@ -1,0 +1,97 @@
+// Skin seen by the camera (shaders/passes/skin_shade.comp): bare flat skin under a constant
+// environment has a closed form, E / pi = L * 2 Int_0^1 mu T(0, mu) dmu, with T the fur
+// layer's transmittance from the skin upward (1 without occlusion). Every skin sample of a
+// real render through all passes, at spp 1 and 4.
+#include "image/environment.h"
+#include "model/volumetric_occlusion_ref.h"
+#include "render/render_fixture.h"
+#include "scene/procedural_skin.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace fg::test {
+namespace {
+
+class SkinShading : public GpuTest,
+                    public ::testing::WithParamInterface<uint32_t> {};
+
+// 2 Int_0^1 mu T(0, mu) dmu by the midpoint rule (error ~1e-9).
+double skin_irradiance_fraction(double density) {
+    const int n = 20000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double mu = (i + 0.5) / n;
+        sum += mu * model::volumetric_transmittance(0.0, mu, density);
+    }
+    return 2.0 * sum / n;
+}
+
+struct SkinStats {
+    double mean = 0.0, min = 1e30, max = -1e30;
+    uint64_t pixels = 0;
+};
+
+SkinStats skin_pixels(const render::Frame& f) {
+    SkinStats s;
+    double sum = 0.0;
+    for (const gpu::PixelOut& p : f.pixels) {
+        if (p.beauty.a < 1.0f || p.hair_coverage > 0.0f) continue;
+        sum += p.beauty.g;
+        s.min = std::min(s.min, double(p.beauty.g));
+        s.max = std::max(s.max, double(p.beauty.g));
+        ++s.pixels;
+    }
+    s.mean = s.pixels ? sum / double(s.pixels) : 0.0;
+    return s;
+}
+
+TEST_P(SkinShading, BareFlatSkinMatchesTheClosedForm) {
+    const uint32_t spp = GetParam();
+    // One short strand far outside the view: the frame is bare skin only.
+    scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
+    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {400.0f, 400.0f}, 2);
+    const float L = 2.0f, albedo = 0.4f;
+    auto t = make_test_scene(g, plane, image::constant_environment({L, L, L}), 1.0f);
+    t->scene.skin_albedo = {albedo, albedo, albedo};
+    t->quality.spp = spp;
+    t->quality.skin_rays = 16;
+    render::CameraDesc cam;
+    cam.eye = {0.0f, 3.0f, 4.0f};
+    cam.target = {0.0f, 0.0f, 0.0f};
+    cam.fov_y_degrees = 40.0f;
+    cam.width = 64;
+    cam.height = 48;
+
+    // No occlusion: every ray sees L, so each pixel is albedo * L up to float rounding (and a
+    // self-intersecting ray, skin acne, would darken a pixel: the minimum catches it).
+    t->scene.occlusion = {render::OcclusionMode::None, 0.0f, true};
+    {
+        render::Renderer r(ctx(), t->scene, t->quality);
+        const render::Frame f = r.render(cam);
+        const SkinStats s = skin_pixels(f);
+        ASSERT_EQ(s.pixels, uint64_t(cam.width) * cam.height);
+        EXPECT_NEAR(s.min, albedo * L, 1e-5);
+        EXPECT_NEAR(s.max, albedo * L, 1e-5);
+        EXPECT_EQ(f.stats.counters.skin_samples, uint64_t(cam.width) * cam.height * spp);
+        EXPECT_EQ(f.stats.counters.skin_shading_rays, uint64_t(cam.width) * cam.height * 16);
+    }
+    // The volumetric layer above bare skin (the model's limitation: it does not know the skin is
+    // bald). Mean over 3072 pixels of 16 stratified rays each: every ray's value lies in
+    // [0, albedo L], so the mean's standard deviation is at most albedo L / (2 sqrt(49152)),
+    // 0.23% of albedo L; 1% of albedo L is over 4 sigma (confidence above 99.99%).
+    for (float density : {0.5f, 2.0f}) {
+        t->scene.occlusion = {render::OcclusionMode::Volumetric, density, true};
+        render::Renderer r(ctx(), t->scene, t->quality);
+        const SkinStats s = skin_pixels(r.render(cam));
+        const double want = albedo * L * skin_irradiance_fraction(density);
+        std::printf("skin: spp %u density %.1f rendered %.5f closed form %.5f\n", spp, double(density),
+                    s.mean, want);
+        EXPECT_NEAR(s.mean, want, 0.01 * albedo * L) << "density " << density;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Spp, SkinShading, ::testing::Values(1u, 4u));
+
+} // namespace
+} // namespace fg::test
