@@ -15,6 +15,8 @@ find_package(glm REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# Only for the interactive viewer (furgather view); the batch renderer builds without it.
+find_package(glfw3 3.3 QUIET)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Warnings are errors in every build type; the flags live on one interface target so that

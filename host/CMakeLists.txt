@@ -29,6 +29,7 @@ add_library(furgather_core STATIC
     bvh/gpu_bvh.cpp
     cli/inspect_command.cpp
     cli/render_command.cpp
+    cli/render_flow.cpp
     cli/diff_command.cpp
     scene/file_bytes.cpp
     scene/groom_builder.cpp
@@ -95,5 +96,20 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE
 file(READ "${PROJECT_SOURCE_DIR}/scenes/furball.json" FURGATHER_FURBALL_JSON)
 configure_file(scene/furball_json.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/furball_json.cpp" @ONLY)
 
+# furgather view: the only code that opens a display, in its own library so that the batch
+# renderer (furgather_core) never links GLFW. Without GLFW the command says so and exits 2.
+set(FURGATHER_VIEWER_SOURCES viewer/view_command.cpp)
+if(glfw3_FOUND)
+    list(APPEND FURGATHER_VIEWER_SOURCES viewer/glfw_window.cpp viewer/swapchain.cpp
+        viewer/presenter.cpp viewer/orbit_camera.cpp viewer/view_controls.cpp
+        viewer/display_image.cpp viewer/view_script.cpp viewer/viewer.cpp)
+endif()
+add_library(furgather_viewer STATIC ${FURGATHER_VIEWER_SOURCES})
+target_link_libraries(furgather_viewer PUBLIC furgather_core PRIVATE furgather_warnings)
+if(glfw3_FOUND)
+    target_link_libraries(furgather_viewer PRIVATE glfw)
+    target_compile_definitions(furgather_viewer PRIVATE FURGATHER_HAVE_GLFW)
+endif()
+
 add_executable(furgather cli/main.cpp)
-target_link_libraries(furgather PRIVATE furgather_core furgather_warnings)
+target_link_libraries(furgather PRIVATE furgather_core furgather_viewer furgather_warnings)

@@ -15,6 +15,7 @@ add_executable(furgather_tests
     render/analytic_render_test.cpp
     render/cache_render_test.cpp
     render/render_cli_test.cpp
+    viewer/view_cli_test.cpp
     render/coherence_render_test.cpp
     render/reference_render_test.cpp
     render/occlusion_mode_test.cpp

@@ -5,6 +5,7 @@
 #include "cli/inspect_command.h"
 #include "cli/render_command.h"
 #include "core/error.h"
+#include "viewer/view_command.h"
 
 #include <cstdio>
 #include <cstring>
@@ -21,6 +22,9 @@ const char* kUsage =
     "  render [SCENE]       render a scene (default: the built-in furball) to OpenEXR and PNG;\n"
     "                       'furgather render --help' lists its options\n"
     "  diff A.exr REF.exr   relative RMSE, mean abs and max error of A against REF\n"
+    "  view [SCENE]         an interactive preview window, refined progressively; keys switch\n"
+    "                       channels and settings, P writes a screenshot and the camera's\n"
+    "                       scene JSON; 'furgather view --help' lists keys and options\n"
     "                       [--hair: fully hair-covered pixels only] [--alpha] [--threshold T]\n"
     "                       [--channels R,G,B]\n"
     "  devices              list Vulkan devices with their limits; * marks the one used\n"
@@ -44,7 +48,10 @@ int run(std::vector<std::string> args) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") {
-            std::fputs(command == "render" ? fg::cli::kRenderUsage : kUsage, stdout);
+            std::fputs(command == "render"  ? fg::cli::kRenderUsage
+                       : command == "view" ? fg::viewer::view_usage().c_str()
+                                           : kUsage,
+                       stdout);
             return 0;
         }
         if (a == "--version") {
@@ -69,6 +76,7 @@ int run(std::vector<std::string> args) {
         return fg::cli::devices_command(stdout);
     }
     if (command == "render") return fg::cli::render_command(rest, stdout, stderr);
+    if (command == "view") return fg::viewer::view_command(rest, stdout, stderr);
     if (command == "diff") return fg::cli::diff_command(rest, stdout);
     if (command == "inspect") {
         if (rest.size() > 1 || (rest.size() == 1 && rest[0].starts_with("-")))
@@ -87,7 +95,9 @@ int main(int argc, char** argv) {
         return run(std::vector<std::string>(argv + 1, argv + argc));
     } catch (const fg::UsageError& e) {
         std::fprintf(stderr, "furgather: %s\n\n%s", e.what(),
-                     g_command == "render" ? fg::cli::kRenderUsage : kUsage);
+                     g_command == "render"  ? fg::cli::kRenderUsage
+                     : g_command == "view" ? fg::viewer::view_usage().c_str()
+                                           : kUsage);
         return fg::kExitInput;
     } catch (const fg::InputError& e) {
         std::fprintf(stderr, "furgather: %s\n", e.what());

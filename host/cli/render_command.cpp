@@ -1,17 +1,12 @@
 #include "cli/render_command.h"
 
+#include "cli/render_flow.h"
 #include "core/error.h"
 #include "image/atomic_file.h"
-#include "image/exr_writer.h"
-#include "image/png_writer.h"
-#include "render/frame_image.h"
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
 #include "scene/closest_name.h"
-#include "scene/default_scene.h"
 #include "scene/overrides.h"
-#include "scene/scene_assets.h"
-#include "scene/scene_json.h"
 #include "vk/context.h"
 
 #include <array>
@@ -227,26 +222,6 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
                  double(s.peak_device_bytes) / (1024.0 * 1024.0), ctx.info().name.c_str());
 }
 
-image::ExrAttributes attributes_of(const scene::Scene& sc, const render::RenderSetup& setup,
-                                   const render::FrameStats& s, const vk::Context& ctx, int frame,
-                                   bool reference) {
-    image::ExrAttributes a;
-    a.strings["furgather/scene"] = sc.source;
-    a.strings["furgather/device"] = ctx.info().name;
-    a.strings["furgather/mode"] = reference ? "reference" : "cache";
-    a.ints["furgather/frame"] = frame;
-    a.ints["furgather/spp"] = int(setup.quality.spp);
-    a.ints["furgather/diffuseRays"] = int(setup.quality.diffuse_rays);
-    a.ints["furgather/specularRays"] = int(setup.quality.specular_rays);
-    a.floats["furgather/diffuseDensity"] = setup.quality.cache.diffuse_density_px;
-    a.floats["furgather/specularDensity"] = setup.quality.cache.specular_density_px;
-    a.ints["furgather/cache"] = setup.quality.use_cache ? 1 : 0;
-    a.floats["furgather/wallMs"] = float(s.wall_ms);
-    for (const auto& p : s.passes) a.floats["furgather/passMs/" + p.label] = float(p.milliseconds);
-    a.strings["furgather/raysTraced"] = std::to_string(s.counters.gather_rays);
-    return a;
-}
-
 } // namespace
 
 int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FILE* err) {
@@ -257,30 +232,15 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
         if (!args.quiet) std::fprintf(err, "furgather: %s\n", msg);
     };
 
-    scene::Scene sc;
-    if (args.scene) {
-        // The description only: assets load once, below, after the outputs are checked.
-        sc = scene::load_scene_description(*args.scene);
-    } else {
-        sc = scene::parse_scene_description(scene::default_scene_json(), std::filesystem::current_path(),
-                                            "built-in furball");
-    }
-    for (const auto& [k, v] : args.overrides) scene::apply_override(sc, k, v);
+    scene::Scene sc = scene_with_overrides(args.scene, args.overrides);
     int first = sc.camera.first_frame, last = sc.camera.last_frame;
     if (args.frames) std::tie(first, last) = *args.frames;
     const bool sequence = last > first;
     check_outputs(args, first, last, sequence);
 
     say("loading and preparing the scene");
-    scene::load_scene_assets(sc);
-    for (const std::string& w : sc.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
-    std::unique_ptr<render::RenderSetup> setup = render::make_render_setup(sc);
-    setup->quality.skin_rays = args.skin_rays;
-    if (args.reference) {
-        setup->quality.use_cache = false;
-        setup->quality.diffuse_rays = args.reference_rays;
-        setup->quality.specular_rays = setup->quality.specular_rays ? args.reference_rays : 0;
-    }
+    const ModeOptions mode{args.reference, args.reference_rays, args.skin_rays};
+    std::unique_ptr<render::RenderSetup> setup = prepare_render(sc, mode, err);
 
     vk::ContextOptions options;
     options.validation = args.validation;
@@ -306,16 +266,10 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
         if (ctx.validation_message_count() > 0)
             throw DeviceError(std::to_string(ctx.validation_message_count()) +
                               " Vulkan validation message(s) (see above)");
-        image::Image img = render::frame_to_image(frame);
-        const auto stats = image::write_exr(frame_path(args.output, f, sequence), img,
-                                            attributes_of(sc, *setup, frame.stats, ctx, f, args.reference));
-        if (stats.clamped)
-            std::fprintf(err, "warning: %zu samples beyond the half-float range were clamped\n",
-                         stats.clamped);
-        if (stats.nan_replaced)
-            std::fprintf(err, "warning: %zu NaN samples were written as 0 (a renderer bug: please report)\n",
-                         stats.nan_replaced);
-        if (args.preview) image::write_png(frame_path(*args.preview, f, sequence), img);
+        const std::optional<std::filesystem::path> preview =
+            args.preview ? std::optional(frame_path(*args.preview, f, sequence)) : std::nullopt;
+        write_frame_files(frame, frame_path(args.output, f, sequence), preview, sc, setup->quality,
+                          mode, ctx, f, err);
         if (!args.quiet) print_summary(err, frame.stats, ctx);
     }
     if (!args.quiet)

@@ -74,6 +74,12 @@ std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s) {
     r.hair = &setup->hair;
     r.skin = setup->skin.triangles.empty() ? nullptr : &setup->skin;
     r.environment = &setup->environment;
+    set_render_settings(s, *setup);
+    return setup;
+}
+
+void set_render_settings(const scene::Scene& s, RenderSetup& setup) {
+    RenderScene& r = setup.scene;
     r.skin_albedo = s.skin_material.albedo;
     const scene::HairMaterial& m = s.hair;
     HairMaterial& hm = r.hair_material;
@@ -94,7 +100,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s) {
     r.occlusion.density = s.occlusion.density;
     r.occlusion.skin = s.occlusion.skin;
 
-    Quality& q = setup->quality;
+    Quality& q = setup.quality;
     q.spp = s.render.spp;
     q.diffuse_rays = s.render.diffuse_rays;
     q.specular_rays = s.render.specular_rays;
@@ -103,7 +109,6 @@ std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s) {
     q.cache.specular_density_px = s.render.specular_density;
     q.cache.min_points = float(s.render.min_points);
     q.cache.max_points = float(s.render.max_points);
-    return setup;
 }
 
 CameraDesc camera_for_frame(const scene::Scene& s, int frame) {

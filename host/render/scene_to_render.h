@@ -24,6 +24,10 @@ struct RenderSetup {
 // Needs scene::load_scene_assets() first. Returned by pointer: RenderScene points into it.
 std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& scene);
 
+// The materials, occlusion and quality of `scene` into `setup`, leaving the loaded hair, skin
+// and environment alone: what the viewer re-runs when a key changes a setting.
+void set_render_settings(const scene::Scene& scene, RenderSetup& setup);
+
 // The GPU layout of prepared hair.
 HairArrays hair_arrays(const scene::PreparedHair& prepared);
 

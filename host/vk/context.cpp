@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 
 namespace fg::vk {
 namespace {
@@ -35,6 +36,16 @@ bool has_instance_extension(const char* name) {
     FG_VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr));
     std::vector<VkExtensionProperties> exts(n);
     FG_VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &n, exts.data()));
+    return std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) {
+        return std::strcmp(e.extensionName, name) == 0;
+    });
+}
+
+bool has_device_extension(VkPhysicalDevice pd, const char* name) {
+    uint32_t n = 0;
+    FG_VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr));
+    std::vector<VkExtensionProperties> exts(n);
+    FG_VK_CHECK(vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, exts.data()));
     return std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) {
         return std::strcmp(e.extensionName, name) == 0;
     });
@@ -71,7 +82,10 @@ std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
     return devices;
 }
 
-int compute_queue_family(VkPhysicalDevice pd) {
+using QueueFilter = std::function<bool(VkInstance, VkPhysicalDevice, uint32_t)>;
+
+int compute_queue_family(VkPhysicalDevice pd, VkInstance instance = VK_NULL_HANDLE,
+                         const QueueFilter& filter = {}) {
     uint32_t n = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
@@ -80,6 +94,7 @@ int compute_queue_family(VkPhysicalDevice pd) {
     int best = -1;
     for (uint32_t i = 0; i < n; ++i) {
         if (!(families[i].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
+        if (filter && !filter(instance, pd, i)) continue;
         if (best < 0 || !(families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) best = static_cast<int>(i);
     }
     return best;
@@ -205,6 +220,11 @@ Context::Context(const ContextOptions& options) : validation_(options.validation
     }
     debug_utils_ = has_instance_extension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (debug_utils_) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    for (const char* e : options.instance_extensions) {
+        if (!has_instance_extension(e))
+            throw DeviceError(std::string("the Vulkan loader does not offer ") + e, true);
+        extensions.push_back(e);
+    }
     if (validation_ && !debug_utils_)
         throw DeviceError("validation needs VK_EXT_debug_utils, which the loader does not offer");
 
@@ -242,7 +262,14 @@ Context::Context(const ContextOptions& options) : validation_(options.validation
         physical_ = pds[chosen];
         info_ = infos[chosen];
         vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
-        queue_family_ = static_cast<uint32_t>(compute_queue_family(physical_));
+        const int family = compute_queue_family(physical_, instance_, options.queue_family_filter);
+        if (family < 0)
+            throw DeviceError("device '" + info_.name + "' has no compute queue that can present "
+                              "to this display", true);
+        queue_family_ = static_cast<uint32_t>(family);
+        for (const char* e : options.device_extensions)
+            if (!has_device_extension(physical_, e))
+                throw DeviceError("device '" + info_.name + "' lacks " + e, true);
         {
             uint32_t n = 0;
             vkGetPhysicalDeviceQueueFamilyProperties(physical_, &n, nullptr);
@@ -268,6 +295,8 @@ Context::Context(const ContextOptions& options) : validation_(options.validation
         dci.pNext = &features2;
         dci.queueCreateInfoCount = 1;
         dci.pQueueCreateInfos = &qci;
+        dci.enabledExtensionCount = static_cast<uint32_t>(options.device_extensions.size());
+        dci.ppEnabledExtensionNames = options.device_extensions.data();
         FG_VK_CHECK(vkCreateDevice(physical_, &dci, nullptr, &device_));
         vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -19,6 +20,14 @@ struct ContextOptions {
     // severity is printed and counted (validation_message_count()).
     bool validation = false;
     bool print_device = false; // one line on stderr naming the chosen device
+    // For the viewer only (the batch renderer leaves these empty and stays headless): instance
+    // extensions a window system needs (glfwGetRequiredInstanceExtensions), device extensions
+    // (VK_KHR_swapchain), and a further condition on the queue family, e.g. "can present".
+    // A device that has no such family or lacks an extension cannot be chosen: DeviceError
+    // with no_device set (exit 2).
+    std::vector<const char*> instance_extensions;
+    std::vector<const char*> device_extensions;
+    std::function<bool(VkInstance, VkPhysicalDevice, uint32_t family)> queue_family_filter;
 };
 
 struct DeviceInfo {

@@ -1,0 +1,86 @@
+#include "cli/render_flow.h"
+
+#include "image/exr_writer.h"
+#include "image/png_writer.h"
+#include "render/frame_image.h"
+#include "scene/default_scene.h"
+#include "scene/overrides.h"
+#include "scene/scene_assets.h"
+#include "scene/scene_json.h"
+#include "vk/context.h"
+
+namespace fg::cli {
+namespace {
+
+image::ExrAttributes attributes_of(const scene::Scene& sc, const render::Quality& q,
+                                   const render::FrameStats& s, const vk::Context& ctx, int frame,
+                                   bool reference) {
+    image::ExrAttributes a;
+    a.strings["furgather/scene"] = sc.source;
+    a.strings["furgather/device"] = ctx.info().name;
+    a.strings["furgather/mode"] = reference ? "reference" : "cache";
+    a.ints["furgather/frame"] = frame;
+    a.ints["furgather/spp"] = int(q.spp);
+    a.ints["furgather/diffuseRays"] = int(q.diffuse_rays);
+    a.ints["furgather/specularRays"] = int(q.specular_rays);
+    a.floats["furgather/diffuseDensity"] = q.cache.diffuse_density_px;
+    a.floats["furgather/specularDensity"] = q.cache.specular_density_px;
+    a.ints["furgather/cache"] = q.use_cache ? 1 : 0;
+    a.floats["furgather/wallMs"] = float(s.wall_ms);
+    for (const auto& p : s.passes) a.floats["furgather/passMs/" + p.label] = float(p.milliseconds);
+    a.strings["furgather/raysTraced"] = std::to_string(s.counters.gather_rays);
+    return a;
+}
+
+} // namespace
+
+scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& file,
+                                  const std::vector<std::pair<std::string, std::string>>& overrides) {
+    scene::Scene sc;
+    if (file) {
+        // The description only: assets load once, in prepare_render, after the outputs are checked.
+        sc = scene::load_scene_description(*file);
+    } else {
+        sc = scene::parse_scene_description(scene::default_scene_json(), std::filesystem::current_path(),
+                                            "built-in furball");
+    }
+    for (const auto& [k, v] : overrides) scene::apply_override(sc, k, v);
+    return sc;
+}
+
+void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::RenderSetup& setup) {
+    render::set_render_settings(sc, setup);
+    setup.quality.skin_rays = mode.skin_rays;
+    if (mode.reference) {
+        setup.quality.use_cache = false;
+        setup.quality.diffuse_rays = mode.reference_rays;
+        setup.quality.specular_rays = setup.quality.specular_rays ? mode.reference_rays : 0;
+    }
+}
+
+std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const ModeOptions& mode,
+                                                    std::FILE* err) {
+    scene::load_scene_assets(sc);
+    for (const std::string& w : sc.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
+    std::unique_ptr<render::RenderSetup> setup = render::make_render_setup(sc);
+    apply_settings(sc, mode, *setup);
+    return setup;
+}
+
+void write_frame_files(const render::Frame& frame, const std::filesystem::path& exr,
+                       const std::optional<std::filesystem::path>& png, const scene::Scene& sc,
+                       const render::Quality& quality, const ModeOptions& mode,
+                       const vk::Context& ctx, int frame_number, std::FILE* err) {
+    image::Image img = render::frame_to_image(frame);
+    const auto stats =
+        image::write_exr(exr, img, attributes_of(sc, quality, frame.stats, ctx, frame_number, mode.reference));
+    if (stats.clamped)
+        std::fprintf(err, "warning: %zu samples beyond the half-float range were clamped\n",
+                     stats.clamped);
+    if (stats.nan_replaced)
+        std::fprintf(err, "warning: %zu NaN samples were written as 0 (a renderer bug: please report)\n",
+                     stats.nan_replaced);
+    if (png) image::write_png(*png, img);
+}
+
+} // namespace fg::cli
