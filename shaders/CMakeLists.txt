@@ -35,4 +35,7 @@ furgather_shader(NAME test_lobe_math_eval SOURCE tests/lobe_math_eval.comp TEST)
 furgather_shader(NAME test_frame_eval SOURCE tests/frame_eval.comp TEST)
 furgather_shader(NAME test_strand_samples_eval SOURCE tests/strand_samples_eval.comp TEST)
 
+# --- volumetric occlusion (shaders/lib/volumetric_occlusion.glsl) ---
+furgather_shader(NAME test_occlusion_eval SOURCE tests/occlusion_eval.comp TEST)
+
 furgather_shader_targets()

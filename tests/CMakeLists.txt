@@ -90,3 +90,26 @@ if(embree_FOUND)
     target_compile_definitions(furgather_bench_embree PRIVATE
         FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
+
+# The stress suite (tests/stress, issue 6): fuzzed scenes, scale and precision, corrupt inputs,
+# GPU float against the double references. Its own program, so the ordinary tests stay quick to
+# run by hand; ctest runs it with the rest under the label "stress" (ctest -L stress), within
+# a budget of about 4 minutes on 2 cores (docs/renderer.md, "Numerical stability").
+add_executable(furgather_stress_tests
+    stress/scene_fuzzer.cpp
+    stress/frame_checks.cpp
+    stress/render_fuzz_test.cpp
+    stress/scale_test.cpp
+    stress/occlusion_precision_test.cpp
+    stress/lobe_precision_test.cpp
+    stress/environment_stress_test.cpp
+    render/render_fixture.cpp
+    gpu.cpp
+    test_main.cpp
+)
+target_link_libraries(furgather_stress_tests PRIVATE furgather_core furgather_warnings GTest::gtest)
+target_include_directories(furgather_stress_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+furgather_embed_shaders(furgather_stress_tests TEST)
+gtest_discover_tests(furgather_stress_tests
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600 LABELS stress)
