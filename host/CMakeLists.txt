@@ -28,6 +28,7 @@ add_library(furgather_core STATIC
     bvh/bvh_pack.cpp
     bvh/gpu_bvh.cpp
     cli/inspect_command.cpp
+    cli/render_stats.cpp
     cli/render_command.cpp
     cli/render_flow.cpp
     cli/diff_command.cpp

@@ -1,6 +1,7 @@
 #include "cli/render_command.h"
 
 #include "cli/render_flow.h"
+#include "cli/render_stats.h"
 #include "core/error.h"
 #include "image/atomic_file.h"
 #include "render/renderer.h"
@@ -35,6 +36,11 @@ const char* const kRenderUsage =
     "  --skin-rays N         skin gather rays per pixel (default 16)\n"
     "  --validation          run with the Vulkan validation layers (slow)\n"
     "  --quiet               no progress or summary on stderr\n"
+    "  --stats PATH          also a JSON file (a name ending in .json) of each frame's settings,\n"
+    "                        wall and per-pass GPU times and counters, for tools/bench\n"
+    "  --random-rays         each shading point draws its own rays, salted by the frame number,\n"
+    "                        instead of its strand's canonical set: an independent estimate\n"
+    "                        (two references differing only in this measure their noise)\n"
     "  render settings, as in the scene file: --spp N (a square: 1, 4, 9, .., 256),\n"
     "  --diffuse-rays N, --specular-rays N,\n"
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
@@ -56,6 +62,8 @@ struct RenderArgs {
     uint32_t skin_rays = 16;
     bool validation = false;
     bool quiet = false;
+    std::optional<std::filesystem::path> stats;
+    bool random_rays = false;
     std::vector<std::pair<std::string, std::string>> overrides;
 };
 
@@ -72,9 +80,9 @@ std::filesystem::path frame_path(const std::filesystem::path& base, int frame, b
 constexpr int kMaxFrame = 1'000'000;
 
 // The render command's own flags; with the override keys, what "did you mean" chooses from.
-constexpr std::array<std::string_view, 9> kFlags = {
+constexpr std::array<std::string_view, 11> kFlags = {
     "output", "preview", "frames", "reference", "reference-rays", "skin-rays", "validation",
-    "quiet", "help"};
+    "quiet", "help", "stats", "random-rays"};
 
 [[noreturn]] void unknown_option(const std::string& arg) {
     std::vector<std::string_view> known(kFlags.begin(), kFlags.end());
@@ -142,6 +150,8 @@ RenderArgs parse(const std::vector<std::string>& args) {
         if (a == "-o" || a == "--output") r.output = value(i);
         else if (a == "--preview") r.preview = value(i);
         else if (a == "--quiet") r.quiet = true;
+        else if (a == "--stats") r.stats = value(i);
+        else if (a == "--random-rays") r.random_rays = true;
         else if (a == "--validation") r.validation = true;
         else if (a == "--reference") r.reference = true;
         else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
@@ -168,6 +178,9 @@ RenderArgs parse(const std::vector<std::string>& args) {
     if (r.preview && !has_extension(*r.preview, ".png"))
         throw UsageError("--preview: the preview is a PNG and its name must end in .png, got '" +
                          r.preview->string() + "'");
+    if (r.stats && !has_extension(*r.stats, ".json"))
+        throw UsageError("--stats: the statistics are JSON and their name must end in .json, got '" +
+                         r.stats->string() + "'");
     return r;
 }
 
@@ -177,6 +190,7 @@ RenderArgs parse(const std::vector<std::string>& args) {
 void check_outputs(const RenderArgs& args, int first, int last, bool sequence) {
     std::vector<std::filesystem::path> bases{args.output};
     if (args.preview) bases.push_back(*args.preview);
+    if (args.stats) image::check_writable(*args.stats); // one file for all frames
     for (const auto& base : bases) {
         image::check_writable(frame_path(base, first, sequence));
         for (int f = first + 1; sequence && f <= last; ++f) {
@@ -242,6 +256,9 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     const ModeOptions mode{args.reference, args.reference_rays, args.skin_rays};
     std::unique_ptr<render::RenderSetup> setup = prepare_render(sc, mode, err);
 
+    if (args.random_rays) setup->quality.random_rays_per_frame = true;
+    std::vector<FrameRecord> records;
+
     vk::ContextOptions options;
     options.validation = args.validation;
     options.print_device = !args.quiet;
@@ -271,7 +288,12 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
         write_frame_files(frame, frame_path(args.output, f, sequence), preview, sc, setup->quality,
                           mode, ctx, f, err);
         if (!args.quiet) print_summary(err, frame.stats, ctx);
+        records.push_back({f, frame.stats});
     }
+    if (args.stats)
+        write_render_stats(*args.stats, sc, setup->quality,
+                           {ctx.info().name, args.reference, args.random_rays, args.skin_rays},
+                           records);
     if (!args.quiet)
         std::fprintf(err, "furgather: wrote %s%s%s in %.2f s\n",
                      frame_path(args.output, first, sequence).c_str(), sequence ? " .. " : "",

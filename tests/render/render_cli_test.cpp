@@ -14,6 +14,7 @@
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -128,6 +129,10 @@ TEST_F(RenderCli, BadInputExitsWithTwoTheMessageAndNoFile) {
         {"-o " + (out_ / "nowhere" / "x.exr").string(),
          "x.exr: cannot write: directory '" + (out_ / "nowhere").string() + "' does not exist",
          false},
+        {"--stats " + (out_ / "x.txt").string(),
+         "--stats: the statistics are JSON and their name must end in .json"},
+        // The EXR and the preview could be written, the statistics not: none is.
+        {"--stats " + (out_ / "nowhere" / "x.json").string(), "x.json: cannot write: directory"},
         // The EXR could be written, the preview not: neither is.
         {"-o " + (out_ / "x.exr").string() + " --preview " + (out_ / "nowhere" / "x.png").string(),
          "x.png: cannot write: directory", false},
@@ -335,6 +340,97 @@ TEST_F(RenderCli, SummaryNamesEveryPassRaysCachePointsAndMemory) {
     for (const std::string& w : want)
         EXPECT_NE(r.output.find(w), std::string::npos) << "missing '" << w << "' in:\n" << r.output;
     EXPECT_EQ(names_in(out_), std::set<std::string>{"one.exr"});
+}
+
+// --stats writes what the EXR header and the summary say, in JSON: the same settings, the
+// same per-pass times (the header stores them as float), the same ray count.
+TEST_F(RenderCli, StatsFileHoldsTheSettingsTimesAndCountersOfTheHeader) {
+    const fs::path exr = out_ / "one.exr", json = out_ / "one.json";
+    const RunResult r = render("--quiet -o " + exr.string() + " --stats " + json.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(names_in(out_), (std::set<std::string>{"one.exr", "one.json"}));
+    std::ifstream is(json);
+    const nlohmann::json doc = nlohmann::json::parse(is);
+    const auto& s = doc.at("settings");
+    EXPECT_EQ(s.at("spp"), 1);
+    EXPECT_EQ(s.at("diffuse_rays"), 4);
+    EXPECT_EQ(s.at("skin_rays"), 4);
+    EXPECT_EQ(s.at("resolution"), nlohmann::json::array({32, 24}));
+    EXPECT_EQ(s.at("mode"), "cache");
+    EXPECT_EQ(s.at("random_rays"), false);
+    ASSERT_EQ(doc.at("frames").size(), 1u);
+    const auto& f = doc.at("frames")[0];
+
+    Imf::InputFile file(exr.c_str());
+    const Imf::Header& h = file.header();
+    std::size_t passes = 0;
+    for (auto it = h.begin(); it != h.end(); ++it) {
+        const std::string name = it.name();
+        if (!name.starts_with("furgather/passMs/")) continue;
+        ++passes;
+        const auto* ms = dynamic_cast<const Imf::FloatAttribute*>(&it.attribute());
+        ASSERT_NE(ms, nullptr) << name;
+        ASSERT_TRUE(f.at("pass_ms").contains(name.substr(17))) << name;
+        EXPECT_FLOAT_EQ(float(f.at("pass_ms").at(name.substr(17)).get<double>()), ms->value()) << name;
+    }
+    EXPECT_EQ(f.at("pass_ms").size(), passes);
+    EXPECT_GE(passes, 3u);
+    const auto* wall = h.findTypedAttribute<Imf::FloatAttribute>("furgather/wallMs");
+    ASSERT_NE(wall, nullptr);
+    EXPECT_FLOAT_EQ(float(f.at("wall_ms").get<double>()), wall->value());
+    const auto* rays = h.findTypedAttribute<Imf::StringAttribute>("furgather/raysTraced");
+    ASSERT_NE(rays, nullptr);
+    EXPECT_EQ(std::to_string(f.at("gather_rays").get<uint64_t>()), rays->value());
+    EXPECT_GT(f.at("gather_rays").get<uint64_t>(), 0u);
+    EXPECT_LE(f.at("hair_samples").get<uint64_t>() + f.at("skin_samples").get<uint64_t>(),
+              32u * 24u);
+    EXPECT_GT(f.at("cache_points_requested").get<uint64_t>(), 0u);
+}
+
+// --random-rays draws other rays: the same reference render with and without it differs on
+// the hair (two independent estimates; tools/bench measures a reference's noise this way) and
+// nowhere else (the skin's own gathers and the sky are unchanged).
+TEST_F(RenderCli, RandomRaysChangeTheReferenceEstimate) {
+    std::vector<std::vector<float>> beauty, coverage;
+    for (const char* extra : {"", " --random-rays"}) {
+        const fs::path exr = out_ / (std::string(extra).empty() ? "a.exr" : "b.exr");
+        const fs::path json = out_ / "s.json";
+        const RunResult r =
+            render("--quiet --reference --reference-rays 4 -o " + exr.string() + " --stats " +
+                   json.string() + extra);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        std::ifstream is(json);
+        EXPECT_EQ(nlohmann::json::parse(is).at("settings").at("random_rays"), *extra != 0);
+        Imf::InputFile file(exr.c_str());
+        const Imath::Box2i dw = file.header().dataWindow();
+        const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+        std::vector<float> g(std::size_t(w) * std::size_t(h)), c(g.size());
+        Imf::FrameBuffer fb;
+        fb.insert("G", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(g.data()), sizeof(float),
+                                  sizeof(float) * std::size_t(w)));
+        fb.insert("hairCoverage", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(c.data()),
+                                             sizeof(float), sizeof(float) * std::size_t(w)));
+        file.setFrameBuffer(fb);
+        file.readPixels(dw.min.y, dw.max.y);
+        beauty.push_back(std::move(g));
+        coverage.push_back(std::move(c));
+    }
+    std::size_t hair = 0, changed = 0, changed_without_hair = 0;
+    for (std::size_t i = 0; i < beauty[0].size(); ++i) {
+        EXPECT_EQ(coverage[0][i], coverage[1][i]) << "pixel " << i << ": the geometry moved";
+        const bool differs = beauty[0][i] != beauty[1][i];
+        if (coverage[0][i] > 0.0f) {
+            ++hair;
+            changed += differs;
+        } else {
+            changed_without_hair += differs;
+        }
+    }
+    // 4 rays per lobe under a varying sky: a hair pixel keeps its value only if every one of
+    // its samples' new rays lands on the same half-float, which a handful of pixels might.
+    ASSERT_GT(hair, 20u) << "too little hair in the frame for the test";
+    EXPECT_GE(changed, hair * 9 / 10) << changed << " of " << hair << " hair pixels changed";
+    EXPECT_EQ(changed_without_hair, 0u);
 }
 
 } // namespace

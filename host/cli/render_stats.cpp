@@ -1,0 +1,90 @@
+#include "cli/render_stats.h"
+
+#include "core/error.h"
+#include "image/atomic_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace fg::cli {
+namespace {
+
+const char* occlusion_name(scene::OcclusionMode m) {
+    switch (m) {
+    case scene::OcclusionMode::Volumetric: return "volumetric";
+    case scene::OcclusionMode::Raytraced: return "raytraced";
+    case scene::OcclusionMode::None: return "none";
+    }
+    return "?";
+}
+
+nlohmann::json frame_json(const FrameRecord& f) {
+    const render::FrameStats& s = f.stats;
+    nlohmann::json passes = nlohmann::json::object();
+    double gpu_total = 0.0;
+    for (const auto& p : s.passes) {
+        passes[p.label] = p.milliseconds;
+        gpu_total += p.milliseconds;
+    }
+    const auto& c = s.counters;
+    return {{"frame", f.frame},
+            {"wall_ms", s.wall_ms},
+            {"plan_ms", s.plan_ms},
+            {"gpu_ms", gpu_total},
+            {"pass_ms", passes},
+            {"gather_rays", c.gather_rays},
+            {"skin_shading_rays", c.skin_shading_rays},
+            {"skipped_rays", c.skipped_rays},
+            {"hair_samples", c.hair_samples},
+            {"skin_samples", c.skin_samples},
+            {"diffuse_gathered", c.diffuse_gathered},
+            {"specular_gathered", c.specular_gathered},
+            {"cache_points_allocated", uint64_t(s.diffuse_entries) + s.specular_entries},
+            {"cache_points_requested", s.requested_entries},
+            {"strands", s.strands},
+            {"culled_strands", s.culled_strands},
+            {"peak_device_bytes", s.peak_device_bytes},
+            {"skin_pass", s.skin_pass},
+            {"specular_pass", s.specular},
+            {"gather_pass", s.gather_pass}};
+}
+
+} // namespace
+
+void write_render_stats(const std::filesystem::path& path, const scene::Scene& sc,
+                        const render::Quality& q, const StatsRun& run,
+                        const std::vector<FrameRecord>& frames) {
+    nlohmann::json settings = {
+        {"scene", sc.source},
+        {"mode", run.reference ? "reference" : "cache"},
+        {"resolution", {sc.camera.resolution.x, sc.camera.resolution.y}},
+        {"spp", q.spp},
+        {"diffuse_rays", q.diffuse_rays},
+        {"specular_rays", q.specular_rays},
+        {"skin_rays", run.skin_rays},
+        {"diffuse_density", q.cache.diffuse_density_px},
+        {"specular_density", q.cache.specular_density_px},
+        {"min_points", q.cache.min_points},
+        {"max_points", q.cache.max_points},
+        {"cache", q.use_cache},
+        {"random_rays", run.random_rays},
+        {"occlusion", occlusion_name(sc.occlusion.mode)},
+        {"skin_occlusion", sc.occlusion.skin},
+        {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},
+        {"diffuse_importance", sc.hair.diffuse_importance},
+        {"specular_importance", sc.hair.specular_importance}};
+    nlohmann::json doc = {{"furgather_stats", 1}, {"device", run.device}, {"settings", settings},
+                          {"frames", nlohmann::json::array()}};
+    for (const FrameRecord& f : frames) doc["frames"].push_back(frame_json(f));
+
+    image::AtomicFile file(path);
+    {
+        std::ofstream os(file.temp_path());
+        os << doc.dump(2) << '\n';
+        if (!os.flush()) throw InputError(path.string() + ": cannot write the statistics");
+    }
+    file.commit();
+}
+
+} // namespace fg::cli

@@ -1,0 +1,30 @@
+#pragma once
+// `furgather render --stats PATH.json`: the settings, timings and counters of each rendered
+// frame in a machine-readable file (tools/bench reads it), written complete or not at all.
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fg::cli {
+
+struct StatsRun {
+    std::string device;
+    bool reference = false;
+    bool random_rays = false;
+    uint32_t skin_rays = 0;
+};
+
+struct FrameRecord {
+    int frame = 0;
+    render::FrameStats stats;
+};
+
+// Writes `path` atomically (image/atomic_file.h); throws InputError naming the file.
+void write_render_stats(const std::filesystem::path& path, const scene::Scene& sc,
+                        const render::Quality& quality, const StatsRun& run,
+                        const std::vector<FrameRecord>& frames);
+
+} // namespace fg::cli
