@@ -23,8 +23,9 @@ std::string format_float(float v) {
 }
 
 void check_scale(const std::string& source, float intensity, float rotation_degrees) {
-    if (!std::isfinite(intensity) || intensity < 0.0f)
-        throw InputError(source + ": environment intensity must be finite and >= 0, got " +
+    if (!(intensity >= 0.0f && intensity <= kMaxEnvironmentIntensity))
+        throw InputError(source + ": environment intensity must be in [0, " +
+                         format_float(kMaxEnvironmentIntensity) + "], got " +
                          format_float(intensity));
     if (!std::isfinite(rotation_degrees))
         throw InputError(source + ": environment rotation must be finite, got " +
@@ -33,8 +34,9 @@ void check_scale(const std::string& source, float intensity, float rotation_degr
 
 void check_color(const std::string& source, const char* what, glm::vec3 c) {
     for (int i = 0; i < 3; ++i)
-        if (!std::isfinite(c[i]) || c[i] < 0.0f)
-            throw InputError(source + ": " + what + " must be finite and >= 0, got (" +
+        if (!(c[i] >= 0.0f && c[i] <= kMaxEnvironmentRadiance))
+            throw InputError(source + ": " + what + " must be in [0, " +
+                             format_float(kMaxEnvironmentRadiance) + "], got (" +
                              format_float(c.x) + ", " + format_float(c.y) + ", " +
                              format_float(c.z) + ")");
 }

@@ -26,6 +26,9 @@ enum class EnvironmentKind { Constant, Sky, Map };
 // Radiance no real map needs (the sun in a linear HDR is around 1e5); values above it are
 // corrupt data and would only produce fireflies.
 inline constexpr float kMaxEnvironmentRadiance = 1e6f;
+// With it, no lookup exceeds 1e12, so sums of thousands of rays stay far inside float's range
+// (the scene format's limits, docs/scene-format.md, are the same).
+inline constexpr float kMaxEnvironmentIntensity = 1e6f;
 
 struct SkyColors {
     glm::vec3 zenith{0.35f, 0.55f, 1.0f};
@@ -61,8 +64,8 @@ struct Environment {
     glm::vec3 mean_radiance() const { return mean_texel * intensity; }
 };
 
-// intensity must be finite and >= 0, rotation finite, colours finite and >= 0: fg::InputError
-// naming `source` otherwise.
+// intensity must be in [0, kMaxEnvironmentIntensity], rotation finite, colours in
+// [0, kMaxEnvironmentRadiance]: fg::InputError naming `source` otherwise.
 Environment constant_environment(glm::vec3 radiance, float intensity = 1.0f);
 Environment sky_environment(const SkyColors& colors = {}, float intensity = 1.0f);
 // From the R, G, B channels of `map` (other channels ignored); fg::InputError naming

@@ -224,8 +224,19 @@ TEST(Environment, MapStatistics) {
 }
 
 TEST(Environment, BadParametersAndFilesAreInputErrors) {
-    EXPECT_NE(message_of([] { image::constant_environment({1, 1, 1}, -1.0f); }).find("intensity must be finite and >= 0"),
+    EXPECT_NE(message_of([] { image::constant_environment({1, 1, 1}, -1.0f); }).find("intensity must be in [0, 1e+06], got -1"),
               std::string::npos);
+    // Past the documented ranges a lookup could overflow float once summed over rays: colour and
+    // intensity are refused like a scene file's (NaN too), never passed on to the GPU.
+    EXPECT_NE(message_of([] { image::constant_environment({1, 1, 1}, 2e6f); }).find("intensity must be in [0, 1e+06], got 2e+06"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { image::constant_environment({1, 1, 1}, std::nanf("")); }).find("intensity"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { image::constant_environment({1e30f, 1, 1}); }).find("colour must be in [0, 1e+06], got (1e+30, 1, 1)"),
+              std::string::npos);
+    EXPECT_NE(message_of([] { image::sky_environment({{1, 1, std::numeric_limits<float>::infinity()}, {1, 1, 1}, {1, 1, 1}}); }).find("zenith"),
+              std::string::npos);
+    EXPECT_NO_THROW(image::constant_environment({1e6f, 0, 1}, 1e6f));
     EXPECT_NE(message_of([] { image::sky_environment({{1, 1, 1}, {1, -1, 1}, {1, 1, 1}}); }).find("horizon"),
               std::string::npos);
     const Image rgb = rgb_image(2, 1, [](int, int) { return glm::vec3(1); });
