@@ -82,6 +82,7 @@ ExrWriteStats write_exr(const std::filesystem::path& path, const Image& image,
     Imf::FrameBuffer frame;
     const std::size_t row_samples = std::size_t(image.width);
     for (const Channel& c : image.channels) {
+        const std::size_t clamped_before = stats.clamped, nan_before = stats.nan_replaced;
         auto plane = std::make_unique<Plane>();
         char* base = nullptr;
         Imf::PixelType type = Imf::FLOAT;
@@ -119,6 +120,9 @@ ExrWriteStats write_exr(const std::filesystem::path& path, const Image& image,
         header.channels().insert(c.name, Imf::Channel(type));
         frame.insert(c.name, Imf::Slice(type, base, stride, stride * row_samples));
         planes.push_back(std::move(plane));
+        if (stats.clamped != clamped_before || stats.nan_replaced != nan_before)
+            stats.channels.push_back(
+                {c.name, stats.clamped - clamped_before, stats.nan_replaced - nan_before});
     }
 
     AtomicFile out(path);
@@ -137,6 +141,27 @@ ExrWriteStats write_exr(const std::filesystem::path& path, const Image& image,
     }
     out.commit();
     return stats;
+}
+
+} // namespace fg::image
+
+namespace fg::image {
+
+std::vector<std::string> exr_write_warnings(const std::filesystem::path& path,
+                                            const ExrWriteStats& stats) {
+    std::vector<std::string> lines;
+    auto samples = [](std::size_t n) { return std::to_string(n) + (n == 1 ? " sample" : " samples"); };
+    for (const ExrWriteStats::ChannelCount& c : stats.channels) {
+        const std::string head = "warning: " + path.string() + ": channel " + c.channel + ": ";
+        if (c.clamped)
+            lines.push_back(head + samples(c.clamped) + " beyond the half-float range (+-65504) " +
+                            (c.clamped == 1 ? "was" : "were") + " clamped");
+        if (c.nan_replaced)
+            lines.push_back(head + samples(c.nan_replaced) + " NaN " +
+                            (c.nan_replaced == 1 ? "was" : "were") +
+                            " written as 0 (a renderer bug: please report)");
+    }
+    return lines;
 }
 
 } // namespace fg::image

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fg::image {
 
@@ -13,7 +15,17 @@ namespace fg::image {
 struct ExrWriteStats {
     std::size_t clamped = 0;      // half samples beyond +-65504 (Inf included), written as +-65504
     std::size_t nan_replaced = 0; // NaN samples (any float type), written as 0
+    struct ChannelCount {
+        std::string channel;
+        std::size_t clamped = 0, nan_replaced = 0;
+    };
+    std::vector<ChannelCount> channels; // those with anything clamped or replaced, file order
 };
+
+// One line per channel that had samples changed, naming the file and the channel:
+// "warning: out.exr: channel R: 3 samples beyond the half-float range (+-65504) were clamped".
+std::vector<std::string> exr_write_warnings(const std::filesystem::path& path,
+                                            const ExrWriteStats& stats);
 
 // Writes `image` to `path`. Float channels keep +-Inf (Z uses +inf for "no hit"); half
 // channels clamp to the half range instead of overflowing to Inf. Throws fg::InputError naming

@@ -140,6 +140,13 @@ TEST(Exr, HalfOverflowClampsAndNanIsReplacedAndCounted) {
     const auto stats = image::write_exr(dir / "x.exr", img);
     EXPECT_EQ(stats.clamped, 3u);       // 1e5, -1e5, +inf in the half channel
     EXPECT_EQ(stats.nan_replaced, 2u);  // one in each channel
+    // The warnings name the file and each channel, with its count.
+    const std::vector<std::string> warnings = image::exr_write_warnings(dir / "x.exr", stats);
+    const std::string file = (dir / "x.exr").string();
+    EXPECT_EQ(warnings, (std::vector<std::string>{
+                            "warning: " + file + ": channel R: 3 samples beyond the half-float range (+-65504) were clamped",
+                            "warning: " + file + ": channel R: 1 sample NaN was written as 0 (a renderer bug: please report)",
+                            "warning: " + file + ": channel Z: 1 sample NaN was written as 0 (a renderer bug: please report)"}));
     const Image back = image::read_exr(dir / "x.exr");
     EXPECT_EQ(back.values("R"), (std::vector<float>{65504.0f, -65504.0f, 65504.0f, 0.0f}));
     // Float keeps infinities (Z = +inf means no hit) and values beyond half's range.
