@@ -93,7 +93,7 @@ endif()
 
 # The stress suite (tests/stress, issue 6): fuzzed scenes, scale and precision, corrupt inputs,
 # GPU float against the double references. Its own program, so the ordinary tests stay quick to
-# run by hand; ctest runs it with the rest under the label "stress" (ctest -L stress), within
+# run by hand; ctest runs it with the rest as the test "stress", label stress, within
 # a budget of about 4 minutes on 2 cores (docs/renderer.md, "Numerical stability").
 add_executable(furgather_stress_tests
     stress/scene_fuzzer.cpp
@@ -110,6 +110,8 @@ add_executable(furgather_stress_tests
 target_link_libraries(furgather_stress_tests PRIVATE furgather_core furgather_warnings GTest::gtest)
 target_include_directories(furgather_stress_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 furgather_embed_shaders(furgather_stress_tests TEST)
-gtest_discover_tests(furgather_stress_tests
-    DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600 LABELS stress)
+# One ctest entry for the whole program (run one test with --gtest_filter): gtest_discover_tests
+# splits a list-valued ENVIRONMENT into name/value pairs (CMake 3.25), which would keep only
+# the first variable and drop TIMEOUT and LABELS.
+add_test(NAME stress COMMAND furgather_stress_tests)
+set_tests_properties(stress PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600 LABELS stress)
