@@ -62,6 +62,8 @@ add_library(furgather_core STATIC
     image/environment_radiance.cpp
     image/gpu_environment.cpp
     image/compare.cpp
+    image/flip.cpp
+    image/diff_images.cpp
     model/volumetric_occlusion_ref.cpp
     render/camera.cpp
     render/cache_plan.cpp

@@ -13,6 +13,10 @@ furgather_shader(NAME reference_gather SOURCE passes/reference_gather.comp)
 furgather_shader(NAME skin_shade SOURCE passes/skin_shade.comp)
 furgather_shader(NAME resolve SOURCE passes/resolve.comp)
 
+# --- golden images (tests/golden): a planted bug the comparison must catch ---
+furgather_shader(NAME test_gather_planted_specular_sign SOURCE passes/gather.comp
+                 DEFINES FG_PLANTED_BUG_SPECULAR_SIGN TEST)
+
 # --- runtime tests ---
 furgather_shader(NAME test_runtime SOURCE tests/runtime.comp TEST)
 

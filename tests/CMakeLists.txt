@@ -53,6 +53,11 @@ add_executable(furgather_tests
     image/environment_test.cpp
     image/environment_gpu_test.cpp
     image/compare_test.cpp
+    image/flip_test.cpp
+    golden/golden_cases.cpp
+    golden/golden_test.cpp
+    golden/determinism_test.cpp
+    golden/planted_bug_test.cpp
 )
 target_link_libraries(furgather_tests PRIVATE furgather_core furgather_warnings GTest::gtest)
 # The image tests read back what furgather wrote with the libraries themselves.
@@ -61,7 +66,8 @@ target_include_directories(furgather_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
 target_compile_definitions(furgather_tests PRIVATE
     FURGATHER_EXE="$<TARGET_FILE:furgather>"
     FURGATHER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+    FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+    FURGATHER_GOLDEN_FAILURE_DIR="${PROJECT_BINARY_DIR}/golden-failures")
 add_dependencies(furgather_tests furgather)
 furgather_embed_shaders(furgather_tests TEST)
 

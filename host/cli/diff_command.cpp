@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 #include "image/compare.h"
+#include "image/diff_images.h"
+#include "image/flip.h"
 #include "image/exr_reader.h"
 
 #include <cstdlib>
@@ -11,6 +13,7 @@ namespace fg::cli {
 int diff_command(const std::vector<std::string>& args, std::FILE* out) {
     std::vector<std::string> files;
     image::CompareOptions options;
+    std::string heatmap, side_by_side;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> const std::string& {
@@ -35,6 +38,10 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
                 if (!item.empty()) options.channels.push_back(item);
                 item.clear();
             }
+        } else if (a == "--heatmap") {
+            heatmap = value();
+        } else if (a == "--side-by-side") {
+            side_by_side = value();
         } else if (a.starts_with("-")) {
             throw UsageError("diff: unknown option '" + a + "'");
         } else {
@@ -49,6 +56,21 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
                       "over threshold %.6g (threshold %g)\nmean %.6g (reference %.6g)\npixels %zu\n",
                  r.relative_rmse, r.mean_abs_error, r.max_error, r.fraction_over_threshold,
                  options.threshold, r.mean_a, r.mean_b, r.pixels);
+    // FLIP looks at the beauty as the preview shows it, over the whole frame (it needs every
+    // pixel's neighbourhood), whatever --channels and the masks select.
+    const bool beauty = a.find("R") && a.find("G") && a.find("B") && b.find("R") && b.find("G") && b.find("B");
+    if (!beauty) {
+        if (!heatmap.empty() || !side_by_side.empty())
+            throw InputError("diff: --heatmap and --side-by-side need R, G and B in both images");
+        std::fprintf(out, "FLIP mean n/a (no R, G, B)\n");
+        return 0;
+    }
+    const image::SrgbImage sa = image::preview_srgb(a), sb = image::preview_srgb(b);
+    const std::vector<float> map = image::flip_map(sa, sb, image::flip_default_ppd());
+    std::fprintf(out, "FLIP mean %.6g (LDR-FLIP of the previews, %.1f pixels per degree)\n",
+                 image::flip_mean(map), image::flip_default_ppd());
+    if (!heatmap.empty()) image::write_heat_map(heatmap, a.width, a.height, map);
+    if (!side_by_side.empty()) image::write_side_by_side(side_by_side, sa, sb, map);
     return 0;
 }
 

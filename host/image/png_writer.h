@@ -7,7 +7,9 @@
 #include "image/tone_map.h"
 
 #include <filesystem>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace fg::image {
 
@@ -20,5 +22,10 @@ struct PngOptions {
 // Throws fg::InputError naming the path when it cannot be written, std::out_of_range (from
 // Image::values) when the image lacks the layer's R, G, B or the A that keep_alpha needs.
 void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
+
+// 8-bit sRGB pixels written as they are (r, g, b interleaved, row-major): heat maps and
+// composites that are already display values. std::invalid_argument when the size is wrong.
+void write_png_rgb8(const std::filesystem::path& path, int width, int height,
+                    const std::vector<uint8_t>& rgb);
 
 } // namespace fg::image

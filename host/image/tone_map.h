@@ -19,7 +19,10 @@ struct ToneMap {
 // Linear [0, 1] -> sRGB-encoded [0, 1] (IEC 61966-2-1 piecewise curve).
 double srgb_encode(double linear);
 
-// One channel to an 8-bit sRGB code value, rounded to nearest.
+// One channel through `tm` and the sRGB curve, in [0, 1] (unrounded; FLIP compares these).
+double tone_map_to_srgb(float linear, const ToneMap& tm);
+
+// One channel to an 8-bit sRGB code value: tone_map_to_srgb rounded to nearest.
 uint8_t tone_map_to_srgb8(float linear, const ToneMap& tm);
 
 } // namespace fg::image

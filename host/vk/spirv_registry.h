@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace fg::spirv {
@@ -19,9 +20,22 @@ extern const std::size_t kEntryCount;
 
 // The program called `name` in `entries`; throws fg::Error naming the program if absent.
 std::span<const uint32_t> find(std::string_view name, const Entry* entries, std::size_t count);
-inline std::span<const uint32_t> find(std::string_view name) {
-    return find(name, kEntries, kEntryCount);
-}
+// The product program `name`, or the words of a live Substitution for it.
+std::span<const uint32_t> find(std::string_view name);
+
+// Test only: while alive, find(name) returns `words` instead of the product program, so a test
+// can run the product's own code path with a variant from the test registry (the planted-bug
+// test of tests/golden). Not thread-safe; at most one per name. Nothing in the product makes one.
+class Substitution {
+public:
+    Substitution(std::string_view name, std::span<const uint32_t> words);
+    ~Substitution();
+    Substitution(const Substitution&) = delete;
+    Substitution& operator=(const Substitution&) = delete;
+
+private:
+    std::string name_;
+};
 
 } // namespace fg::spirv
 

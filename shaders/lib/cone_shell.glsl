@@ -151,6 +151,11 @@ float cone_shell_theta(vec3 w) { return lobe_atan2_upper(length(w.xy), w.z); }
 // (a clamped shell is narrower and its th_mid moves with the clamp). view_local: the direction
 // to the viewer in the hair frame (any length).
 ConeShell cone_shell_specular(vec3 view_local, float shift, float half_width) {
+#ifdef FG_PLANTED_BUG_SPECULAR_SIGN
+    // TEST ONLY (tests/golden/golden_test.cpp): a deliberate bug, the shift's sign flipped, which
+    // the golden comparison must catch. No product program defines it.
+    shift = -shift;
+#endif
     float mid = kLobePi - cone_shell_theta(view_local) + shift;
     float hw = max(half_width, 0.0);
     return cone_shell_make(mid - hw, mid + hw);
