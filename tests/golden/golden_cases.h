@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct GoldenCase {
     GoldenThresholds thresholds;
     std::string load_error; // the data file could not be read: the test reports this
 };
+
+// GoogleTest prints a parameter with this (ctest's list would show the struct's bytes).
+inline void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 
 struct GoldenMetrics {
     image::CompareResult compare;
