@@ -4,6 +4,7 @@
 //   FURGATHER_STRESS_SEED    the sequence (default below; a failure prints its seed and index)
 //   FURGATHER_STRESS_SCENES  how many scenes (default kDefaultScenes, sized for CI's budget)
 //   FURGATHER_STRESS_INDEX   run only this scene of the sequence (to reproduce a failure)
+//   FURGATHER_STRESS_VERBOSE 1: print each scene's time on stderr
 #include "core/error.h"
 #include "gpu.h"
 #include "stress/frame_checks.h"
@@ -19,9 +20,10 @@ namespace fg::test::stress {
 namespace {
 
 constexpr uint64_t kDefaultSeed = 20261215;
-// Scenes in the default run. Measured on lavapipe (2 cores), about 0.1 s a scene once the
-// pipeline variants are compiled: docs/renderer.md, "Numerical stability", has the figures.
-constexpr uint32_t kDefaultScenes = 150;
+// Scenes in the default run (4 frames each). Measured on lavapipe, 2 shared cores: about 0.8 s
+// a scene, nearly all of it the Renderer's setup (pipelines; frames are 0.03 s): 150 scenes in
+// 118 s. 100 keeps the whole stress program near 1.5 minutes.
+constexpr uint32_t kDefaultScenes = 100;
 
 uint64_t env_u64(const char* name, uint64_t fallback) {
     const char* v = std::getenv(name);
@@ -41,6 +43,7 @@ TEST_F(RenderFuzz, RandomScenesRenderFiniteValuesInsideTheirPhysicalRange) {
     const uint64_t seed = env_u64("FURGATHER_STRESS_SEED", kDefaultSeed);
     const uint64_t count = env_u64("FURGATHER_STRESS_SCENES", kDefaultScenes);
     const uint64_t only = env_u64("FURGATHER_STRESS_INDEX", ~0ull);
+    const bool verbose = env_u64("FURGATHER_STRESS_VERBOSE", 0) != 0; // each scene's time
     const uint64_t first = only == ~0ull ? 0 : only, last = only == ~0ull ? count : only + 1;
     std::printf("fuzzing scenes %llu..%llu of seed %llu\n", (unsigned long long)first,
                 (unsigned long long)last - 1, (unsigned long long)seed);
@@ -66,6 +69,7 @@ TEST_F(RenderFuzz, RandomScenesRenderFiniteValuesInsideTheirPhysicalRange) {
             continue;
         }
         const uint64_t messages = ctx().validation_message_count();
+        const auto s0 = std::chrono::steady_clock::now();
         std::vector<std::string> problems;
         std::string where = "renderer setup";
         try {
@@ -103,6 +107,9 @@ TEST_F(RenderFuzz, RandomScenesRenderFiniteValuesInsideTheirPhysicalRange) {
         } catch (const std::exception& e) {
             problems.push_back(where + ": exception: " + e.what());
         }
+        if (verbose)
+            std::fprintf(stderr, "scene %u: %.2f s\n", index,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
         if (ctx().validation_message_count() != messages)
             problems.push_back("validation messages (see above)");
         if (problems.empty()) continue;
