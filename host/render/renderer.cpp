@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace fg::render {
@@ -54,12 +55,13 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
       frame_(std::make_unique<PerFrame>()) {
     if (!scene.environment) throw InputError("render: the scene has no environment");
     if (!scene.hair) throw InputError("render: the scene has no hair arrays");
+    relocate_to_scene_origin();
     const uint32_t side = static_cast<uint32_t>(std::lround(std::sqrt(double(quality.spp))));
     if (quality.spp == 0 || side * side != quality.spp || quality.spp > 256)
         throw InputError("render: samples per pixel must be a square number in [1, 256], got " +
                          std::to_string(quality.spp));
-    has_skin_ = scene.skin && !scene.skin->triangles.empty();
-    has_hair_ = scene.hair->strand_count() > 0;
+    has_skin_ = scene_.skin && !scene_.skin->triangles.empty();
+    has_hair_ = scene_.hair->strand_count() > 0;
     raytraced_ = scene.occlusion.mode == OcclusionMode::Raytraced && has_hair_;
     const HairMaterial& m = scene.hair_material;
     const bool specular = quality.specular_rays > 0 && glm::length(m.ks) > 0.0f;
@@ -79,7 +81,7 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     spec_[gpu::kSpecReference] = as_bool(!quality.use_cache);
 
     Static& st = *static_;
-    st.hair = upload_hair(ctx, *scene.hair);
+    st.hair = upload_hair(ctx, *scene_.hair);
     for (const BoundTexels& t : st.hair) table_.set(t.binding, t.texels.view);
     // Every pass that can trace declares both BVHs; a scene without one binds a dummy texel.
     st.dummy_rgba = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32B32A32_SFLOAT, "no BVH");
@@ -89,15 +91,15 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         table_.set(b, st.dummy_rgba.view);
     table_.set(gpu::kBindingHairSegmentIds, st.dummy_rg.view);
     if (has_skin_) {
-        st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene.skin), *scene.skin,
+        st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene_.skin), *scene_.skin,
                                            "skin BVH");
-        st.skin_normals = upload_skin_normals(ctx, *scene.skin);
+        st.skin_normals = upload_skin_normals(ctx, *scene_.skin);
         table_.set(gpu::kBindingSkinNodes, st.skin_bvh->nodes);
         table_.set(gpu::kBindingSkinTriangles, st.skin_bvh->prims);
         table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);
     }
     if (raytraced_) {
-        const scene::Groom groom = groom_of(*scene.hair);
+        const scene::Groom groom = groom_of(*scene_.hair);
         st.hair_bvh = bvh::upload_hair_bvh(ctx, bvh::build_segment_bvh(groom), groom, "hair BVH");
         table_.set(gpu::kBindingHairNodes, st.hair_bvh->nodes);
         table_.set(gpu::kBindingHairSegments, st.hair_bvh->prims);
@@ -119,6 +121,33 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
 }
 
 Renderer::~Renderer() = default;
+
+// Float positions far from the origin carry absolute errors of their own magnitude's ulps, and
+// offset_ray_origin moves rays 256 of those ulps off the skin: at 1e5 that is 2 units, more than
+// a furball's fur. Rendering relative to the centre of the scene's bounds keeps every position
+// as precise as the scene's size allows, wherever it sits in the world; the camera moves with it.
+void Renderer::relocate_to_scene_origin() {
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    auto grow = [&](glm::vec3 p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    };
+    for (const glm::vec4& p : scene_.hair->points) grow(glm::vec3(p));
+    if (scene_.skin)
+        for (const glm::vec3& p : scene_.skin->positions) grow(p);
+    if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return; // nothing to place
+    origin_ = glm::vec3(0.5 * (lo + hi));
+    if (origin_ == glm::vec3(0.0f)) return;
+    local_hair_ = std::make_unique<HairArrays>(*scene_.hair);
+    for (glm::vec4& p : local_hair_->points) p -= glm::vec4(origin_, 0.0f);
+    scene_.hair = local_hair_.get();
+    if (scene_.skin) {
+        local_skin_ = std::make_unique<scene::Mesh>(*scene_.skin);
+        for (glm::vec3& p : local_skin_->positions) p -= origin_;
+        scene_.skin = local_skin_.get();
+    }
+}
 
 void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t entries) {
     PerFrame& f = *frame_;
@@ -234,7 +263,10 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
 Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress& progress) {
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
-    const Camera camera = Camera::from(desc);
+    CameraDesc local = desc; // relative to the scene origin, as the geometry is
+    local.eye -= origin_;
+    local.target -= origin_;
+    const Camera camera = Camera::from(local);
     // Near plane: a millionth of the distance to the target keeps it scale-invariant.
     const float near_depth = 1e-6f * glm::length(desc.target - desc.eye);
 

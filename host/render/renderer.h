@@ -58,9 +58,15 @@ private:
     void ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t entries);
     gpu::FrameUniforms make_uniforms(const Camera& camera, uint32_t diffuse_entries,
                                      uint32_t entries) const;
+    void relocate_to_scene_origin();
 
     vk::Context& ctx_;
     RenderScene scene_;
+    // The centre of the scene's bounds; the GPU sees every position and the camera relative to
+    // it. local_hair_ / local_skin_ hold the moved copies (null when the centre is the origin).
+    glm::vec3 origin_{0.0f};
+    std::unique_ptr<HairArrays> local_hair_;
+    std::unique_ptr<scene::Mesh> local_skin_;
     Quality quality_;
     Specialization spec_;
     bool has_skin_ = false, has_hair_ = false, raytraced_ = false;

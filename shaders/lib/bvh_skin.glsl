@@ -4,6 +4,10 @@
 //         nearest triangle at t in (0, tmax) (t in units of |dir|; dir need not be unit):
 //         t, mesh triangle index, barycentrics of its 2nd and 3rd vertex; a miss has
 //         triangle == kBvhNoHit and t == tmax. For camera rays.
+//   SkinHit skin_closest_hit_point(vec3 origin, vec3 dir, float tmax, out vec3 point)
+//         the same, and the hit point as the barycentric blend of the triangle's vertices: its
+//         error is a few ulps of the vertices (what offset_ray_origin covers), where
+//         origin + t dir errs by ulps of the ray's length. For rays leaving the hit point.
 //   bool skin_any_hit(vec3 origin, vec3 dir, float tmax)
 //         whether any triangle lies at t in (0, tmax), stopping at the first found. For
 //         occlusion (gather) rays.
@@ -29,7 +33,8 @@ layout(set = 0, binding = kBindingSkinNodes) uniform samplerBuffer fg_skin_nodes
 layout(set = 0, binding = kBindingSkinTriangles) uniform samplerBuffer fg_skin_triangles;
 
 // Intersects leaf [first, first + count); true when `any` and something was hit.
-bool fg_skin_leaf(WatertightRay wr, uint first, uint count, bool any, inout SkinHit hit) {
+bool fg_skin_leaf(WatertightRay wr, uint first, uint count, bool any, inout SkinHit hit,
+                  inout vec3 point) {
     for (uint i = first; i < first + count; ++i) {
         int base = int(i * kSkinTriangleTexels);
         vec4 a = texelFetch(fg_skin_triangles, base);
@@ -42,12 +47,14 @@ bool fg_skin_leaf(WatertightRay wr, uint first, uint count, bool any, inout Skin
             hit.triangle = floatBitsToUint(a.w);
             hit.barycentric = bary;
             if (any) return true;
+            point = (1.0 - bary.x - bary.y) * a.xyz + bary.x * b.xyz + bary.y * c.xyz;
         }
     }
     return false;
 }
 
-SkinHit fg_skin_trace(vec3 origin, vec3 dir, float tmax, bool any) {
+SkinHit fg_skin_trace(vec3 origin, vec3 dir, float tmax, bool any, out vec3 point) {
+    point = vec3(0.0);
     SkinHit hit = SkinHit(tmax, kBvhNoHit, vec2(0.0));
     WatertightRay wr = watertight_setup(origin, dir);
     vec3 inv = safe_inverse(dir);
@@ -82,19 +89,25 @@ SkinHit fg_skin_trace(vec3 origin, vec3 dir, float tmax, bool any) {
             }
         }
         if (node == kBvhTraversalDone) break;
-        if (fg_skin_leaf(wr, fg_leaf_first(node), fg_leaf_count(node), any, hit)) return hit;
+        if (fg_skin_leaf(wr, fg_leaf_first(node), fg_leaf_count(node), any, hit, point)) return hit;
         FG_BVH_POP(node, hit.t)
         if (node == kBvhTraversalDone) break;
     }
     return hit;
 }
 
+SkinHit skin_closest_hit_point(vec3 origin, vec3 dir, float tmax, out vec3 point) {
+    return fg_skin_trace(origin, dir, tmax, false, point);
+}
+
 SkinHit skin_closest_hit(vec3 origin, vec3 dir, float tmax) {
-    return fg_skin_trace(origin, dir, tmax, false);
+    vec3 point;
+    return fg_skin_trace(origin, dir, tmax, false, point);
 }
 
 bool skin_any_hit(vec3 origin, vec3 dir, float tmax) {
-    return fg_skin_trace(origin, dir, tmax, true).triangle != kBvhNoHit;
+    vec3 point;
+    return fg_skin_trace(origin, dir, tmax, true, point).triangle != kBvhNoHit;
 }
 
 #endif

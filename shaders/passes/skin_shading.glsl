@@ -21,7 +21,8 @@ void basis_around(vec3 n, out vec3 b1, out vec3 b2) {
 vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout uint64_t rays) {
     if (!HAS_SKIN) return vec3(0.0);
     // The record keeps depth and triangle only: re-intersect for the hit point's barycentrics.
-    SkinHit hit = skin_closest_hit(frame.eye, dir, kRayInfinity);
+    vec3 p; // from the triangle's vertices, not eye + t dir: no acne far from the camera
+    SkinHit hit = skin_closest_hit_point(frame.eye, dir, kRayInfinity, p);
     if (hit.triangle == kBvhNoHit) return vec3(0.0);
     int base = int(hit.triangle) * 4;
     vec3 n0 = texelFetch(skin_normals, base).xyz, n1 = texelFetch(skin_normals, base + 1).xyz;
@@ -31,7 +32,6 @@ vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout
     // Seen from behind (an open mesh or a camera inside it): shade the side facing the camera.
     if (dot(ng, dir) > 0.0) { ng = -ng; n = -n; }
     if (dot(n, dir) > 0.0) n = ng;
-    vec3 p = frame.eye + hit.t * dir;
     vec3 origin = offset_ray_origin(p, ng);
     vec3 b1, b2;
     basis_around(n, b1, b2);
