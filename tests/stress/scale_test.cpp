@@ -153,14 +153,12 @@ void ScaleAndPrecision_compare(ScaleAndPrecision& t, std::span<const Placement> 
 
 TEST_F(ScaleAndPrecision, FurballIsTheSameImageAtScales1em3And1e4) { ScaleAndPrecision_compare(*this, kScales); }
 
-// KNOWN FAILURE, disabled (run with --gtest_also_run_disabled_tests): away from the origin the
-// image drifts, measured 1.0e-2 at offset 1e3, 3.7e-2 at 1e4, 5.7e-2 at 1e5, against the very
-// same (representable) geometry rendered at the origin. Cause: offset_ray_origin moves every
-// ray origin 256 ulps of its coordinates off the surface, 2 units at 1e5 (ulp 2^-7), four
-// times this furball's fur: skin and hair gathers start outside the fur they should see.
-// World-space positions relative to a scene origin (the camera's or the bounds' centre,
-// subtracted on the host) would make the renderer offset-invariant.
-TEST_F(ScaleAndPrecision, DISABLED_FurballIsTheSameImageAtOffsets1e3To1e5) { ScaleAndPrecision_compare(*this, kOffsets); }
+// Away from the origin: against the very same (representable) geometry rendered at the origin.
+// This used to drift (1.0e-2 at offset 1e3, 3.7e-2 at 1e4, 5.7e-2 at 1e5): offset_ray_origin
+// moves ray origins 256 ulps of their coordinates, 2 units at 1e5, four times this furball's
+// fur. The renderer now works relative to the centre of the scene's bounds (renderer.cpp,
+// relocate_to_scene_origin), so the placements differ by coordinate rounding only.
+TEST_F(ScaleAndPrecision, FurballIsTheSameImageAtOffsets1e3To1e5) { ScaleAndPrecision_compare(*this, kOffsets); }
 
 // A flat skin under a constant environment, nothing above it: every camera-visible skin point
 // sees the whole sky, so each skin sample is exactly albedo x L (every gather ray escapes; the
@@ -206,15 +204,13 @@ constexpr Placement kAcneFree[] = {kUnit, {"scale 1e-3", 1e-3f, 0.0f}, {"offset 
                                    {"offset 1e5 x1e4", 1e4f, 1e5f}};
 TEST_F(ScaleAndPrecision, FlatSkinHasNoSelfShadowingAcne) { check_no_acne(*this, kAcneFree); }
 
-// KNOWN FAILURE, disabled (run with --gtest_also_run_disabled_tests): the plane through the
-// origin at scale 1e4 (camera 2.9e4 away) is black in most skin pixels. skin_shading.glsl
-// rebuilds the hit point as eye + t dir, whose error grows with the camera distance (ulp(3e4)
-// = 2e-3), then offsets it by offset_ray_origin, whose offset follows the point's own
-// coordinates: y = 0 lies within 1/32 of the origin, so the offset is 1/65536 absolute, far
-// below that error, and the skin's rays start below the skin. Rebuilding the point from the
-// triangle's vertices and barycentrics (error relative to the vertices) would fix it.
+// The plane through the origin at scale 1e4 (camera 2.9e4 away) used to be black in most skin
+// pixels: the skin shading rebuilt its hit point as eye + t dir, whose error follows the camera
+// distance (ulp(3e4) = 2e-3), while offset_ray_origin's offset follows the point's own
+// coordinates (y = 0: 1/65536 absolute), so rays started below the skin. The point now comes
+// from the triangle's vertices and barycentrics (skin_closest_hit_point), exact on this plane.
 constexpr Placement kAcne[] = {{"scale 1e4", 1e4f, 0.0f}};
-TEST_F(ScaleAndPrecision, DISABLED_FlatSkinThroughTheOriginHasNoAcneAtScale1e4) { check_no_acne(*this, kAcne); }
+TEST_F(ScaleAndPrecision, FlatSkinThroughTheOriginHasNoAcneAtScale1e4) { check_no_acne(*this, kAcne); }
 
 } // namespace
 } // namespace fg::test
