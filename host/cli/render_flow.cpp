@@ -74,12 +74,9 @@ void write_frame_files(const render::Frame& frame, const std::filesystem::path& 
     image::Image img = render::frame_to_image(frame);
     const auto stats =
         image::write_exr(exr, img, attributes_of(sc, quality, frame.stats, ctx, frame_number, mode.reference));
-    if (stats.clamped)
-        std::fprintf(err, "warning: %zu samples beyond the half-float range were clamped\n",
-                     stats.clamped);
-    if (stats.nan_replaced)
-        std::fprintf(err, "warning: %zu NaN samples were written as 0 (a renderer bug: please report)\n",
-                     stats.nan_replaced);
+    // Per channel, naming the file: clamped half samples, and NaNs written as 0 (a renderer bug).
+    for (const std::string& w : image::exr_write_warnings(exr, stats))
+        std::fprintf(err, "%s\n", w.c_str());
     if (png) image::write_png(*png, img);
 }
 
