@@ -95,15 +95,6 @@ constexpr std::array<std::string_view, 11> kFlags = {
     throw UsageError(msg + " ('furgather render --help' lists the options)");
 }
 
-uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi) {
-    uint32_t n = 0;
-    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-    if (v.empty() || ec != std::errc() || end != v.data() + v.size() || n < lo || n > hi)
-        throw UsageError(flag + ": must be an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "], got '" + v + "'");
-    return n;
-}
-
 // "A-B", "N", with negative frames allowed ("-5--1"), each in [-kMaxFrame, kMaxFrame].
 std::pair<int, int> parse_frames(const std::string& v) {
     auto bad = [&]() -> UsageError {

@@ -1,5 +1,6 @@
 #include "cli/render_flow.h"
 
+#include "core/error.h"
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
 #include "render/frame_image.h"
@@ -8,6 +9,8 @@
 #include "scene/scene_assets.h"
 #include "scene/scene_json.h"
 #include "vk/context.h"
+
+#include <charconv>
 
 namespace fg::cli {
 namespace {
@@ -33,6 +36,15 @@ image::ExrAttributes attributes_of(const scene::Scene& sc, const render::Quality
 }
 
 } // namespace
+
+uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi) {
+    uint32_t n = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+    if (v.empty() || ec != std::errc() || end != v.data() + v.size() || n < lo || n > hi)
+        throw UsageError(flag + ": must be an integer in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got '" + v + "'");
+    return n;
+}
 
 scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& file,
                                   const std::vector<std::pair<std::string, std::string>>& overrides) {

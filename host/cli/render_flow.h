@@ -21,6 +21,9 @@ class Context;
 
 namespace fg::cli {
 
+// The integer value of option `flag`, in [lo, hi]; a UsageError naming the flag otherwise.
+uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi);
+
 // Settings of the command line that are not scene fields.
 struct ModeOptions {
     bool reference = false;        // no cache, every hair sample gathers

@@ -1,5 +1,6 @@
 #include "viewer/view_command.h"
 
+#include "cli/render_flow.h"
 #include "core/error.h"
 #include "scene/overrides.h"
 
@@ -36,15 +37,6 @@ const char* const kViewUsage =
     "  (this build has no GLFW: the viewer is unavailable)\n";
 #endif
 
-uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi) {
-    uint32_t n = 0;
-    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-    if (v.empty() || ec != std::errc() || end != v.data() + v.size() || n < lo || n > hi)
-        throw UsageError(flag + ": must be an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "], got '" + v + "'");
-    return n;
-}
-
 } // namespace
 
 std::string view_usage() {
@@ -71,16 +63,16 @@ int view_command(const std::vector<std::string>& args, std::FILE* out, std::FILE
         const std::string& a = args[i];
         if (a == "--validation") o.validation = true;
         else if (a == "--reference") o.mode.reference = true;
-        else if (a == "--reference-rays") o.mode.reference_rays = parse_count(a, value(i), 1, 65536);
-        else if (a == "--skin-rays") o.mode.skin_rays = parse_count(a, value(i), 0, 65536);
+        else if (a == "--reference-rays") o.mode.reference_rays = cli::parse_count(a, value(i), 1, 65536);
+        else if (a == "--skin-rays") o.mode.skin_rays = cli::parse_count(a, value(i), 0, 65536);
         else if (a == "--screenshot") o.screenshot = value(i);
         else if (a == "--script") o.script = value(i);
         else if (a == "--size") {
             const std::string& v = value(i);
             const auto x = v.find('x');
             if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
-            o.width = parse_count("--size", v.substr(0, x), 1, 8192);
-            o.height = parse_count("--size", v.substr(x + 1), 1, 8192);
+            o.width = cli::parse_count("--size", v.substr(0, x), 1, 8192);
+            o.height = cli::parse_count("--size", v.substr(x + 1), 1, 8192);
         } else if (a.starts_with("--")) {
             const std::string key = a.substr(2);
             bool known = false;
