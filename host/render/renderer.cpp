@@ -342,6 +342,17 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     auto report = [&](double fraction) {
         if (progress) progress(fraction);
     };
+    // `items` in `parts` submissions of at least `min_chunk`, progress from `from` to `to`.
+    auto chunked = [&](const char* label, uint32_t items, uint32_t min_chunk, uint32_t parts,
+                       double from, double to, const auto& record) {
+        const uint32_t chunk = std::max<uint32_t>(min_chunk, (items + parts - 1) / parts);
+        for (uint32_t first = 0; first < items; first += chunk) {
+            vk::CommandBatch batch(ctx_, label);
+            record(batch, first, std::min(chunk, items - first));
+            run(batch);
+            report(from + (to - from) * double(std::min(items, first + chunk)) / double(items));
+        }
+    };
     // Visibility and requests; then the gather in chunks of the list (the host learns its
     // length here), so long frames report progress; then skin shading; then the resolve.
     const bool gathers = request_ && entries > 0;
@@ -365,33 +376,16 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         gpu::GatherListHeader header{};
         f.gather_list.download(&header, sizeof(header));
         requested = header.count;
-        const uint32_t chunk = std::max<uint32_t>(16384, (requested + 15) / 16);
-        for (uint32_t first = 0; first < requested; first += chunk) {
-            vk::CommandBatch batch(ctx_, "gather");
-            gather_->record(batch, first, std::min(chunk, requested - first));
-            run(batch);
-            report(0.1 + (gathers_end - 0.1) * double(std::min(requested, first + chunk)) / double(requested));
-        }
+        chunked("gather", requested, 16384, 16, 0.1, gathers_end,
+                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) { gather_->record(b, first, n); });
     }
     if (reference_ && has_hair_) {
-        const uint32_t pairs = samples * 2;
-        const uint32_t chunk = std::max<uint32_t>(65536, (pairs + 15) / 16);
-        for (uint32_t first = 0; first < pairs; first += chunk) {
-            vk::CommandBatch batch(ctx_, "reference gather");
-            reference_->record(batch, first, std::min(chunk, pairs - first));
-            run(batch);
-            report(0.1 + (gathers_end - 0.1) * double(std::min(pairs, first + chunk)) / double(pairs));
-        }
+        chunked("reference gather", samples * 2, 65536, 16, 0.1, gathers_end,
+                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) { reference_->record(b, first, n); });
     }
-    if (skin_shade_) {
-        const uint32_t chunk = std::max<uint32_t>(65536, (samples + 7) / 8);
-        for (uint32_t first = 0; first < samples; first += chunk) {
-            vk::CommandBatch batch(ctx_, "skin shade");
-            skin_shade_->record(batch, first, std::min(chunk, samples - first));
-            run(batch);
-            report(0.8 + 0.1 * double(std::min(samples, first + chunk)) / double(samples));
-        }
-    }
+    if (skin_shade_)
+        chunked("skin shade", samples, 65536, 8, 0.8, 0.9,
+                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) { skin_shade_->record(b, first, n); });
     {
         vk::CommandBatch batch(ctx_, "resolve");
         resolve_->record(batch, shape);
