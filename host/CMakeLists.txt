@@ -71,6 +71,7 @@ add_library(furgather_core STATIC
     render/pass.cpp
     render/pass_bindings.cpp
     render/hair_upload.cpp
+    render/fur_coverage.cpp
     render/visibility_pass.cpp
     render/request_pass.cpp
     render/compact_pass.cpp

@@ -20,6 +20,7 @@ add_executable(furgather_tests
     render/reference_render_test.cpp
     render/occlusion_mode_test.cpp
     render/skin_shading_test.cpp
+    render/fur_coverage_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp

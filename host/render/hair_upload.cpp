@@ -26,7 +26,8 @@ std::vector<BoundTexels> upload_hair(vk::Context& ctx, const HairArrays& h) {
 
 namespace fg::render {
 
-vk::TexelBuffer upload_skin_normals(vk::Context& ctx, const scene::Mesh& skin) {
+vk::TexelBuffer upload_skin_normals(vk::Context& ctx, const scene::Mesh& skin,
+                                    std::span<const float> coverage) {
     std::vector<glm::vec4> texels;
     texels.reserve(skin.triangles.size() * 4);
     for (const glm::uvec3& t : skin.triangles) {
@@ -37,7 +38,7 @@ vk::TexelBuffer upload_skin_normals(vk::Context& ctx, const scene::Mesh& skin) {
         for (uint32_t v : {t.x, t.y, t.z}) {
             glm::vec3 n = v < skin.normals.size() ? skin.normals[v] : ng;
             if (!(glm::length(n) > 0.0f)) n = ng;
-            texels.emplace_back(n, 0.0f);
+            texels.emplace_back(n, v < coverage.size() ? coverage[v] : 1.0f);
         }
         texels.emplace_back(ng, 0.0f);
     }

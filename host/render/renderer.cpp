@@ -7,6 +7,7 @@
 #include "bvh/triangle_bvh.h"
 #include "environment_bindings.h"
 #include "image/gpu_environment.h"
+#include "render/fur_coverage.h"
 #include "render/scene_upload.h"
 #include "scene/mesh.h"
 #include "vk/context.h"
@@ -93,7 +94,12 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     if (has_skin_) {
         st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene_.skin), *scene_.skin,
                                            "skin BVH");
-        st.skin_normals = upload_skin_normals(ctx, *scene_.skin);
+        // Skin under no strand is bare: the volumetric layer dims skin by its coverage.
+        std::vector<glm::vec3> roots;
+        roots.reserve(scene_.hair->strand_count());
+        for (const glm::uvec4& s : scene_.hair->strands) roots.emplace_back(scene_.hair->points[s.x]);
+        const FurCoverage coverage = fur_coverage(*scene_.skin, roots);
+        st.skin_normals = upload_skin_normals(ctx, *scene_.skin, coverage.vertex);
         table_.set(gpu::kBindingSkinNodes, st.skin_bvh->nodes);
         table_.set(gpu::kBindingSkinTriangles, st.skin_bvh->prims);
         table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);

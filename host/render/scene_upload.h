@@ -7,6 +7,7 @@
 #include "vk/buffer.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace fg::render {
@@ -18,8 +19,10 @@ struct BoundTexels {
 
 std::vector<BoundTexels> upload_hair(vk::Context& ctx, const HairArrays& hair);
 
-// Per triangle 4 RGBA32F texels: the three vertex normals and the geometric normal.
-vk::TexelBuffer upload_skin_normals(vk::Context& ctx, const scene::Mesh& skin);
+// Per triangle 4 RGBA32F texels: the three vertex normals, each with its vertex's fur coverage
+// in w (fur_coverage.h; 1 where `coverage` has no entry), and the geometric normal.
+vk::TexelBuffer upload_skin_normals(vk::Context& ctx, const scene::Mesh& skin,
+                                    std::span<const float> coverage);
 
 // The groom a hair BVH is built from, recovered from the arrays.
 scene::Groom groom_of(const HairArrays& hair);

@@ -21,7 +21,7 @@ const float kSkipTransmittance = 1e-4;
 vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, inout uint traced, inout uint skipped) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
-        transmittance = volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density);
+        transmittance = volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
             ++skipped;
             return vec3(0.0);

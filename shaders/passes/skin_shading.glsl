@@ -1,11 +1,13 @@
 // Skin seen by the camera: Lambertian, lit by its own gathers (cosine-weighted over the
 // shading normal's hemisphere), each ray tested against the skin BVH and dimmed by the fur
-// above it: the volumetric layer from height 0 (or the hair BVH in ray-traced mode). Needs
+// above it: the volumetric layer from height 0, as dense as the skin's fur coverage there (or
+// the hair BVH in ray-traced mode). Needs
 // hair_gather.glsl (occlusion and environment).
 #ifndef FG_SKIN_SHADING_GLSL
 #define FG_SKIN_SHADING_GLSL
 
-// Per skin triangle, 4 RGBA32F texels: vertex normals n0, n1, n2, and the geometric normal.
+// Per skin triangle, 4 RGBA32F texels: vertex normals n0, n1, n2 with their vertex's fur
+// coverage in w, and the geometric normal.
 layout(set = 0, binding = kBindingSkinNormals) uniform samplerBuffer skin_normals;
 
 // An orthonormal basis around unit n (Duff et al. 2017, branchless).
@@ -25,10 +27,12 @@ vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout
     SkinHit hit = skin_closest_hit_point(frame.eye, dir, kRayInfinity, p);
     if (hit.triangle == kBvhNoHit) return vec3(0.0);
     int base = int(hit.triangle) * 4;
-    vec3 n0 = texelFetch(skin_normals, base).xyz, n1 = texelFetch(skin_normals, base + 1).xyz;
-    vec3 n2 = texelFetch(skin_normals, base + 2).xyz, ng = texelFetch(skin_normals, base + 3).xyz;
-    vec3 n = normalize((1.0 - hit.barycentric.x - hit.barycentric.y) * n0 +
-                       hit.barycentric.x * n1 + hit.barycentric.y * n2);
+    vec4 n0 = texelFetch(skin_normals, base), n1 = texelFetch(skin_normals, base + 1);
+    vec4 n2 = texelFetch(skin_normals, base + 2);
+    vec3 ng = texelFetch(skin_normals, base + 3).xyz;
+    vec4 nc = (1.0 - hit.barycentric.x - hit.barycentric.y) * n0 + hit.barycentric.x * n1 +
+              hit.barycentric.y * n2;
+    vec3 n = normalize(nc.xyz);
     // Seen from behind (an open mesh or a camera inside it): shade the side facing the camera.
     if (dot(ng, dir) > 0.0) { ng = -ng; n = -n; }
     if (dot(n, dir) > 0.0) n = ng;
@@ -39,6 +43,7 @@ vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout
     root.p = p;
     root.n_o = n;
     root.h = 0.0;
+    root.layer = clamp(nc.w, 0.0, 1.0); // bare skin (no strand near) sees no fur above it
     root.strand = kBvhNoHit;
     uint count = max(1u, frame.skin_rays / frame.spp);
     vec3 sum = vec3(0.0);

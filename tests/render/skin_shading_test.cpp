@@ -1,7 +1,8 @@
-// Skin seen by the camera (shaders/passes/skin_shade.comp): bare flat skin under a constant
+// Skin seen by the camera (shaders/passes/skin_shade.comp): flat skin under a constant
 // environment has a closed form, E / pi = L * 2 Int_0^1 mu T(0, mu) dmu, with T the fur
-// layer's transmittance from the skin upward (1 without occlusion). Every skin sample of a
-// real render through all passes, at spp 1 and 4.
+// layer's transmittance from the skin upward: 1 without occlusion or on bare skin (no strand
+// near), the volumetric layer's under fur. Every skin sample of a real render through all
+// passes, at spp 1 and 4.
 #include "image/environment.h"
 #include "model/volumetric_occlusion_ref.h"
 #include "render/render_fixture.h"
@@ -48,9 +49,10 @@ SkinStats skin_pixels(const render::Frame& f) {
 
 TEST_P(SkinShading, BareFlatSkinMatchesTheClosedForm) {
     const uint32_t spp = GetParam();
-    // One short strand far outside the view: the frame is bare skin only.
+    // One short strand far off the plane (beyond any coverage radius, fur_coverage.h): the
+    // frame is bare skin only.
     scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
-    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {400.0f, 400.0f}, 2);
+    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 2);
     const float L = 2.0f, albedo = 0.4f;
     auto t = make_test_scene(g, plane, image::constant_environment({L, L, L}), 1.0f);
     t->scene.skin_albedo = {albedo, albedo, albedo};
@@ -76,14 +78,49 @@ TEST_P(SkinShading, BareFlatSkinMatchesTheClosedForm) {
         EXPECT_EQ(f.stats.counters.skin_samples, uint64_t(cam.width) * cam.height * spp);
         EXPECT_EQ(f.stats.counters.skin_shading_rays, uint64_t(cam.width) * cam.height * 16);
     }
-    // The volumetric layer above bare skin (the model's limitation: it does not know the skin is
-    // bald). Mean over 3072 pixels of 16 stratified rays each: every ray's value lies in
-    // [0, albedo L], so the mean's standard deviation is at most albedo L / (2 sqrt(49152)),
+    // The strand is far off the plane: no root near any of its vertices, so the skin is bare
+    // (render/fur_coverage.h) and the volumetric layer does not dim it at any density.
+    t->scene.occlusion = {render::OcclusionMode::Volumetric, 2.0f, true};
+    {
+        render::Renderer r(ctx(), t->scene, t->quality);
+        const SkinStats s = skin_pixels(r.render(cam));
+        ASSERT_EQ(s.pixels, uint64_t(cam.width) * cam.height);
+        EXPECT_NEAR(s.min, albedo * L, 1e-5);
+        EXPECT_NEAR(s.max, albedo * L, 1e-5);
+    }
+}
+
+TEST_P(SkinShading, FurredFlatSkinMatchesTheClosedForm) {
+    const uint32_t spp = GetParam();
+    // Short, hair-thin strands every 0.25 over [-15, 15]^2 (the view sees |x|, |z| < 7): the
+    // skin in view is fully covered (R = 2, thousands of roots per vertex's disc), and the hair
+    // covers under 1% of any pixel, whose samples the statistics leave out.
+    scene::Groom g;
+    for (int i = 0; i <= 120; ++i)
+        for (int j = 0; j <= 120; ++j)
+            append_groom(g, straight_strand({-15.0f + 0.25f * float(i), 0.0f, -15.0f + 0.25f * float(j)},
+                                            {0.0f, 1.0f, 0.0f}, 0.05f, 1e-4f, 4));
+    // Coverage lives on the skin's vertices: a plane fine enough (0.5) to carry it.
+    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 80);
+    const float L = 2.0f, albedo = 0.4f;
+    auto t = make_test_scene(g, plane, image::constant_environment({L, L, L}), 1.0f);
+    t->scene.skin_albedo = {albedo, albedo, albedo};
+    t->quality.spp = spp;
+    t->quality.skin_rays = 16;
+    render::CameraDesc cam;
+    cam.eye = {0.0f, 3.0f, 4.0f};
+    cam.target = {0.0f, 0.0f, 0.0f};
+    cam.fov_y_degrees = 40.0f;
+    cam.width = 64;
+    cam.height = 48;
+    // Mean over the skin pixels (about 3000) of 16 stratified rays each: every ray's value lies
+    // in [0, albedo L], so the mean's standard deviation is at most albedo L / (2 sqrt(48000)),
     // 0.23% of albedo L; 1% of albedo L is over 4 sigma (confidence above 99.99%).
     for (float density : {0.5f, 2.0f}) {
         t->scene.occlusion = {render::OcclusionMode::Volumetric, density, true};
         render::Renderer r(ctx(), t->scene, t->quality);
         const SkinStats s = skin_pixels(r.render(cam));
+        ASSERT_GT(s.pixels, uint64_t(cam.width) * cam.height * 9 / 10);
         const double want = albedo * L * skin_irradiance_fraction(density);
         std::printf("skin: spp %u density %.1f rendered %.5f closed form %.5f\n", spp, double(density),
                     s.mean, want);
