@@ -16,8 +16,9 @@ GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}
 
-void GatherPass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const {
-    pass_.dispatch(batch, count, {first, 0, 0, 0}, false, "gather");
+void GatherPass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count, uint32_t first_ray,
+                        uint32_t rays) const {
+    pass_.dispatch(batch, count, {first, 0, first_ray, rays}, false, "gather");
 }
 
 } // namespace fg::render

@@ -67,8 +67,10 @@ class GatherPass {
 public:
     GatherPass(vk::Context& ctx, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
-    // Gathers list slots [first, first + count).
-    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const;
+    // Gathers list slots [first, first + count), rays [first_ray, first_ray + rays) of each lobe
+    // (at most kGatherRaysPerDispatch; the first dispatch, first_ray 0, starts the sums).
+    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count, uint32_t first_ray,
+                uint32_t rays) const;
 
 private:
     Pass pass_;
@@ -79,8 +81,9 @@ class ReferencePass {
 public:
     ReferencePass(vk::Context& ctx, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
-    // Items [first, first + count) of the 2 * samples (sample, lobe) pairs.
-    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const;
+    // Items [first, first + count) of the 2 * samples (sample, lobe) pairs, rays as GatherPass.
+    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count, uint32_t first_ray,
+                uint32_t rays) const;
 
 private:
     Pass pass_;

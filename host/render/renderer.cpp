@@ -359,6 +359,16 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             report(from + (to - from) * double(std::min(items, first + chunk)) / double(items));
         }
     };
+    // A gather's rays in dispatches of kGatherRaysPerDispatch (render_layout.h: lavapipe's loop
+    // limiter); always one dispatch, which starts the running sums and counts the entries.
+    const uint32_t lobe_rays = std::max(quality_.diffuse_rays, quality_.specular_rays);
+    auto for_ray_batches = [&](const auto& record_rays) {
+        uint32_t r = 0;
+        do {
+            record_rays(r, gpu::kGatherRaysPerDispatch);
+            r += gpu::kGatherRaysPerDispatch;
+        } while (r < lobe_rays);
+    };
     // Visibility and requests; then the gather in chunks of the list (the host learns its
     // length here), so long frames report progress; then skin shading; then the resolve.
     const bool gathers = request_ && entries > 0;
@@ -383,11 +393,15 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         f.gather_list.download(&header, sizeof(header));
         requested = header.count;
         chunked("gather", requested, 16384, 16, 0.1, gathers_end,
-                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) { gather_->record(b, first, n); });
+                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
+                    for_ray_batches([&](uint32_t r, uint32_t k) { gather_->record(b, first, n, r, k); });
+                });
     }
     if (reference_ && has_hair_) {
         chunked("reference gather", samples * 2, 65536, 16, 0.1, gathers_end,
-                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) { reference_->record(b, first, n); });
+                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
+                    for_ray_batches([&](uint32_t r, uint32_t k) { reference_->record(b, first, n, r, k); });
+                });
     }
     if (skin_shade_)
         chunked("skin shade", samples, 65536, 8, 0.8, 0.9,
@@ -411,6 +425,11 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     // The resolve counts the samples it finished: on lavapipe (Mesa 22.3) reference gathers
     // inside its per-pixel sample loop used to lose invocations (reference_gather.comp now runs
     // them per sample). Refuse any frame that lost samples rather than write a wrong image.
+    if (s.counters.truncated_invocations != 0)
+        throw DeviceError("render: " + std::to_string(s.counters.truncated_invocations) +
+                          " shader invocations ran out of the device's loop budget (lavapipe "
+                          "cuts a loop nest short after 65535 iterations) and would give a wrong "
+                          "image; fewer skin rays per sample (--skin-rays) would fit");
     if (s.counters.resolved_samples != samples)
         throw DeviceError("render: the resolve pass finished " +
                           std::to_string(s.counters.resolved_samples) + " of " +

@@ -18,7 +18,8 @@ layout(scalar, set = 0, binding = kBindingGatherList) readonly buffer GatherList
     GatherListHeader header;
     uint entries[];
 };
-layout(scalar, set = 0, binding = kBindingCacheValues) writeonly buffer CacheValues { vec4 cache_values[]; };
+// Running sums (sum q L V T, sum q) per entry: the first of a gather's dispatches starts them.
+layout(scalar, set = 0, binding = kBindingCacheValues) buffer CacheValues { vec4 cache_values[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
@@ -36,13 +37,19 @@ void main() {
     uint n = specular ? c.n_s : c.n_d;
     HairPoint hp = hair_point_at_s(strand, float(e - tile) / float(n));
     uint traced = 0u, skipped = 0u;
-    vec3 value = specular
-        ? gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, traced, skipped)
-        : gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
-    cache_values[e] = vec4(value, 1.0);
+    uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
+    vec4 acc = first_ray == 0u ? vec4(0.0) : cache_values[e];
+    bool complete = true;
+    if (specular)
+        gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
+                        acc, traced, skipped, complete);
+    else
+        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped, complete);
+    cache_values[e] = acc;
     // Subgroup operations act on the active lanes: those that returned above take no part.
     FG_COUNT(counters.gather_rays, traced);
     FG_COUNT(counters.skipped_rays, skipped);
-    FG_COUNT(counters.specular_gathered, specular ? 1u : 0u);
-    FG_COUNT(counters.diffuse_gathered, specular ? 0u : 1u);
+    FG_COUNT(counters.specular_gathered, specular && first_ray == 0u ? 1u : 0u);
+    FG_COUNT(counters.diffuse_gathered, !specular && first_ray == 0u ? 1u : 0u);
+    FG_COUNT(counters.truncated_invocations, complete ? 0u : 1u);
 }

@@ -42,10 +42,16 @@ HairFrame hair_frame(HairPoint hp) {
     return f;
 }
 
-// Sum of q L V T and of q over `rays` samples of a lobe (or of Kajiya-Kay's).
-vec3 gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, inout uint traced,
-                 inout uint skipped) {
-    if (rays == 0u) return vec3(0.0);
+// Adds rays [first, first + count) of the lobe's `rays` samples (or Kajiya-Kay's) to the running
+// sums acc = (sum q L V T, sum q): a gather split over dispatches (kGatherRaysPerDispatch) adds
+// in the order one loop would, so the result is the same to the bit. Value: acc.rgb / acc.a.
+// `complete` turns false if lavapipe's loop limiter cut the loop short (render_layout.h): the
+// ray index then stops short of `end`. (A flag set on the way out, or any exit value the
+// compiler can derive from the loop's own condition, would be folded to "complete".)
+void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first, uint count,
+                 inout vec4 acc, inout uint traced, inout uint skipped, inout bool complete) {
+    uint end = min(rays, first + count);
+    if (first >= end) return;
     HairFrame f = hair_frame(hp);
     // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
     // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
@@ -56,39 +62,48 @@ vec3 gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, inout uint
                strand_hash(floatBitsToUint(hp.p.y) ^ strand_hash(floatBitsToUint(hp.p.z))))));
     StrandSampleSet set = strand_sample_set(seed,
         lobe == kLobeDiffuse ? kStrandStreamDiffuse : kStrandStreamSpecular, rays);
-    vec3 sum = vec3(0.0);
-    float sum_q = 0.0;
+    vec3 sum = acc.rgb;
+    float sum_q = acc.a;
     if (LOBE_MODEL == kLobeKajiyaKay) {
-        for (uint i = 0u; i < rays; ++i) {
+        uint i = first;
+        while (i < end) {
             vec3 d = kajiya_kay_sample(strand_sample(set, i));
             float q = lobe == kLobeDiffuse ? kajiya_kay_diffuse_weight(d)
                                            : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
             sum_q += q;
             if (q > 0.0) sum += q * hair_incident(hp, origin, frame_to_world(f, d), traced, skipped);
+            ++i;
         }
+        complete = complete && i == end;
     } else {
         ConeShell shell = lobe == kLobeDiffuse
             ? cone_shell_make(frame.diffuse_th_min, frame.diffuse_th_max)
             : cone_shell_specular(view_local, frame.specular_shift, frame.specular_half_width);
         ConeShellLobe l = cone_shell_lobe(shell, lobe, lobe == kLobeDiffuse ? DIFFUSE_IS : SPECULAR_IS);
-        for (uint i = 0u; i < rays; ++i) {
+        uint i = first;
+        while (i < end) {
             LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
             sum_q += ls.weight;
             if (ls.weight > 0.0)
                 sum += ls.weight * hair_incident(hp, origin, frame_to_world(f, ls.dir), traced, skipped);
+            ++i;
         }
+        complete = complete && i == end;
     }
-    return sum_q > 0.0 ? sum / sum_q : vec3(0.0);
+    acc = vec4(sum, sum_q);
 }
 
-vec3 gather_diffuse(HairPoint hp, uint rays, inout uint traced, inout uint skipped) {
-    return gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, traced, skipped);
+void gather_diffuse(HairPoint hp, uint rays, uint first, uint count, inout vec4 acc,
+                    inout uint traced, inout uint skipped, inout bool complete) {
+    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, traced, skipped,
+                complete);
 }
 
 // to_eye: unit direction from the point to the camera (world).
-vec3 gather_specular(HairPoint hp, vec3 to_eye, uint rays, inout uint traced, inout uint skipped) {
-    return gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, traced,
-                       skipped);
+void gather_specular(HairPoint hp, vec3 to_eye, uint rays, uint first, uint count, inout vec4 acc,
+                     inout uint traced, inout uint skipped, inout bool complete) {
+    gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, first, count, acc,
+                traced, skipped, complete);
 }
 
 #endif

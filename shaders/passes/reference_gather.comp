@@ -14,7 +14,8 @@
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
-layout(scalar, set = 0, binding = kBindingReferenceValues) writeonly buffer Values { vec4 reference_values[]; };
+// Running sums (sum q L V T, sum q) per sample and lobe, as in gather.comp.
+layout(scalar, set = 0, binding = kBindingReferenceValues) buffer Values { vec4 reference_values[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
@@ -36,11 +37,16 @@ void main() {
     vec4 hit = segment_sample(seg, sample_position(pixel, k));
     HairPoint hp = hair_point_at(texelFetch(point_strand, int(primitive)).x, primitive, hit.x);
     uint traced = 0u, skipped = 0u;
-    vec3 value = vec3(0.0);
-    if (!specular) value = gather_diffuse(hp, frame.diffuse_rays, traced, skipped);
+    uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
+    vec4 acc = first_ray == 0u ? vec4(0.0) : reference_values[pair];
+    bool complete = true;
+    if (!specular)
+        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped, complete);
     else if (HAS_SPECULAR)
-        value = gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, traced, skipped);
-    reference_values[pair] = vec4(value, 1.0);
+        gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
+                        acc, traced, skipped, complete);
+    reference_values[pair] = acc;
     FG_COUNT(counters.gather_rays, traced);
     FG_COUNT(counters.skipped_rays, skipped);
+    FG_COUNT(counters.truncated_invocations, complete ? 0u : 1u);
 }

@@ -36,6 +36,9 @@ const uint64_t kEmptyRecord = 0xffffffffffffffffUL;
         if (subgroupElect() && fg_total_ != 0u) atomicAdd(counter, uint64_t(fg_total_));     \
     }
 
+// A lobe's value from the gathers' running sums (sum q L V T, sum q): 0 where no ray had weight.
+vec3 gathered_value(vec4 acc) { return acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0); }
+
 // ---- camera -------------------------------------------------------------------------------
 
 vec3 camera_ray(vec2 pixel) {

@@ -27,7 +27,7 @@ vec3 cache_lookup(uint tile, float s, uint n, float f) {
     CacheTaps taps = cache_taps(s, n, f);
     vec3 v = vec3(0.0);
     for (int j = 0; j < 4; ++j)
-        if (taps.w[j] > 0.0) v += taps.w[j] * texelFetch(cache_values, int(tile + taps.k[j])).rgb;
+        if (taps.w[j] > 0.0) v += taps.w[j] * gathered_value(texelFetch(cache_values, int(tile + taps.k[j])));
     return v;
 }
 
@@ -75,8 +75,8 @@ void main() {
         vec3 ld, ls;
         if (REFERENCE) { // gathered per sample by reference_gather.comp
             uint pair = 2u * sample_index(pixel, k);
-            ld = texelFetch(reference_values, int(pair)).rgb;
-            ls = HAS_SPECULAR ? texelFetch(reference_values, int(pair + 1u)).rgb : vec3(0.0);
+            ld = gathered_value(texelFetch(reference_values, int(pair)));
+            ls = HAS_SPECULAR ? gathered_value(texelFetch(reference_values, int(pair + 1u))) : vec3(0.0);
         } else {
             float s = hair_s(primitive, hit.x);
             ld = c.diffuse_tile != kNoTile ? cache_lookup(c.diffuse_tile, s, c.n_d, c.f_d) : vec3(0.0);

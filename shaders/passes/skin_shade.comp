@@ -28,14 +28,17 @@ void main() {
     uint primitive = record_primitive(record);
     bool on_skin = primitive != kPrimitiveNone && (primitive & kPrimitiveSkinBit) != 0u;
     uint64_t rays = 0ul;
+    bool complete = true;
     if (on_skin) {
         uint k = index % frame.spp;
         uint pixel_index = index / frame.spp;
         uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
         vec3 dir = camera_ray(sample_position(pixel, k));
-        vec3 c = shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, rays);
+        vec3 c = shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, rays,
+                            complete);
         skin_values[index] = vec4(c, 1.0);
     }
     FG_COUNT(counters.skin_samples, on_skin ? 1u : 0u);
     FG_COUNT(counters.skin_shading_rays, rays);
+    FG_COUNT(counters.truncated_invocations, complete ? 0u : 1u);
 }

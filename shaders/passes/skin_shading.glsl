@@ -20,7 +20,8 @@ void basis_around(vec3 n, out vec3 b1, out vec3 b2) {
 }
 
 // Radiance toward the camera of skin sample k of `pixel`, seen along camera ray `dir`.
-vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout uint64_t rays) {
+vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout uint64_t rays,
+                inout bool complete) {
     if (!HAS_SKIN) return vec3(0.0);
     // The record keeps depth and triangle only: re-intersect for the hit point's barycentrics.
     vec3 p; // from the triangle's vertices, not eye + t dir: no acne far from the camera
@@ -48,16 +49,21 @@ vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout
     uint count = max(1u, frame.skin_rays / frame.spp);
     vec3 sum = vec3(0.0);
     uint traced = 0u, skipped = 0u;
-    for (uint j = 0u; j < count; ++j) {
+    // lavapipe's loop limiter (render_layout.h) cuts loops short without an error: then j
+    // stops short of count (the check in hair_gather.glsl's gather_lobe).
+    uint j = 0u;
+    while (j < count) {
         uint hsh = hash_u32(hash_u32(pixel.x + (pixel.y << 16)) ^ (k * 0x9e3779b9u) ^ (j << 24));
         // Stratified in the first dimension over the pixel's rays.
         float u1 = (float(j) + u32_to_unit(hsh)) / float(count);
         float u2 = u32_to_unit(hash_u32(hsh));
         float r = sqrt(u1), phi = 2.0 * kPi * u2;
         vec3 w = r * cos(phi) * b1 + r * sin(phi) * b2 + sqrt(max(0.0, 1.0 - u1)) * n;
-        if (dot(w, ng) <= 0.0) continue; // below the true surface: the skin itself blocks it
-        sum += hair_incident(root, origin, w, traced, skipped);
+        if (dot(w, ng) > 0.0) // below the true surface the skin itself blocks it
+            sum += hair_incident(root, origin, w, traced, skipped);
+        ++j;
     }
+    complete = complete && j == count;
     rays += uint64_t(traced);
     // Cosine-weighted estimate of E / pi; times the albedo.
     return frame.skin_albedo * sum / float(count);

@@ -150,8 +150,20 @@ struct RenderCounters {
     uint64_t diffuse_gathered;  // cache entries gathered
     uint64_t specular_gathered;
     uint64_t resolved_samples;  // samples the resolve finished: must equal the frame's samples
+    uint64_t truncated_invocations;  // invocations whose loops the device cut short: must be 0
 };
-FG_CHECK_SIZE(RenderCounters, 64);
+FG_CHECK_SIZE(RenderCounters, 72);
+
+// Rays per lobe that one gather invocation traces in one dispatch; more rays take more
+// dispatches, each adding its share to the entry's running sums. Why: lavapipe (gallivm) has a
+// loop limiter: a counter per SIMD group of 8 invocations, shared by a loop and every loop
+// nested in it, started at 65535; once spent, every loop exits after its current iteration, so
+// traversals end early and give wrong results without an error (measured: 1024 rays per lobe
+// in one loop traced 61-71% of them). A ray costs up to a few hundred loop iterations
+// (traversal steps of the slowest of 8 lanes, leaves, sampling), so 64 rays stay well inside.
+// The gathers and skin shading check their ray loop ran to its end and count
+// truncated_invocations; the renderer refuses a frame with any.
+FG_CONST uint kGatherRaysPerDispatch = 64;
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters
 FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it
 FG_CONST uint kBindingReferenceValues = 35; // storage vec4 per sample and lobe (reference mode)
@@ -178,8 +190,8 @@ FG_CHECK_SIZE(PixelOut, 56);
 struct PassPush {
     uint first_item;   // dispatch offset (large dispatches are split)
     uint item_count;
-    uint pass_arg0;
-    uint pass_arg1;
+    uint pass_arg0;    // resolve, skin shade: group stride; gathers: first ray of this dispatch
+    uint pass_arg1;    // gathers: rays per lobe in this dispatch (kGatherRaysPerDispatch)
 };
 FG_CHECK_SIZE(PassPush, 16);
 

@@ -1,0 +1,77 @@
+// lavapipe's loop limiter (render_layout.h, kGatherRaysPerDispatch): gallivm stops every loop of
+// an invocation once 65535 iterations of all its loops together are spent. Gathers of any ray
+// count must still trace every ray (they are split over dispatches), and work the limiter would
+// cut short must be refused, never rendered wrong.
+#include "core/error.h"
+#include "image/environment.h"
+#include "render/render_fixture.h"
+#include "render/scene_to_render.h"
+#include "scene/default_scene.h"
+#include "scene/overrides.h"
+#include "scene/procedural_skin.h"
+
+#include <string>
+
+namespace fg::test {
+namespace {
+
+class LoopBudget : public GpuTest {};
+
+TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
+    scene::Scene sc = scene::default_scene();
+    scene::apply_override(sc, "spp", "1");
+    scene::apply_override(sc, "resolution", "40x30");
+    auto setup = render::make_render_setup(sc);
+    const render::CameraDesc cam = render::camera_for_frame(sc, sc.camera.first_frame);
+    for (bool cache : {true, false}) {
+        render::Quality q = setup->quality;
+        q.use_cache = cache;
+        q.diffuse_rays = 1024;
+        q.specular_rays = 1024;
+        render::Renderer r(ctx(), setup->scene, q);
+        const render::Frame f = r.render(cam);
+        const gpu::RenderCounters& c = f.stats.counters;
+        const uint64_t lobes = cache ? c.diffuse_gathered + c.specular_gathered : 2 * c.hair_samples;
+        ASSERT_GT(lobes, 1000u);
+        const uint64_t expected = lobes * 1024, got = c.gather_rays + c.skipped_rays;
+        // Every ray is traced or skipped (too opaque) unless its lobe weight is exactly 0: a
+        // sample on the lobe's edge, a few in ten million. In one dispatch, 1024 rays per lobe
+        // ran out of the budget: 61-71% of the rays were traced and the rest silently dropped.
+        EXPECT_LE(got, expected);
+        EXPECT_GE(double(got), 0.99999 * double(expected)) << (cache ? "cache" : "reference");
+        EXPECT_EQ(c.truncated_invocations, 0u);
+    }
+}
+
+TEST_F(LoopBudget, WorkBeyondTheBudgetIsRefused) {
+    if (ctx().info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
+        GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
+    // A bare skin plane, 1 spp, 65536 skin rays per pixel in one invocation: even on a
+    // two-triangle BVH that is several loop iterations per ray, past 65535.
+    scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
+    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 1);
+    auto t = make_test_scene(g, plane, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
+    t->quality.spp = 1;
+    render::CameraDesc cam;
+    cam.eye = {0.0f, 3.0f, 4.0f};
+    cam.target = {0.0f, 0.0f, 0.0f};
+    cam.fov_y_degrees = 40.0f;
+    cam.width = 4;
+    cam.height = 4;
+    t->quality.skin_rays = 16;
+    {
+        render::Renderer r(ctx(), t->scene, t->quality);
+        EXPECT_EQ(r.render(cam).stats.counters.truncated_invocations, 0u);
+    }
+    t->quality.skin_rays = 65536;
+    render::Renderer r(ctx(), t->scene, t->quality);
+    try {
+        (void)r.render(cam);
+        FAIL() << "a frame past the loop budget was returned";
+    } catch (const DeviceError& e) {
+        EXPECT_NE(std::string(e.what()).find("loop budget"), std::string::npos) << e.what();
+    }
+}
+
+} // namespace
+} // namespace fg::test
