@@ -428,8 +428,9 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     if (s.counters.truncated_invocations != 0)
         throw DeviceError("render: " + std::to_string(s.counters.truncated_invocations) +
                           " shader invocations ran out of the device's loop budget (lavapipe "
-                          "cuts a loop nest short after 65535 iterations) and would give a wrong "
-                          "image; fewer skin rays per sample (--skin-rays) would fit");
+                          "cuts every loop short after 65535 iterations per invocation) and would "
+                          "give a wrong image: fewer skin rays per sample (--skin-rays), fewer "
+                          "samples per pixel, or no strand segment covering thousands of pixels");
     if (s.counters.resolved_samples != samples)
         throw DeviceError("render: the resolve pass finished " +
                           std::to_string(s.counters.resolved_samples) + " of " +

@@ -24,6 +24,7 @@ VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, boo
         auto b = hair_bindings();
         b.push_back(storage(gpu::kBindingSamples));
         b.push_back(storage(gpu::kBindingSkinTiles));
+        b.push_back(storage(gpu::kBindingCounters));
         hair_ = std::make_unique<Pass>(ctx, "visibility (hair)", "visibility_hair", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
     }

@@ -51,5 +51,5 @@ void main() {
     FG_COUNT(counters.skipped_rays, skipped);
     FG_COUNT(counters.specular_gathered, specular && first_ray == 0u ? 1u : 0u);
     FG_COUNT(counters.diffuse_gathered, !specular && first_ray == 0u ? 1u : 0u);
-    FG_COUNT(counters.truncated_invocations, complete ? 0u : 1u);
+    FG_COUNT(counters.truncated_invocations, complete && fg_loop_budget_left() ? 0u : 1u);
 }

@@ -48,5 +48,5 @@ void main() {
     reference_values[pair] = acc;
     FG_COUNT(counters.gather_rays, traced);
     FG_COUNT(counters.skipped_rays, skipped);
-    FG_COUNT(counters.truncated_invocations, complete ? 0u : 1u);
+    FG_COUNT(counters.truncated_invocations, complete && fg_loop_budget_left() ? 0u : 1u);
 }

@@ -36,6 +36,17 @@ const uint64_t kEmptyRecord = 0xffffffffffffffffUL;
         if (subgroupElect() && fg_total_ != 0u) atomicAdd(counter, uint64_t(fg_total_));     \
     }
 
+// False once lavapipe's loop limiter (render_layout.h, kGatherRaysPerDispatch) is spent in this
+// invocation: this loop must run twice, and with no budget left it runs once. The count is a
+// float and the bound could be 2^31 + 2 for all the compiler knows (spp is at most 256), so
+// neither the loop nor its outcome can be folded away, as an integer count's exit value is.
+// A pass calls it after its last loop.
+bool fg_loop_budget_left() {
+    float runs = 0.0;
+    for (uint n = 0u; n < 2u + (frame.spp & 0x80000000u); ++n) runs += 1.0;
+    return runs == 2.0;
+}
+
 // A lobe's value from the gathers' running sums (sum q L V T, sum q): 0 where no ray had weight.
 vec3 gathered_value(vec4 acc) { return acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0); }
 

@@ -40,5 +40,5 @@ void main() {
     }
     FG_COUNT(counters.skin_samples, on_skin ? 1u : 0u);
     FG_COUNT(counters.skin_shading_rays, rays);
-    FG_COUNT(counters.truncated_invocations, complete ? 0u : 1u);
+    FG_COUNT(counters.truncated_invocations, complete && fg_loop_budget_left() ? 0u : 1u);
 }

@@ -7,11 +7,13 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #extension GL_EXT_shader_atomic_int64 : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "render_common.glsl"
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingSamples) buffer Samples { uint64_t samples[]; };
 layout(scalar, set = 0, binding = kBindingSkinTiles) readonly buffer Tiles { float skin_tiles[]; };
+layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 // Upper bound on the pixels one segment may visit: a strand right at the lens cannot stall the
@@ -79,4 +81,7 @@ void main() {
             }
         }
     }
+    // A segment over thousands of pixels at high spp can spend lavapipe's loop budget
+    // (render_layout.h): then it was drawn incompletely, and the frame is refused.
+    FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

@@ -156,13 +156,14 @@ FG_CHECK_SIZE(RenderCounters, 72);
 
 // Rays per lobe that one gather invocation traces in one dispatch; more rays take more
 // dispatches, each adding its share to the entry's running sums. Why: lavapipe (gallivm) has a
-// loop limiter: a counter per SIMD group of 8 invocations, shared by a loop and every loop
-// nested in it, started at 65535; once spent, every loop exits after its current iteration, so
-// traversals end early and give wrong results without an error (measured: 1024 rays per lobe
-// in one loop traced 61-71% of them). A ray costs up to a few hundred loop iterations
-// (traversal steps of the slowest of 8 lanes, leaves, sampling), so 64 rays stay well inside.
-// The gathers and skin shading check their ray loop ran to its end and count
-// truncated_invocations; the renderer refuses a frame with any.
+// loop limiter: one counter per SIMD group of 8 invocations, shared by every loop the shader
+// runs (nested or one after another), started at 65535; once spent, every loop exits after its
+// current iteration, so traversals end early and give wrong results without an error
+// (measured: 1024 rays per lobe in one loop traced 61-71% of them, 2048 rays 40%). A ray costs
+// up to a few hundred loop iterations (traversal steps of the slowest of 8 lanes, leaves,
+// sampling), so 64 rays stay well inside. The gathers, skin shading and hair visibility check
+// the budget after their last loop (fg_loop_budget_left) and count truncated_invocations; the
+// renderer refuses a frame with any.
 FG_CONST uint kGatherRaysPerDispatch = 64;
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters
 FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it

@@ -93,8 +93,8 @@ TEST_P(SkinShading, BareFlatSkinMatchesTheClosedForm) {
 TEST_P(SkinShading, FurredFlatSkinMatchesTheClosedForm) {
     const uint32_t spp = GetParam();
     // Short, hair-thin strands every 0.25 over [-15, 15]^2 (the view sees |x|, |z| < 7): the
-    // skin in view is fully covered (R = 2, thousands of roots per vertex's disc), and the hair
-    // covers under 1% of any pixel, whose samples the statistics leave out.
+    // skin in view is fully covered (R about 0.8, 32 roots of the regular grid per vertex's
+    // disc), and the hair covers under 1% of any pixel, whose samples the statistics leave out.
     scene::Groom g;
     for (int i = 0; i <= 120; ++i)
         for (int j = 0; j <= 120; ++j)
