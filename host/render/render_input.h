@@ -52,6 +52,9 @@ struct Quality {
     // Each shading point draws its own random rays, new every frame, instead of its strand's
     // canonical set: only for measuring what the canonical samples buy (frame coherence).
     bool random_rays_per_frame = false;
+    // Rays per lobe in one gather dispatch (render_layout.h, kGatherRaysPerDispatch). Only
+    // tests change it, to show that a gather past lavapipe's loop budget is refused.
+    uint32_t gather_rays_per_dispatch = 64;
 };
 
 // Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").

@@ -362,11 +362,13 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     // A gather's rays in dispatches of kGatherRaysPerDispatch (render_layout.h: lavapipe's loop
     // limiter); always one dispatch, which starts the running sums and counts the entries.
     const uint32_t lobe_rays = std::max(quality_.diffuse_rays, quality_.specular_rays);
+    static_assert(Quality{}.gather_rays_per_dispatch == gpu::kGatherRaysPerDispatch);
+    const uint32_t per_dispatch = std::max(1u, quality_.gather_rays_per_dispatch);
     auto for_ray_batches = [&](const auto& record_rays) {
         uint32_t r = 0;
         do {
-            record_rays(r, gpu::kGatherRaysPerDispatch);
-            r += gpu::kGatherRaysPerDispatch;
+            record_rays(r, per_dispatch);
+            r += per_dispatch;
         } while (r < lobe_rays);
     };
     // Visibility and requests; then the gather in chunks of the list (the host learns its

@@ -43,6 +43,60 @@ TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
     }
 }
 
+// Expects render() to refuse the frame for the loop budget.
+void expect_refused(vk::Context& ctx, const render::RenderScene& scene, const render::Quality& q,
+                    const render::CameraDesc& cam, const char* what) {
+    render::Renderer r(ctx, scene, q);
+    try {
+        (void)r.render(cam);
+        ADD_FAILURE() << what << ": a frame past the loop budget was returned";
+    } catch (const DeviceError& e) {
+        EXPECT_NE(std::string(e.what()).find("loop budget"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
+    if (ctx().info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
+        GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
+    // What every gather of more than about 300 rays per lobe did before the split: all 2048 rays
+    // in one dispatch. The cache's gather and the reference's must both be caught.
+    scene::Scene sc = scene::default_scene();
+    scene::apply_override(sc, "spp", "1");
+    scene::apply_override(sc, "resolution", "20x15");
+    auto setup = render::make_render_setup(sc);
+    const render::CameraDesc cam = render::camera_for_frame(sc, sc.camera.first_frame);
+    for (bool cache : {true, false}) {
+        render::Quality q = setup->quality;
+        q.use_cache = cache;
+        q.diffuse_rays = 2048;
+        q.specular_rays = 2048;
+        q.gather_rays_per_dispatch = 2048;
+        expect_refused(ctx(), setup->scene, q, cam, cache ? "cache gather" : "reference gather");
+    }
+}
+
+TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsRefused) {
+    if (ctx().info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
+        GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
+    // One thick segment across the view at 256 spp: about 3,000 pixels times 256 samples, far
+    // more loop iterations than the budget, so hair visibility would draw it incompletely.
+    scene::Groom g = straight_strand({-1.8f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 3.6f, 1.0f, 2);
+    auto t = make_test_scene(g, std::nullopt, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
+    t->quality.spp = 256;
+    t->quality.diffuse_rays = 4;
+    t->quality.specular_rays = 4;
+    render::CameraDesc cam;
+    cam.eye = {0.0f, 0.0f, 3.0f};
+    cam.target = {0.0f, 0.0f, 0.0f};
+    cam.fov_y_degrees = 40.0f;
+    cam.width = 64;
+    cam.height = 48;
+    expect_refused(ctx(), t->scene, t->quality, cam, "hair visibility");
+    t->quality.spp = 1; // the same strand at 1 spp fits
+    render::Renderer r(ctx(), t->scene, t->quality);
+    EXPECT_GT(r.render(cam).stats.counters.hair_samples, 500u);
+}
+
 TEST_F(LoopBudget, WorkBeyondTheBudgetIsRefused) {
     if (ctx().info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
         GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
