@@ -94,8 +94,9 @@ class SkinShadePass {
 public:
     SkinShadePass(vk::Context& ctx, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
-    // Samples [first, first + count).
-    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const;
+    // Samples [first, first + count), their rays [first_ray, first_ray + kGatherRaysPerDispatch)
+    // (the first dispatch, first_ray 0, starts the sums).
+    void record(vk::CommandBatch& batch, uint32_t first, uint32_t count, uint32_t first_ray) const;
 
 private:
     Pass pass_;

@@ -407,7 +407,15 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     }
     if (skin_shade_)
         chunked("skin shade", samples, 65536, 8, 0.8, 0.9,
-                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) { skin_shade_->record(b, first, n); });
+                [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
+                    // The skin's rays per sample in dispatches too (skin_shading.glsl).
+                    const uint32_t skin_rays = std::max(1u, quality_.skin_rays / quality_.spp);
+                    uint32_t r = 0;
+                    do {
+                        skin_shade_->record(b, first, n, r);
+                        r += gpu::kGatherRaysPerDispatch;
+                    } while (r < skin_rays);
+                });
     {
         vk::CommandBatch batch(ctx_, "resolve");
         resolve_->record(batch, shape);
@@ -431,8 +439,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         throw DeviceError("render: " + std::to_string(s.counters.truncated_invocations) +
                           " shader invocations ran out of the device's loop budget (lavapipe "
                           "cuts every loop short after 65535 iterations per invocation) and would "
-                          "give a wrong image: fewer skin rays per sample (--skin-rays), fewer "
-                          "samples per pixel, or no strand segment covering thousands of pixels");
+                          "give a wrong image: fewer samples per pixel, or no strand segment "
+                          "covering thousands of pixels, would fit");
     if (s.counters.resolved_samples != samples)
         throw DeviceError("render: the resolve pass finished " +
                           std::to_string(s.counters.resolved_samples) + " of " +

@@ -15,8 +15,9 @@ SkinShadePass::SkinShadePass(vk::Context& ctx, const Specialization& spec)
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}
 
-void SkinShadePass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count) const {
-    pass_.dispatch(batch, count, {first, 0, 0, 0}, true, "skin shade");
+void SkinShadePass::record(vk::CommandBatch& batch, uint32_t first, uint32_t count,
+                           uint32_t first_ray) const {
+    pass_.dispatch(batch, count, {first, 0, 0, first_ray}, true, "skin shade");
 }
 
 } // namespace fg::render

@@ -47,6 +47,11 @@ bool fg_loop_budget_left() {
     return runs == 2.0;
 }
 
+// Skin shading (skin_shading.glsl): rays per skin sample, and the radiance from their sum
+// (a cosine-weighted estimate of E / pi, times the albedo).
+uint skin_rays_per_sample() { return max(1u, frame.skin_rays / frame.spp); }
+vec3 skin_radiance(vec3 sum) { return frame.skin_albedo * sum / float(skin_rays_per_sample()); }
+
 // A lobe's value from the gathers' running sums (sum q L V T, sum q): 0 where no ray had weight.
 vec3 gathered_value(vec4 acc) { return acc.a > 0.0 ? acc.rgb / acc.a : vec3(0.0); }
 

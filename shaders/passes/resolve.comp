@@ -58,7 +58,8 @@ void main() {
         float z = record_depth(record);
         depth = min(depth, z);
         if ((primitive & kPrimitiveSkinBit) != 0u) {
-            vec3 c = HAS_SKIN ? texelFetch(skin_values, int(sample_index(pixel, k))).rgb : vec3(0.0);
+            vec3 c = HAS_SKIN ? skin_radiance(texelFetch(skin_values, int(sample_index(pixel, k))).rgb)
+                              : vec3(0.0);
             beauty += c;
             diffuse += c;
             continue;

@@ -15,7 +15,8 @@
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
-layout(scalar, set = 0, binding = kBindingSkinValues) writeonly buffer SkinValues { vec4 skin_values[]; };
+// Per sample the running sum of its skin rays' radiance (shade_skin), over this pass's dispatches.
+layout(scalar, set = 0, binding = kBindingSkinValues) buffer SkinValues { vec4 skin_values[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
@@ -29,16 +30,18 @@ void main() {
     bool on_skin = primitive != kPrimitiveNone && (primitive & kPrimitiveSkinBit) != 0u;
     uint64_t rays = 0ul;
     bool complete = true;
+    uint first_ray = push.pass_arg1;
     if (on_skin) {
         uint k = index % frame.spp;
         uint pixel_index = index / frame.spp;
         uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
         vec3 dir = camera_ray(sample_position(pixel, k));
-        vec3 c = shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, rays,
-                            complete);
-        skin_values[index] = vec4(c, 1.0);
+        vec3 sum = first_ray == 0u ? vec3(0.0) : skin_values[index].rgb;
+        shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, first_ray,
+                   sum, rays, complete);
+        skin_values[index] = vec4(sum, 1.0);
     }
-    FG_COUNT(counters.skin_samples, on_skin ? 1u : 0u);
+    FG_COUNT(counters.skin_samples, on_skin && first_ray == 0u ? 1u : 0u);
     FG_COUNT(counters.skin_shading_rays, rays);
     FG_COUNT(counters.truncated_invocations, complete && fg_loop_budget_left() ? 0u : 1u);
 }

@@ -19,14 +19,17 @@ void basis_around(vec3 n, out vec3 b1, out vec3 b2) {
     b2 = vec3(b, sign_z + n.y * n.y * a, -n.y);
 }
 
-// Radiance toward the camera of skin sample k of `pixel`, seen along camera ray `dir`.
-vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout uint64_t rays,
-                inout bool complete) {
-    if (!HAS_SKIN) return vec3(0.0);
+// Adds rays [first, first + kGatherRaysPerDispatch) of skin sample k of `pixel`, seen along
+// camera ray `dir`, to `sum`: the sum over its skin_rays_per_sample() rays of the radiance each
+// brings (render_common.glsl's skin_radiance turns it into radiance). Split over dispatches
+// like the hair gathers (render_layout.h), continuing the sum in the order one loop would.
+void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint first,
+                inout vec3 sum, inout uint64_t rays, inout bool complete) {
+    if (!HAS_SKIN) return;
     // The record keeps depth and triangle only: re-intersect for the hit point's barycentrics.
     vec3 p; // from the triangle's vertices, not eye + t dir: no acne far from the camera
     SkinHit hit = skin_closest_hit_point(frame.eye, dir, kRayInfinity, p);
-    if (hit.triangle == kBvhNoHit) return vec3(0.0);
+    if (hit.triangle == kBvhNoHit) return;
     int base = int(hit.triangle) * 4;
     vec4 n0 = texelFetch(skin_normals, base), n1 = texelFetch(skin_normals, base + 1);
     vec4 n2 = texelFetch(skin_normals, base + 2);
@@ -46,13 +49,13 @@ vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout
     root.h = 0.0;
     root.layer = clamp(nc.w, 0.0, 1.0); // bare skin (no strand near) sees no fur above it
     root.strand = kBvhNoHit;
-    uint count = max(1u, frame.skin_rays / frame.spp);
-    vec3 sum = vec3(0.0);
+    uint count = skin_rays_per_sample();
+    uint end = min(count, first + kGatherRaysPerDispatch);
     uint traced = 0u, skipped = 0u;
     // lavapipe's loop limiter (render_layout.h) cuts loops short without an error: then j
     // stops short of count (the check in hair_gather.glsl's gather_lobe).
-    uint j = 0u;
-    while (j < count) {
+    uint j = first;
+    while (j < end) {
         uint hsh = hash_u32(hash_u32(pixel.x + (pixel.y << 16)) ^ (k * 0x9e3779b9u) ^ (j << 24));
         // Stratified in the first dimension over the pixel's rays.
         float u1 = (float(j) + u32_to_unit(hsh)) / float(count);
@@ -63,10 +66,8 @@ vec3 shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, inout
             sum += hair_incident(root, origin, w, traced, skipped);
         ++j;
     }
-    complete = complete && j == count;
+    complete = complete && j == end;
     rays += uint64_t(traced);
-    // Cosine-weighted estimate of E / pi; times the albedo.
-    return frame.skin_albedo * sum / float(count);
 }
 
 #endif

@@ -97,34 +97,28 @@ TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsRefused) {
     EXPECT_GT(r.render(cam).stats.counters.hair_samples, 500u);
 }
 
-TEST_F(LoopBudget, WorkBeyondTheBudgetIsRefused) {
-    if (ctx().info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
-        GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
-    // A bare skin plane, 1 spp, 65536 skin rays per pixel in one invocation: even on a
-    // two-triangle BVH that is several loop iterations per ray, past 65535.
+TEST_F(LoopBudget, SkinRaysPastTheBudgetAreAllTraced) {
+    // A bare skin plane, 1 spp, 65536 skin rays per pixel: in one loop that is several loop
+    // iterations per ray even on a two-triangle BVH, far past 65535 (it traced 8,190 of them
+    // per pixel before skin shading was split over dispatches too).
     scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
     scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 1);
     auto t = make_test_scene(g, plane, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
     t->quality.spp = 1;
+    t->quality.skin_rays = 65536;
     render::CameraDesc cam;
     cam.eye = {0.0f, 3.0f, 4.0f};
     cam.target = {0.0f, 0.0f, 0.0f};
     cam.fov_y_degrees = 40.0f;
     cam.width = 4;
     cam.height = 4;
-    t->quality.skin_rays = 16;
-    {
-        render::Renderer r(ctx(), t->scene, t->quality);
-        EXPECT_EQ(r.render(cam).stats.counters.truncated_invocations, 0u);
-    }
-    t->quality.skin_rays = 65536;
     render::Renderer r(ctx(), t->scene, t->quality);
-    try {
-        (void)r.render(cam);
-        FAIL() << "a frame past the loop budget was returned";
-    } catch (const DeviceError& e) {
-        EXPECT_NE(std::string(e.what()).find("loop budget"), std::string::npos) << e.what();
-    }
+    const render::Frame f = r.render(cam);
+    EXPECT_EQ(f.stats.counters.skin_samples, 16u);
+    EXPECT_EQ(f.stats.counters.skin_shading_rays, 16u * 65536u);
+    EXPECT_EQ(f.stats.counters.truncated_invocations, 0u);
+    // Bare skin under a constant environment of 1: every pixel is the albedo.
+    for (const gpu::PixelOut& p : f.pixels) EXPECT_NEAR(p.beauty.r, t->scene.skin_albedo.r, 1e-4);
 }
 
 } // namespace
