@@ -359,18 +359,20 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             report(from + (to - from) * double(std::min(items, first + chunk)) / double(items));
         }
     };
-    // A gather's rays in dispatches of kGatherRaysPerDispatch (render_layout.h: lavapipe's loop
-    // limiter); always one dispatch, which starts the running sums and counts the entries.
+    // A pass's rays in dispatches of `step` (kGatherRaysPerDispatch, render_layout.h: lavapipe's
+    // loop limiter), record(first_ray, step) each; always one dispatch, which starts the running
+    // sums and counts the items.
+    auto for_ray_batches = [](uint32_t rays, uint32_t step, const auto& record_rays) {
+        uint32_t r = 0;
+        do {
+            record_rays(r, step);
+            r += step;
+        } while (r < rays);
+    };
     const uint32_t lobe_rays = std::max(quality_.diffuse_rays, quality_.specular_rays);
     static_assert(Quality{}.gather_rays_per_dispatch == gpu::kGatherRaysPerDispatch);
     const uint32_t per_dispatch = std::max(1u, quality_.gather_rays_per_dispatch);
-    auto for_ray_batches = [&](const auto& record_rays) {
-        uint32_t r = 0;
-        do {
-            record_rays(r, per_dispatch);
-            r += per_dispatch;
-        } while (r < lobe_rays);
-    };
+    const uint32_t skin_rays = std::max(1u, quality_.skin_rays / quality_.spp); // per sample
     // Visibility and requests; then the gather in chunks of the list (the host learns its
     // length here), so long frames report progress; then skin shading; then the resolve.
     const bool gathers = request_ && entries > 0;
@@ -396,25 +398,22 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         requested = header.count;
         chunked("gather", requested, 16384, 16, 0.1, gathers_end,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
-                    for_ray_batches([&](uint32_t r, uint32_t k) { gather_->record(b, first, n, r, k); });
+                    for_ray_batches(lobe_rays, per_dispatch,
+                                    [&](uint32_t r, uint32_t k) { gather_->record(b, first, n, r, k); });
                 });
     }
     if (reference_ && has_hair_) {
         chunked("reference gather", samples * 2, 65536, 16, 0.1, gathers_end,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
-                    for_ray_batches([&](uint32_t r, uint32_t k) { reference_->record(b, first, n, r, k); });
+                    for_ray_batches(lobe_rays, per_dispatch,
+                                    [&](uint32_t r, uint32_t k) { reference_->record(b, first, n, r, k); });
                 });
     }
     if (skin_shade_)
         chunked("skin shade", samples, 65536, 8, 0.8, 0.9,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
-                    // The skin's rays per sample in dispatches too (skin_shading.glsl).
-                    const uint32_t skin_rays = std::max(1u, quality_.skin_rays / quality_.spp);
-                    uint32_t r = 0;
-                    do {
-                        skin_shade_->record(b, first, n, r);
-                        r += gpu::kGatherRaysPerDispatch;
-                    } while (r < skin_rays);
+                    for_ray_batches(skin_rays, gpu::kGatherRaysPerDispatch,
+                                    [&](uint32_t r, uint32_t) { skin_shade_->record(b, first, n, r); });
                 });
     {
         vk::CommandBatch batch(ctx_, "resolve");
@@ -432,15 +431,17 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.passes = timings;
     f.counters.download(&s.counters, sizeof(s.counters));
     s.requested_entries = requested;
-    // The resolve counts the samples it finished: on lavapipe (Mesa 22.3) reference gathers
-    // inside its per-pixel sample loop used to lose invocations (reference_gather.comp now runs
-    // them per sample). Refuse any frame that lost samples rather than write a wrong image.
+    // Passes count invocations whose loops lavapipe's loop limiter cut short (render_layout.h):
+    // refuse such a frame rather than write a wrong image.
     if (s.counters.truncated_invocations != 0)
         throw DeviceError("render: " + std::to_string(s.counters.truncated_invocations) +
                           " shader invocations ran out of the device's loop budget (lavapipe "
                           "cuts every loop short after 65535 iterations per invocation) and would "
                           "give a wrong image: fewer samples per pixel, or no strand segment "
                           "covering thousands of pixels, would fit");
+    // The resolve counts the samples it finished: on lavapipe (Mesa 22.3) reference gathers
+    // inside its per-pixel sample loop used to lose invocations (the loop limiter above;
+    // reference_gather.comp now runs them per sample). Refuse any frame that lost samples.
     if (s.counters.resolved_samples != samples)
         throw DeviceError("render: the resolve pass finished " +
                           std::to_string(s.counters.resolved_samples) + " of " +

@@ -45,11 +45,8 @@ HairFrame hair_frame(HairPoint hp) {
 // Adds rays [first, first + count) of the lobe's `rays` samples (or Kajiya-Kay's) to the running
 // sums acc = (sum q L V T, sum q): a gather split over dispatches (kGatherRaysPerDispatch) adds
 // in the order one loop would, so the result is the same to the bit. Value: acc.rgb / acc.a.
-// `complete` turns false if lavapipe's loop limiter cut the loop short (render_layout.h): the
-// ray index then stops short of `end`. (A flag set on the way out, or any exit value the
-// compiler can derive from the loop's own condition, would be folded to "complete".)
 void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first, uint count,
-                 inout vec4 acc, inout uint traced, inout uint skipped, inout bool complete) {
+                 inout vec4 acc, inout uint traced, inout uint skipped) {
     uint end = min(rays, first + count);
     if (first >= end) return;
     HairFrame f = hair_frame(hp);
@@ -74,7 +71,6 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             if (q > 0.0) sum += q * hair_incident(hp, origin, frame_to_world(f, d), traced, skipped);
             ++i;
         }
-        complete = complete && i == end;
     } else {
         ConeShell shell = lobe == kLobeDiffuse
             ? cone_shell_make(frame.diffuse_th_min, frame.diffuse_th_max)
@@ -88,22 +84,20 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
                 sum += ls.weight * hair_incident(hp, origin, frame_to_world(f, ls.dir), traced, skipped);
             ++i;
         }
-        complete = complete && i == end;
     }
     acc = vec4(sum, sum_q);
 }
 
 void gather_diffuse(HairPoint hp, uint rays, uint first, uint count, inout vec4 acc,
-                    inout uint traced, inout uint skipped, inout bool complete) {
-    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, traced, skipped,
-                complete);
+                    inout uint traced, inout uint skipped) {
+    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, traced, skipped);
 }
 
 // to_eye: unit direction from the point to the camera (world).
 void gather_specular(HairPoint hp, vec3 to_eye, uint rays, uint first, uint count, inout vec4 acc,
-                     inout uint traced, inout uint skipped, inout bool complete) {
+                     inout uint traced, inout uint skipped) {
     gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, first, count, acc,
-                traced, skipped, complete);
+                traced, skipped);
 }
 
 #endif

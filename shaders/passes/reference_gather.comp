@@ -39,14 +39,13 @@ void main() {
     uint traced = 0u, skipped = 0u;
     uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
     vec4 acc = first_ray == 0u ? vec4(0.0) : reference_values[pair];
-    bool complete = true;
     if (!specular)
-        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped, complete);
+        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped);
     else if (HAS_SPECULAR)
         gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
-                        acc, traced, skipped, complete);
+                        acc, traced, skipped);
     reference_values[pair] = acc;
     FG_COUNT(counters.gather_rays, traced);
     FG_COUNT(counters.skipped_rays, skipped);
-    FG_COUNT(counters.truncated_invocations, complete && fg_loop_budget_left() ? 0u : 1u);
+    FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

@@ -29,7 +29,6 @@ void main() {
     uint primitive = record_primitive(record);
     bool on_skin = primitive != kPrimitiveNone && (primitive & kPrimitiveSkinBit) != 0u;
     uint64_t rays = 0ul;
-    bool complete = true;
     uint first_ray = push.pass_arg1;
     if (on_skin) {
         uint k = index % frame.spp;
@@ -38,10 +37,10 @@ void main() {
         vec3 dir = camera_ray(sample_position(pixel, k));
         vec3 sum = first_ray == 0u ? vec3(0.0) : skin_values[index].rgb;
         shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, first_ray,
-                   sum, rays, complete);
+                   sum, rays);
         skin_values[index] = vec4(sum, 1.0);
     }
     FG_COUNT(counters.skin_samples, on_skin && first_ray == 0u ? 1u : 0u);
     FG_COUNT(counters.skin_shading_rays, rays);
-    FG_COUNT(counters.truncated_invocations, complete && fg_loop_budget_left() ? 0u : 1u);
+    FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

@@ -24,7 +24,7 @@ void basis_around(vec3 n, out vec3 b1, out vec3 b2) {
 // brings (render_common.glsl's skin_radiance turns it into radiance). Split over dispatches
 // like the hair gathers (render_layout.h), continuing the sum in the order one loop would.
 void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint first,
-                inout vec3 sum, inout uint64_t rays, inout bool complete) {
+                inout vec3 sum, inout uint64_t rays) {
     if (!HAS_SKIN) return;
     // The record keeps depth and triangle only: re-intersect for the hit point's barycentrics.
     vec3 p; // from the triangle's vertices, not eye + t dir: no acne far from the camera
@@ -52,8 +52,6 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     uint count = skin_rays_per_sample();
     uint end = min(count, first + kGatherRaysPerDispatch);
     uint traced = 0u, skipped = 0u;
-    // lavapipe's loop limiter (render_layout.h) cuts loops short without an error: then j
-    // stops short of count (the check in hair_gather.glsl's gather_lobe).
     uint j = first;
     while (j < end) {
         uint hsh = hash_u32(hash_u32(pixel.x + (pixel.y << 16)) ^ (k * 0x9e3779b9u) ^ (j << 24));
@@ -66,7 +64,6 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
             sum += hair_incident(root, origin, w, traced, skipped);
         ++j;
     }
-    complete = complete && j == end;
     rays += uint64_t(traced);
 }
 

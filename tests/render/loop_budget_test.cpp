@@ -17,19 +17,28 @@ namespace {
 
 class LoopBudget : public GpuTest {};
 
-TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
+// The built-in furball at 1 spp and a small resolution ("WxH"), ready to render.
+struct SmallFurball {
+    std::unique_ptr<render::RenderSetup> setup;
+    render::CameraDesc cam;
+};
+
+SmallFurball small_furball(const char* resolution) {
     scene::Scene sc = scene::default_scene();
     scene::apply_override(sc, "spp", "1");
-    scene::apply_override(sc, "resolution", "40x30");
-    auto setup = render::make_render_setup(sc);
-    const render::CameraDesc cam = render::camera_for_frame(sc, sc.camera.first_frame);
+    scene::apply_override(sc, "resolution", resolution);
+    return {render::make_render_setup(sc), render::camera_for_frame(sc, sc.camera.first_frame)};
+}
+
+TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
+    const SmallFurball fb = small_furball("40x30");
     for (bool cache : {true, false}) {
-        render::Quality q = setup->quality;
+        render::Quality q = fb.setup->quality;
         q.use_cache = cache;
         q.diffuse_rays = 1024;
         q.specular_rays = 1024;
-        render::Renderer r(ctx(), setup->scene, q);
-        const render::Frame f = r.render(cam);
+        render::Renderer r(ctx(), fb.setup->scene, q);
+        const render::Frame f = r.render(fb.cam);
         const gpu::RenderCounters& c = f.stats.counters;
         const uint64_t lobes = cache ? c.diffuse_gathered + c.specular_gathered : 2 * c.hair_samples;
         ASSERT_GT(lobes, 1000u);
@@ -60,18 +69,14 @@ TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
         GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
     // What every gather of more than about 300 rays per lobe did before the split: all 2048 rays
     // in one dispatch. The cache's gather and the reference's must both be caught.
-    scene::Scene sc = scene::default_scene();
-    scene::apply_override(sc, "spp", "1");
-    scene::apply_override(sc, "resolution", "20x15");
-    auto setup = render::make_render_setup(sc);
-    const render::CameraDesc cam = render::camera_for_frame(sc, sc.camera.first_frame);
+    const SmallFurball fb = small_furball("20x15");
     for (bool cache : {true, false}) {
-        render::Quality q = setup->quality;
+        render::Quality q = fb.setup->quality;
         q.use_cache = cache;
         q.diffuse_rays = 2048;
         q.specular_rays = 2048;
         q.gather_rays_per_dispatch = 2048;
-        expect_refused(ctx(), setup->scene, q, cam, cache ? "cache gather" : "reference gather");
+        expect_refused(ctx(), fb.setup->scene, q, fb.cam, cache ? "cache gather" : "reference gather");
     }
 }
 
@@ -85,12 +90,7 @@ TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsRefused) {
     t->quality.spp = 256;
     t->quality.diffuse_rays = 4;
     t->quality.specular_rays = 4;
-    render::CameraDesc cam;
-    cam.eye = {0.0f, 0.0f, 3.0f};
-    cam.target = {0.0f, 0.0f, 0.0f};
-    cam.fov_y_degrees = 40.0f;
-    cam.width = 64;
-    cam.height = 48;
+    const render::CameraDesc cam = look_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 64, 48);
     expect_refused(ctx(), t->scene, t->quality, cam, "hair visibility");
     t->quality.spp = 1; // the same strand at 1 spp fits
     render::Renderer r(ctx(), t->scene, t->quality);
@@ -106,12 +106,7 @@ TEST_F(LoopBudget, SkinRaysPastTheBudgetAreAllTraced) {
     auto t = make_test_scene(g, plane, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
     t->quality.spp = 1;
     t->quality.skin_rays = 65536;
-    render::CameraDesc cam;
-    cam.eye = {0.0f, 3.0f, 4.0f};
-    cam.target = {0.0f, 0.0f, 0.0f};
-    cam.fov_y_degrees = 40.0f;
-    cam.width = 4;
-    cam.height = 4;
+    const render::CameraDesc cam = look_at({0.0f, 3.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 4, 4);
     render::Renderer r(ctx(), t->scene, t->quality);
     const render::Frame f = r.render(cam);
     EXPECT_EQ(f.stats.counters.skin_samples, 16u);

@@ -49,6 +49,17 @@ scene::Groom straight_strand(glm::vec3 root, glm::vec3 dir, float length, float 
     return g;
 }
 
+render::CameraDesc look_at(glm::vec3 eye, glm::vec3 target, float fov_degrees, uint32_t width,
+                           uint32_t height) {
+    render::CameraDesc c;
+    c.eye = eye;
+    c.target = target;
+    c.fov_y_degrees = fov_degrees;
+    c.width = width;
+    c.height = height;
+    return c;
+}
+
 void append_groom(scene::Groom& a, const scene::Groom& b) {
     const uint32_t base = uint32_t(a.points.size());
     a.points.insert(a.points.end(), b.points.begin(), b.points.end());

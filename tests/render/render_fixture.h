@@ -34,6 +34,9 @@ std::unique_ptr<TestScene> make_test_scene(scene::Groom groom, std::optional<sce
 // A straight strand from `root` along `dir` with `points` control points and constant radius.
 scene::Groom straight_strand(glm::vec3 root, glm::vec3 dir, float length, float radius,
                              uint32_t points = 16);
+// A camera at `eye` looking at `target` (up +y) with a vertical fov in degrees.
+render::CameraDesc look_at(glm::vec3 eye, glm::vec3 target, float fov_degrees, uint32_t width,
+                           uint32_t height);
 // Appends `b`'s strands to `a`.
 void append_groom(scene::Groom& a, const scene::Groom& b);
 

@@ -47,23 +47,27 @@ SkinStats skin_pixels(const render::Frame& f) {
     return s;
 }
 
+// The flat skin tests' environment radiance, skin albedo, scene and view (64x48 of the plane).
+constexpr float L = 2.0f, albedo = 0.4f;
+
+std::unique_ptr<TestScene> flat_skin_scene(const scene::Groom& g, const scene::Mesh& plane, uint32_t spp) {
+    auto t = make_test_scene(g, plane, image::constant_environment({L, L, L}), 1.0f);
+    t->scene.skin_albedo = {albedo, albedo, albedo};
+    t->quality.spp = spp;
+    t->quality.skin_rays = 16;
+    return t;
+}
+
+render::CameraDesc flat_skin_camera() { return look_at({0.0f, 3.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 64, 48); }
+
 TEST_P(SkinShading, BareFlatSkinMatchesTheClosedForm) {
     const uint32_t spp = GetParam();
     // One short strand far off the plane (beyond any coverage radius, fur_coverage.h): the
     // frame is bare skin only.
     scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
     scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 2);
-    const float L = 2.0f, albedo = 0.4f;
-    auto t = make_test_scene(g, plane, image::constant_environment({L, L, L}), 1.0f);
-    t->scene.skin_albedo = {albedo, albedo, albedo};
-    t->quality.spp = spp;
-    t->quality.skin_rays = 16;
-    render::CameraDesc cam;
-    cam.eye = {0.0f, 3.0f, 4.0f};
-    cam.target = {0.0f, 0.0f, 0.0f};
-    cam.fov_y_degrees = 40.0f;
-    cam.width = 64;
-    cam.height = 48;
+    auto t = flat_skin_scene(g, plane, spp);
+    const render::CameraDesc cam = flat_skin_camera();
 
     // No occlusion: every ray sees L, so each pixel is albedo * L up to float rounding (and a
     // self-intersecting ray, skin acne, would darken a pixel: the minimum catches it).
@@ -102,17 +106,8 @@ TEST_P(SkinShading, FurredFlatSkinMatchesTheClosedForm) {
                                             {0.0f, 1.0f, 0.0f}, 0.05f, 1e-4f, 4));
     // Coverage lives on the skin's vertices: a plane fine enough (0.5) to carry it.
     scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 80);
-    const float L = 2.0f, albedo = 0.4f;
-    auto t = make_test_scene(g, plane, image::constant_environment({L, L, L}), 1.0f);
-    t->scene.skin_albedo = {albedo, albedo, albedo};
-    t->quality.spp = spp;
-    t->quality.skin_rays = 16;
-    render::CameraDesc cam;
-    cam.eye = {0.0f, 3.0f, 4.0f};
-    cam.target = {0.0f, 0.0f, 0.0f};
-    cam.fov_y_degrees = 40.0f;
-    cam.width = 64;
-    cam.height = 48;
+    auto t = flat_skin_scene(g, plane, spp);
+    const render::CameraDesc cam = flat_skin_camera();
     // Mean over the skin pixels (about 3000) of 16 stratified rays each: every ray's value lies
     // in [0, albedo L], so the mean's standard deviation is at most albedo L / (2 sqrt(48000)),
     // 0.23% of albedo L; 1% of albedo L is over 4 sigma (confidence above 99.99%).
