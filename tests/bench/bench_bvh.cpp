@@ -153,10 +153,12 @@ int run(int argc, char** argv) {
 
     const bvh::GpuBvh skin_gpu = bvh::upload_skin_bvh(ctx, skin, bear, "bear");
     const auto surface = skin_surface_rays(bear, skin_rays / 16, 16);
+    const auto gather = strand_gather_rays(bear_hair(bear), skin_rays / 128, 8, 16);
     const auto random = random_rays(bear, skin_rays);
     const auto skin_any = [&](const bvh::Ray& r) { return bvh::any_hit(skin, bear, r); };
     std::printf("occlusion rays (any hit):\n");
     report("bear, from the skin (x16)", surface, trace(ctx, skin_gpu, false, surface), host_mrays(surface, 200000, skin_any));
+    report("bear, gather order (x16)", gather, trace(ctx, skin_gpu, false, gather), host_mrays(gather, 200000, skin_any));
     report("bear, random", random, trace(ctx, skin_gpu, false, random), host_mrays(random, 200000, skin_any));
 
     const bvh::GpuBvh hair_gpu = bvh::upload_hair_bvh(ctx, hair, fur, "furball");

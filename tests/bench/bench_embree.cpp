@@ -144,6 +144,7 @@ int run(int argc, char** argv) {
     std::printf("  build hair:  %8.1f ms\n", commit_ms(hair));
     std::printf("occlusion rays (rtcOccluded1M):\n");
     report("bear, from the skin (x16)", skin, skin_surface_rays(bear, skin_rays / 16, 16), threads);
+    report("bear, gather order (x16)", skin, strand_gather_rays(bear_hair(bear), skin_rays / 128, 8, 16), threads);
     report("bear, random", skin, random_rays(bear, skin_rays), threads);
     report("furball, through the fur", hair, furball_rays(hair_rays), threads);
     rtcReleaseScene(skin);

@@ -1,7 +1,10 @@
 #include "bench/bench_scenes.h"
 
 #include "bvh/ray_offset.h"
+#include "bvh/triangle_bvh.h"
+#include "scene/tfx_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -81,6 +84,36 @@ std::vector<BenchRay> skin_surface_rays(const scene::Mesh& mesh, uint32_t points
     return rays;
 }
 
+std::vector<BenchRay> strand_gather_rays(const scene::PreparedHair& hair, uint32_t strands, uint32_t points,
+                                         uint32_t per_point) {
+    std::mt19937 rng(10);
+    const std::size_t total = hair.hair.strand_count();
+    std::vector<BenchRay> rays;
+    rays.reserve(static_cast<std::size_t>(strands) * points * per_point);
+    std::vector<glm::vec3> dirs(per_point), origins(points);
+    for (uint32_t k = 0; k < strands; ++k) {
+        const std::size_t s = k * total / strands;
+        const uint32_t first = hair.hair.strand_offsets[s], end = hair.hair.strand_offsets[s + 1];
+        const glm::vec3 n = hair.occlusion_normals[s];
+        for (uint32_t j = 0; j < points; ++j) {
+            // The point at arc s = j / points on the strand's polyline.
+            const float target = static_cast<float>(j) / static_cast<float>(points);
+            uint32_t i = first;
+            while (i + 2 < end && hair.arc[i + 1] < target) ++i;
+            const float span = hair.arc[i + 1] - hair.arc[i];
+            const float f = span > 0.0f ? std::clamp((target - hair.arc[i]) / span, 0.0f, 1.0f) : 0.0f;
+            origins[j] = bvh::offset_ray_origin(glm::mix(hair.hair.points[i], hair.hair.points[i + 1], f), n);
+        }
+        for (glm::vec3& d : dirs) {
+            d = direction(rng);
+            if (glm::dot(d, n) < 0.0f) d = -d;
+        }
+        for (const glm::vec3& d : dirs)
+            for (const glm::vec3& o : origins) rays.push_back({o, kInf, d, 0.0f});
+    }
+    return rays;
+}
+
 std::vector<BenchRay> random_rays(const scene::Mesh& mesh, uint32_t count) {
     std::mt19937 rng(8);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
@@ -111,5 +144,13 @@ std::vector<BenchRay> furball_rays(uint32_t count) {
 }
 
 std::string bear_path() { return std::string(FURGATHER_SHARED_DATA) + "/bear/bear.obj"; }
+std::string bear_groom_path() { return std::string(FURGATHER_SHARED_DATA) + "/bear/bear.tfx"; }
+
+scene::PreparedHair bear_hair(const scene::Mesh& bear) {
+    const scene::Groom groom = scene::load_tfx(bear_groom_path());
+    const bvh::Bvh skin = bvh::build_triangle_bvh(bear);
+    const scene::HairInput in{&groom, &bear, &skin, 1};
+    return scene::prepare_hair(std::span(&in, 1), scene::Occlusion{});
+}
 
 } // namespace fg::bench

@@ -3,6 +3,7 @@
 // with Embree), generated the same way from fixed seeds so the two see identical work.
 #include "scene/groom.h"
 #include "scene/mesh.h"
+#include "scene/strand_prep.h"
 
 #include <glm/glm.hpp>
 
@@ -29,6 +30,15 @@ scene::Groom furball(uint32_t strands = 52000, uint32_t segments = 16);
 // (consecutive, as a gather pass traces them), origins offset by offset_ray_origin.
 std::vector<BenchRay> skin_surface_rays(const scene::Mesh& mesh, uint32_t points, uint32_t per_point);
 
+// Occlusion rays in the order a gather pass traces them (shaders/passes/gather.comp): a SIMD
+// group's 8 lanes are `points` neighbouring shading points of one strand (s = k / points) and
+// each traces ray i of the strand's `per_point` directions, uniform in the hemisphere of the
+// strand's N_O (the gathers rotate one canonical sample set per strand into each point's frame).
+// Index: (strand * per_point + ray) * points + point, over `strands` strands spread evenly
+// through the groom; origins offset along N_O by offset_ray_origin, as the gathers do.
+std::vector<BenchRay> strand_gather_rays(const scene::PreparedHair& hair, uint32_t strands, uint32_t points,
+                                         uint32_t per_point);
+
 // Origins uniform in the mesh's bounds grown by half their size, directions uniform.
 std::vector<BenchRay> random_rays(const scene::Mesh& mesh, uint32_t count);
 
@@ -36,7 +46,11 @@ std::vector<BenchRay> random_rays(const scene::Mesh& mesh, uint32_t count);
 // in the ball of radius 1.2.
 std::vector<BenchRay> furball_rays(uint32_t count);
 
-// FURGATHER_SHARED_DATA/bear/bear.obj.
+// FURGATHER_SHARED_DATA/bear/bear.obj and bear.tfx.
 std::string bear_path();
+std::string bear_groom_path();
+
+// The bear's groom prepared on its skin (N_O from the closest skin point), as the renderer does.
+scene::PreparedHair bear_hair(const scene::Mesh& bear);
 
 } // namespace fg::bench
