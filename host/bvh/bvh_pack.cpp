@@ -8,15 +8,19 @@
 namespace fg::bvh {
 namespace {
 
+uint32_t leaf_ref(uint32_t first, uint32_t count) {
+    return gpu::kBvhLeafBit | (count << gpu::kBvhLeafCountShift) | first;
+}
+
 void set_child(const Node& child, const std::vector<uint32_t>& gpu_index, glm::vec3& lo, glm::vec3& hi,
                uint32_t& ref, uint32_t& count, uint32_t host_index) {
-    // The traversal carries a leaf as one word: count in 4 bits, first primitive in 26.
+    // A leaf ref packs its count and first primitive (bvh_layout.h).
     if (child.leaf() && (child.count > gpu::kBvhMaxLeafSize || child.first + child.count > gpu::kBvhMaxPrimitives))
         throw std::length_error("BVH leaf of " + std::to_string(child.count) + " primitives at " +
                                 std::to_string(child.first) + " exceeds the GPU layout's limits");
     lo = child.box.lo;
     hi = child.box.hi;
-    ref = child.leaf() ? (gpu::kBvhLeafBit | child.first) : gpu_index[host_index];
+    ref = child.leaf() ? leaf_ref(child.first, child.count) : gpu_index[host_index];
     count = child.leaf() ? child.count : 0u;
 }
 
@@ -31,7 +35,7 @@ std::vector<gpu::BvhNodeGpu> pack_nodes(const Bvh& bvh) {
             const Node& root = bvh.nodes[0];
             n.left_lo = root.box.lo;
             n.left_hi = root.box.hi;
-            n.left_ref = gpu::kBvhLeafBit | root.first;
+            n.left_ref = leaf_ref(root.first, root.count);
             n.left_count = root.count;
         } else {
             n.left_ref = gpu::kBvhLeafBit;

@@ -52,7 +52,7 @@ HairHit fg_hair_trace(vec3 origin, vec3 dir, float tmax, uint ignore_strand, boo
     uint stack_node[kBvhStackSize];
     float stack_entry[kBvhStackSize];
     uint sp = 0u;
-    uint node = 0u; // an inner node, a packed leaf (fg_child) or kBvhTraversalDone
+    uint node = 0u; // an inner node, a leaf ref or kBvhTraversalDone
     for (;;) {
         // While-while, as in bvh_skin.glsl.
         while ((node & kBvhLeafBit) == 0u) {
@@ -63,24 +63,24 @@ HairHit fg_hair_trace(vec3 origin, vec3 dir, float tmax, uint ignore_strand, boo
             vec4 r_hi = texelFetch(fg_hair_nodes, base + 3);
             float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
             float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
-            uint l = fg_child(floatBitsToUint(l_lo.w), floatBitsToUint(l_hi.w));
-            uint r = fg_child(floatBitsToUint(r_lo.w), floatBitsToUint(r_hi.w));
+            uint l = floatBitsToUint(l_lo.w);
+            uint r = floatBitsToUint(r_lo.w);
             bool l_visit = tl < hit.t, r_visit = tr < hit.t;
             if (l_visit && r_visit) {
                 bool left_first = tl <= tr;
                 node = left_first ? l : r;
                 stack_node[sp] = left_first ? r : l;
-                stack_entry[sp] = left_first ? tr : tl;
+                if (!any) stack_entry[sp] = left_first ? tr : tl;
                 ++sp;
             } else if (l_visit || r_visit) {
                 node = l_visit ? l : r;
             } else {
-                FG_BVH_POP(node, hit.t)
+                FG_BVH_POP(node, hit.t, any)
             }
         }
         if (node == kBvhTraversalDone) break;
         if (fg_hair_leaf(origin, dir, fg_leaf_first(node), fg_leaf_count(node), ignore_strand, any, hit)) return hit;
-        FG_BVH_POP(node, hit.t)
+        FG_BVH_POP(node, hit.t, any)
         if (node == kBvhTraversalDone) break;
     }
     return hit;

@@ -24,13 +24,21 @@ vec3 safe_inverse(vec3 d) {
     return vec3(1.0) / safe;
 }
 
+// Compare-and-select, not min/max: lavapipe gives GLSL min/max NaN semantics (three x86
+// instructions each), `a < b ? a : b` is one. No NaN reaches here (safe_inverse keeps 0 * inf
+// out), so the results are the same.
+float fg_min(float a, float b) { return a < b ? a : b; }
+float fg_max(float a, float b) { return a > b ? a : b; }
+vec3 fg_min(vec3 a, vec3 b) { return mix(b, a, lessThan(a, b)); }
+vec3 fg_max(vec3 a, vec3 b) { return mix(b, a, greaterThan(a, b)); }
+
 float ray_box_entry(vec3 origin, vec3 inv_dir, float tmax, vec3 lo, vec3 hi) {
     vec3 t0 = (lo - origin) * inv_dir;
     vec3 t1 = (hi - origin) * inv_dir;
-    vec3 tn = min(t0, t1), tf = max(t0, t1);
-    float entry = max(max(tn.x, tn.y), max(tn.z, 0.0));
-    float exit_ = min(min(tf.x, tf.y), tf.z) * kSlabFarScale;
-    return entry <= min(exit_, tmax) ? entry : kRayInfinity;
+    vec3 tn = fg_min(t0, t1), tf = fg_max(t0, t1);
+    float entry = fg_max(fg_max(tn.x, tn.y), fg_max(tn.z, 0.0));
+    float exit_ = fg_min(fg_min(tf.x, tf.y), tf.z) * kSlabFarScale;
+    return entry <= fg_min(exit_, tmax) ? entry : kRayInfinity;
 }
 
 vec3 offset_ray_origin(vec3 p, vec3 n) {
@@ -44,27 +52,30 @@ vec3 offset_ray_origin(vec3 p, vec3 n) {
 }
 
 // --- shared by the BVH traversals (bvh_skin.glsl, bvh_hair.glsl) ---
-// A leaf child travels through the traversal (and its stack) as one word: kBvhLeafBit, its
-// primitive count in bits 26-29 and its first primitive in bits 0-25 (bvh_pack.cpp checks
-// both fit). kBvhTraversalDone has bit 30 set, which no packed leaf has.
+// A child travels through the traversal (and its stack) as its ref word (bvh_layout.h).
+// kBvhTraversalDone has bit 30 set, which no leaf ref has.
 const uint kBvhTraversalDone = 0xffffffffu;
-uint fg_child(uint ref, uint count) {
-    return (ref & kBvhLeafBit) != 0u ? (kBvhLeafBit | (count << 26) | (ref & 0x03ffffffu)) : ref;
-}
-uint fg_leaf_first(uint packed) { return packed & 0x03ffffffu; }
-uint fg_leaf_count(uint packed) { return (packed >> 26) & 15u; }
+uint fg_leaf_first(uint ref) { return ref & kBvhLeafFirstMask; }
+uint fg_leaf_count(uint ref) { return (ref >> kBvhLeafCountShift) & 15u; }
 
 // Pops the next subtree still in front of the nearest hit into NODE (kBvhTraversalDone when
-// none is left). Needs the traversal's stack_node, stack_entry and sp in scope.
-#define FG_BVH_POP(NODE, T)                                                                        \
+// none is left). Needs the traversal's stack_node, stack_entry and sp in scope. Any-hit
+// queries (ANY) keep no entry distances: every pushed subtree is still to be visited.
+#define FG_BVH_POP(NODE, T, ANY)                                                                   \
     {                                                                                              \
-        bool found_ = false;                                                                       \
-        while (sp > 0u && !found_) {                                                               \
-            --sp;                                                                                  \
-            found_ = stack_entry[sp] < (T);                                                        \
-            NODE = stack_node[sp];                                                                 \
+        if (ANY) {                                                                                 \
+            uint top_ = sp > 0u ? sp - 1u : 0u;                                                    \
+            NODE = sp > 0u ? stack_node[top_] : kBvhTraversalDone;                                 \
+            sp = top_;                                                                             \
+        } else {                                                                                   \
+            bool found_ = false;                                                                   \
+            while (sp > 0u && !found_) {                                                           \
+                --sp;                                                                              \
+                found_ = stack_entry[sp] < (T);                                                    \
+                NODE = stack_node[sp];                                                             \
+            }                                                                                      \
+            if (!found_) NODE = kBvhTraversalDone;                                                 \
         }                                                                                          \
-        if (!found_) NODE = kBvhTraversalDone;                                                     \
     }
 
 #endif

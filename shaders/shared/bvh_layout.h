@@ -16,8 +16,9 @@
 //   texel 3  bytes 48-59  right child box hi.xyz
 //            bytes 60-63  right child count
 // A child ref with kBvhLeafBit clear is the index of another node (texel index = 4 x ref);
-// with it set, the low 31 bits are the first primitive of a leaf of `count` primitives, stored
-// consecutively in leaf order. Node 0 is the root. A BVH that is a single leaf (or empty) gets
+// with it set, the child is a leaf of `count` primitives stored consecutively in leaf order:
+// bits 26-29 of the ref repeat the count and bits 0-25 hold the first primitive, so the
+// traversal (and its stack) carries a child as this one word, as it is fetched. Node 0 is the root. A BVH that is a single leaf (or empty) gets
 // one node whose right child is an empty leaf (count 0), so traversal needs no special case.
 //
 // Skin triangle (kSkinTriangleTexels = 3 texels, 48 bytes), in leaf order:
@@ -49,8 +50,10 @@ FG_CONST uint kHairSegmentTexels = 2;
 FG_CONST uint kBvhLeafBit = 0x80000000u;
 FG_CONST uint kBvhStackSize = 64;
 FG_CONST uint kBvhNoHit = 0xffffffffu; // primitive of a miss; also "ignore no strand"
-// The traversal carries a leaf child as one word (lib/ray.glsl, fg_child): at most 15
-// primitives, all below 2^26. The builder's leaves are at most BuildOptions::max_leaf_size.
+// A leaf ref's fields: at most 15 primitives, all below 2^26. The builder's leaves are at most
+// BuildOptions::max_leaf_size.
+FG_CONST uint kBvhLeafCountShift = 26;
+FG_CONST uint kBvhLeafFirstMask = 0x03ffffffu;
 FG_CONST uint kBvhMaxLeafSize = 15;
 FG_CONST uint kBvhMaxPrimitives = 1u << 26;
 

@@ -146,7 +146,9 @@ TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndMirrorTheHostBoxes) {
         const gpu::BvhNodeGpu& n = nodes[i];
         for (auto [ref, count] : {std::pair{n.left_ref, n.left_count}, std::pair{n.right_ref, n.right_count}}) {
             if (ref & gpu::kBvhLeafBit) {
-                for (uint32_t k = ref & ~gpu::kBvhLeafBit; k < (ref & ~gpu::kBvhLeafBit) + count; ++k) ++seen.at(k);
+                EXPECT_EQ(ref >> gpu::kBvhLeafCountShift & 15u, count);
+                const uint32_t first = ref & gpu::kBvhLeafFirstMask;
+                for (uint32_t k = first; k < first + count; ++k) ++seen.at(k);
             } else {
                 stack.push_back(ref);
             }
@@ -166,7 +168,7 @@ TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndMirrorTheHostBoxes) {
     tiny.triangles = {{0, 1, 2}};
     const auto tiny_nodes = bvh::pack_nodes(bvh::build_triangle_bvh(tiny));
     ASSERT_EQ(tiny_nodes.size(), 1u);
-    EXPECT_EQ(tiny_nodes[0].left_ref, gpu::kBvhLeafBit);
+    EXPECT_EQ(tiny_nodes[0].left_ref, gpu::kBvhLeafBit | 1u << gpu::kBvhLeafCountShift);
     EXPECT_EQ(tiny_nodes[0].left_count, 1u);
     EXPECT_EQ(tiny_nodes[0].right_count, 0u);
     EXPECT_EQ(bvh::pack_nodes(Bvh{}).size(), 1u);
