@@ -44,6 +44,8 @@ nlohmann::json frame_json(const FrameRecord& f) {
             {"cache_points_requested", s.requested_entries},
             {"strands", s.strands},
             {"culled_strands", s.culled_strands},
+            {"hair_segments_in_pieces", s.segments_in_pieces},
+            {"visibility_pieces", s.visibility_pieces},
             {"peak_device_bytes", s.peak_device_bytes},
             {"skin_pass", s.skin_pass},
             {"specular_pass", s.specular},

@@ -34,7 +34,12 @@ class VisibilityPass {
 public:
     VisibilityPass(vk::Context& ctx, const Specialization& spec, bool has_skin, bool has_hair);
     void bind(const ResourceTable& table);
-    void record(vk::CommandBatch& batch, const FrameShape& shape, const vk::Buffer& samples) const;
+    // Skin, then every hair segment small enough for one invocation; the others are listed in
+    // `big_segments` (render_layout.h, BigSegmentHeader) for record_pieces.
+    void record(vk::CommandBatch& batch, const FrameShape& shape, const vk::Buffer& samples,
+                const vk::Buffer& big_segments) const;
+    // The listed segments' `pieces` pieces, once the host has made the list's offsets.
+    void record_pieces(vk::CommandBatch& batch, uint32_t pieces) const;
 
 private:
     std::unique_ptr<Pass> skin_, tiles_, hair_;

@@ -55,6 +55,10 @@ struct Quality {
     // Rays per lobe in one gather dispatch (render_layout.h, kGatherRaysPerDispatch). Only
     // tests change it, to show that a gather past lavapipe's loop budget is refused.
     uint32_t gather_rays_per_dispatch = 64;
+    // Pixel samples one hair-visibility invocation draws (kVisibilityPieceSamples); larger
+    // segments go in pieces. Only tests change it, to compare splits and to show the unsplit
+    // strand refused.
+    uint32_t visibility_piece_samples = 16384;
 };
 
 // Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").

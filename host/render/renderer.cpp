@@ -34,6 +34,7 @@ struct Renderer::PerFrame {
     vk::TexelBuffer strand_cache, entry_owner;
     vk::TexelBuffer samples_buffer;   // written as storage u64, read as RG32UI texels
     vk::Buffer requests, gather_list, pixel_buffer, counters, skin_tiles;
+    vk::Buffer big_segments;          // hair visibility's segments drawn in pieces
     vk::TexelBuffer cache_values;     // vec4 per cache entry
     vk::TexelBuffer reference_values; // reference mode: vec4 per sample and lobe
     vk::TexelBuffer skin_values;      // with skin: vec4 per sample
@@ -169,7 +170,9 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                  {"cache values (16 bytes per cache point)", uint64_t(std::max(entries, 1u)) * 16},
                  {"reference values (32 bytes per sample)",
                   quality_.use_cache ? 0 : uint64_t(samples) * 32},
-                 {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0}};
+                 {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0},
+                 {"list of hair segments drawn in pieces (8 bytes per hair point)",
+                  uint64_t(scene_.hair->points.size()) * 8}};
     for (const auto& n : needs)
         if (n.bytes > limit)
             throw DeviceError("render: the " + std::string(n.what) + " need " +
@@ -232,6 +235,11 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
     if (!f.counters.valid())
         f.counters = vk::Buffer(ctx_, sizeof(gpu::RenderCounters), storage, vk::MemoryUse::Device,
                                 "render counters");
+    if (!f.big_segments.valid()) // the hair points never change: one entry per point suffices
+        f.big_segments = vk::Buffer(ctx_,
+                                    sizeof(gpu::BigSegmentHeader) +
+                                        std::max<uint64_t>(scene_.hair->points.size(), 1) * 8,
+                                    storage, vk::MemoryUse::Device, "hair segments in pieces");
 }
 
 gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_entries,
@@ -263,6 +271,7 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     u.skin_albedo = scene_.skin_albedo;
     u.diffuse_entries = diffuse_entries;
     u.environment = static_->environment->params();
+    u.visibility_piece_samples = std::max(1u, quality_.visibility_piece_samples);
     return u;
 }
 
@@ -323,6 +332,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     table_.set(gpu::kBindingReferenceTexel, f.reference_values.view);
     table_.set(gpu::kBindingSkinValues, f.skin_values.buffer);
     table_.set(gpu::kBindingSkinTexel, f.skin_values.view);
+    table_.set(gpu::kBindingBigSegments, f.big_segments);
     visibility_->bind(table_);
     if (request_) {
         request_->bind(table_);
@@ -347,6 +357,35 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     };
     auto report = [&](double fraction) {
         if (progress) progress(fraction);
+    };
+    // Hair segments too large for one invocation, which the visibility pass listed: the list's
+    // piece counts become first-piece offsets (an exclusive prefix sum, render_layout.h), then
+    // one invocation draws each piece.
+    uint32_t segments_in_pieces = 0, visibility_pieces = 0;
+    auto draw_segments_in_pieces = [&] {
+        if (!has_hair_) return;
+        gpu::BigSegmentHeader header{};
+        f.big_segments.download(&header, sizeof(header));
+        if (header.count == 0) return;
+        std::vector<glm::uvec2> list(header.count);
+        const VkDeviceSize bytes = list.size() * sizeof(glm::uvec2);
+        f.big_segments.download(list.data(), bytes, sizeof(header));
+        uint64_t pieces = 0;
+        for (glm::uvec2& e : list) {
+            const uint32_t n = e.y;
+            e.y = static_cast<uint32_t>(pieces);
+            pieces += n;
+        }
+        if (pieces > 0xffffffffull)
+            throw DeviceError("render: the hair's visibility needs " + std::to_string(pieces) +
+                              " pieces of work, more than one dispatch can count (2^32): lower "
+                              "the samples per pixel or the resolution");
+        f.big_segments.upload(list.data(), bytes, sizeof(header));
+        segments_in_pieces = header.count;
+        visibility_pieces = static_cast<uint32_t>(pieces);
+        vk::CommandBatch batch(ctx_, "visibility pieces");
+        visibility_->record_pieces(batch, visibility_pieces);
+        run(batch);
     };
     // `items` in `parts` submissions of at least `min_chunk`, progress from `from` to `to`.
     auto chunked = [&](const char* label, uint32_t items, uint32_t min_chunk, uint32_t parts,
@@ -379,13 +418,16 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     {
         vk::CommandBatch batch(ctx_, "visibility");
         batch.fill(f.counters, 0u);
-        visibility_->record(batch, shape, f.samples_buffer.buffer);
-        if (gathers) {
-            batch.fill(f.requests, 0u);
-            batch.fill(f.gather_list, 0u);
-            request_->record(batch, shape);
-            compact_->record(batch, shape);
-        }
+        visibility_->record(batch, shape, f.samples_buffer.buffer, f.big_segments);
+        run(batch);
+    }
+    draw_segments_in_pieces();
+    if (gathers) {
+        vk::CommandBatch batch(ctx_, "requests");
+        batch.fill(f.requests, 0u);
+        batch.fill(f.gather_list, 0u);
+        request_->record(batch, shape);
+        compact_->record(batch, shape);
         run(batch);
     }
     report(0.1);
@@ -431,14 +473,15 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.passes = timings;
     f.counters.download(&s.counters, sizeof(s.counters));
     s.requested_entries = requested;
+    s.segments_in_pieces = segments_in_pieces;
+    s.visibility_pieces = visibility_pieces;
     // Passes count invocations whose loops lavapipe's loop limiter cut short (render_layout.h):
     // refuse such a frame rather than write a wrong image.
     if (s.counters.truncated_invocations != 0)
         throw DeviceError("render: " + std::to_string(s.counters.truncated_invocations) +
                           " shader invocations ran out of the device's loop budget (lavapipe "
                           "cuts every loop short after 65535 iterations per invocation) and would "
-                          "give a wrong image: fewer samples per pixel, or no strand segment "
-                          "covering thousands of pixels, would fit");
+                          "give a wrong image: fewer samples per pixel or fewer rays would fit");
     // The resolve counts the samples it finished: on lavapipe (Mesa 22.3) reference gathers
     // inside its per-pixel sample loop used to lose invocations (the loop limiter above;
     // reference_gather.comp now runs them per sample). Refuse any frame that lost samples.

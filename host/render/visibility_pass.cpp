@@ -25,6 +25,7 @@ VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, boo
         b.push_back(storage(gpu::kBindingSamples));
         b.push_back(storage(gpu::kBindingSkinTiles));
         b.push_back(storage(gpu::kBindingCounters));
+        b.push_back(storage(gpu::kBindingBigSegments));
         hair_ = std::make_unique<Pass>(ctx, "visibility (hair)", "visibility_hair", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
     }
@@ -37,15 +38,22 @@ void VisibilityPass::bind(const ResourceTable& table) {
 }
 
 void VisibilityPass::record(vk::CommandBatch& batch, const FrameShape& shape,
-                            const vk::Buffer& samples) const {
+                            const vk::Buffer& samples, const vk::Buffer& big_segments) const {
     // Empty records first; the skin pass overwrites every sample, so it needs no clear.
     if (!skin_) batch.fill(samples, 0xffffffffu);
     if (skin_) {
         skin_->dispatch(batch, uint32_t(shape.samples()), {}, true, "visibility skin");
         tiles_->dispatch(batch, shape.skin_tiles(), {}, false, "skin tiles");
     }
-    if (hair_ && shape.point_count > 1)
-        hair_->dispatch(batch, shape.point_count, {}, true, "visibility hair");
+    if (!hair_) return;
+    batch.fill(big_segments, 0u, 0, sizeof(gpu::BigSegmentHeader)); // the renderer reads it back
+    if (shape.point_count > 1) hair_->dispatch(batch, shape.point_count, {}, true, "visibility hair");
+}
+
+void VisibilityPass::record_pieces(vk::CommandBatch& batch, uint32_t pieces) const {
+    gpu::PassPush push{};
+    push.pass_arg1 = 1u; // pieces of the listed segments
+    if (hair_ && pieces > 0) hair_->dispatch(batch, pieces, push, true, "visibility hair pieces");
 }
 
 } // namespace fg::render

@@ -88,8 +88,8 @@ void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t
     end_pass(label);
 }
 
-void CommandBatch::fill(const Buffer& buffer, uint32_t value) {
-    vkCmdFillBuffer(cmd_.buffer(), buffer.handle(), 0, VK_WHOLE_SIZE, value);
+void CommandBatch::fill(const Buffer& buffer, uint32_t value, VkDeviceSize offset, VkDeviceSize size) {
+    vkCmdFillBuffer(cmd_.buffer(), buffer.handle(), offset, size, value);
     barrier();
 }
 

@@ -35,7 +35,8 @@ public:
                   uint32_t groups_y = 1, uint32_t groups_z = 1, const char* label = nullptr) {
         dispatch(set, &push, sizeof(Push), groups_x, groups_y, groups_z, label);
     }
-    void fill(const Buffer& buffer, uint32_t value);
+    void fill(const Buffer& buffer, uint32_t value, VkDeviceSize offset = 0,
+              VkDeviceSize size = VK_WHOLE_SIZE);
 
     void submit_and_wait();
     const std::vector<PassTiming>& timings() const { return timings_; }

@@ -2,7 +2,10 @@
 // Pass 2: hair visibility. Each invocation rasterizes one hair segment: it walks the pixels its
 // projected capsule can touch along the major axis, tests every sample exactly, and keeps the
 // nearest hit per sample with a 64-bit atomicMin of (depth, point index). Order-independent,
-// so the result is the same on any thread count.
+// so the result is the same on any thread count and for any split into pieces. A segment with
+// more pixel samples than a piece holds is listed instead, and a second dispatch of this pass
+// (push.pass_arg1 = 1) draws it one piece per invocation: a strand at the lens at high spp
+// neither spends lavapipe's loop budget nor serializes a GPU.
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -14,25 +17,39 @@ layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingSamples) buffer Samples { uint64_t samples[]; };
 layout(scalar, set = 0, binding = kBindingSkinTiles) readonly buffer Tiles { float skin_tiles[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
+// Segments too large for one invocation (render_layout.h, BigSegmentList).
+layout(scalar, set = 0, binding = kBindingBigSegments) buffer BigSegments {
+    BigSegmentHeader big_header;
+    uvec2 big[];
+};
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
-// Upper bound on the pixels one segment may visit: a strand right at the lens cannot stall the
-// frame (it is drawn incompletely instead).
-const uint kMaxPixelsPerSegment = 1u << 18;
-
-void main() {
-    uint i = pass_item(push.pass_arg0);
-    if (i + 1u >= frame.point_count) return;
-    if (texelFetch(point_strand, int(i)).x != texelFetch(point_strand, int(i + 1u)).x) return;
+// The pixels a segment's capsule can touch, walked column by column along its major axis, cut
+// into pieces of at most frame.visibility_piece_samples pixel samples: blocks of
+// cols_per_piece columns by rows_per_piece rows of each column's span.
+struct SegmentRaster {
     ScreenSegment seg;
-    if (!screen_segment(i, seg)) return;
+    bool x_major;
+    vec2 a, dd;  // seg.pa and pb - pa as (major, minor) coordinates
+    int res_minor;
+    float slope, half_minor, r_max;
+    int m0, m1;  // column range, clipped to the screen
+    uint cols_per_piece, rows_per_piece, row_blocks, pieces;
+};
 
-    float r_max = max(seg.ra * pixels_per_unit(seg.pa.z), seg.rb * pixels_per_unit(seg.pb.z));
+// False when segment i draws nothing: not a segment, off screen or behind the skin.
+bool segment_raster(uint i, out SegmentRaster r) {
+    r.pieces = 0u;
+    if (i + 1u >= frame.point_count) return false;
+    if (texelFetch(point_strand, int(i)).x != texelFetch(point_strand, int(i + 1u)).x) return false;
+    if (!screen_segment(i, r.seg)) return false;
+    ScreenSegment seg = r.seg;
+    r.r_max = max(seg.ra * pixels_per_unit(seg.pa.z), seg.rb * pixels_per_unit(seg.pb.z));
     if (HAS_SKIN) {
         // Behind the skin in every tile the segment's screen bounds touch: nothing to draw.
-        vec2 lo = max(min(seg.pa.xy, seg.pb.xy) - r_max, vec2(0.0));
-        vec2 hi = min(max(seg.pa.xy, seg.pb.xy) + r_max, vec2(frame.resolution) - 1.0);
-        if (any(greaterThan(lo, hi))) return; // off screen
+        vec2 lo = max(min(seg.pa.xy, seg.pb.xy) - r.r_max, vec2(0.0));
+        vec2 hi = min(max(seg.pa.xy, seg.pb.xy) + r.r_max, vec2(frame.resolution) - 1.0);
+        if (any(greaterThan(lo, hi))) return false; // off screen
         uvec2 t0 = uvec2(lo) / kSkinTileSize, t1 = uvec2(hi) / kSkinTileSize;
         if ((t1.x - t0.x + 1u) * (t1.y - t0.y + 1u) <= 16u) {
             float nearest = min(seg.pa.z, seg.pb.z) - max(seg.ra, seg.rb);
@@ -41,47 +58,96 @@ void main() {
             for (uint ty = t0.y; ty <= t1.y && hidden; ++ty)
                 for (uint tx = t0.x; tx <= t1.x && hidden; ++tx)
                     hidden = skin_tiles[ty * tiles_x + tx] < nearest;
-            if (hidden) return;
+            if (hidden) return false;
         }
     }
     vec2 d = seg.pb.xy - seg.pa.xy;
-    bool x_major = abs(d.x) >= abs(d.y);
-    vec2 a = x_major ? seg.pa.xy : seg.pa.yx; // (major, minor)
-    vec2 dd = x_major ? d : d.yx;
-    ivec2 res = x_major ? ivec2(frame.resolution) : ivec2(frame.resolution.yx);
-    float slope = dd.x != 0.0 ? dd.y / dd.x : 0.0;
+    r.x_major = abs(d.x) >= abs(d.y);
+    r.a = r.x_major ? seg.pa.xy : seg.pa.yx;
+    r.dd = r.x_major ? d : d.yx;
+    int res_major = int(r.x_major ? frame.resolution.x : frame.resolution.y);
+    r.res_minor = int(r.x_major ? frame.resolution.y : frame.resolution.x);
+    r.slope = r.dd.x != 0.0 ? r.dd.y / r.dd.x : 0.0;
     // Half-width of the capsule along the minor axis at a column centre, plus the minor-axis
     // drift across half a column: every pixel the capsule overlaps in the column is inside.
-    float half_minor = r_max * sqrt(1.0 + slope * slope) + 0.5 * abs(slope);
-    int m0 = max(int(floor(min(a.x, a.x + dd.x) - r_max)), 0);
-    int m1 = min(int(floor(max(a.x, a.x + dd.x) + r_max)), res.x - 1);
+    r.half_minor = r.r_max * sqrt(1.0 + r.slope * r.slope) + 0.5 * abs(r.slope);
+    // Clamped as floats: a segment at the near plane can reach far past the screen, where an
+    // int conversion would be undefined.
+    r.m0 = int(clamp(floor(min(r.a.x, r.a.x + r.dd.x) - r.r_max), 0.0, float(res_major)));
+    r.m1 = int(clamp(floor(max(r.a.x, r.a.x + r.dd.x) + r.r_max), -1.0, float(res_major - 1)));
+    if (r.m1 < r.m0) return false;
+    // A column spans at most 2 half_minor + 2 rows (and the screen's); a piece takes whole
+    // samples of at most rows_per_piece rows of cols_per_piece columns.
+    uint cols = uint(r.m1 - r.m0 + 1);
+    uint rows = uint(min(2.0 * r.half_minor + 2.0, float(r.res_minor)));
+    uint budget = max(frame.visibility_piece_samples, 1u);
+    r.rows_per_piece = clamp(budget / frame.spp, 1u, rows);
+    r.cols_per_piece = clamp(budget / (r.rows_per_piece * frame.spp), 1u, cols);
+    r.row_blocks = (rows + r.rows_per_piece - 1u) / r.rows_per_piece;
+    r.pieces = ((cols + r.cols_per_piece - 1u) / r.cols_per_piece) * r.row_blocks;
+    return true;
+}
+
+// Tests every sample of the piece's pixels exactly and keeps the nearest hit per sample.
+void draw_piece(uint i, SegmentRaster r, uint piece) {
+    ScreenSegment seg = r.seg;
+    vec2 d = seg.pb.xy - seg.pa.xy;
+    uint col_block = piece / r.row_blocks, row_block = piece % r.row_blocks;
+    int m_first = r.m0 + int(col_block * r.cols_per_piece);
+    int m_last = min(r.m1, m_first + int(r.cols_per_piece) - 1);
     // Cheap rejects before the exact test: the pixel centre, then each sample, against the
     // widest radius; only the survivors pay for segment_sample (which the resolve repeats).
     float inv_len2 = dot(d, d) > 0.0 ? 1.0 / dot(d, d) : 0.0;
-    float reach = r_max + 0.70711; // half a pixel diagonal
-    uint visited = 0u;
-    for (int m = m0; m <= m1 && visited < kMaxPixelsPerSegment; ++m) {
-        float t = dd.x != 0.0 ? clamp((float(m) + 0.5 - a.x) / dd.x, 0.0, 1.0) : 0.0;
-        float c = a.y + t * dd.y;
-        int n0 = max(int(floor(c - half_minor)), 0);
-        int n1 = min(int(floor(c + half_minor)), res.y - 1);
+    float reach = r.r_max + 0.70711; // half a pixel diagonal
+    for (int m = m_first; m <= m_last; ++m) {
+        float t = r.dd.x != 0.0 ? clamp((float(m) + 0.5 - r.a.x) / r.dd.x, 0.0, 1.0) : 0.0;
+        float c = r.a.y + t * r.dd.y;
+        int n0 = int(clamp(floor(c - r.half_minor), 0.0, float(r.res_minor))) +
+                 int(row_block * r.rows_per_piece);
+        int n1 = min(int(clamp(floor(c + r.half_minor), -1.0, float(r.res_minor - 1))),
+                     n0 + int(r.rows_per_piece) - 1);
         for (int n = n0; n <= n1; ++n) {
-            ++visited;
-            uvec2 pixel = x_major ? uvec2(m, n) : uvec2(n, m);
+            uvec2 pixel = r.x_major ? uvec2(m, n) : uvec2(n, m);
             vec2 centre = vec2(pixel) + 0.5;
             vec2 off = centre - (seg.pa.xy + clamp(dot(centre - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
             if (dot(off, off) > reach * reach) continue;
             for (uint k = 0u; k < frame.spp; ++k) {
                 vec2 sp = sample_position(pixel, k);
                 vec2 o = sp - (seg.pa.xy + clamp(dot(sp - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
-                if (dot(o, o) > r_max * r_max) continue;
+                if (dot(o, o) > r.r_max * r.r_max) continue;
                 vec4 hit = segment_sample(seg, sp);
                 if (hit.y > hit.z * hit.z) continue;
                 atomicMin(samples[sample_index(pixel, k)], make_record(hit.w, i));
             }
         }
     }
-    // A segment over thousands of pixels at high spp can spend lavapipe's loop budget
-    // (render_layout.h): then it was drawn incompletely, and the frame is refused.
+}
+
+void main() {
+    uint item = pass_item(push.pass_arg0);
+    bool pieces = push.pass_arg1 != 0u; // the second dispatch: one piece of a listed segment each
+    uint i = item, piece = 0u;
+    if (pieces) {
+        if (item >= push.item_count) return;
+        // The listed segment whose pieces hold this one: the last with first piece <= item.
+        uint lo = 0u, hi = big_header.count;
+        while (hi - lo > 1u) {
+            uint mid = (lo + hi) / 2u;
+            if (big[mid].y <= item) lo = mid;
+            else hi = mid;
+        }
+        i = big[lo].x;
+        piece = item - big[lo].y;
+    }
+    SegmentRaster r;
+    if (!segment_raster(i, r) || piece >= r.pieces) return;
+    if (!pieces && r.pieces > 1u) {
+        // Too much for one invocation: listed, drawn by the second dispatch.
+        big[atomicAdd(big_header.count, 1u)] = uvec2(i, r.pieces);
+        return;
+    }
+    draw_piece(i, r, piece);
+    // A piece stays well inside lavapipe's loop budget (render_layout.h); should a piece ever
+    // spend it, the segment was drawn incompletely, and the frame is refused.
     FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

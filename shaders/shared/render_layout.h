@@ -104,7 +104,9 @@ struct FrameUniforms {
     // Otherwise each point draws its own samples, salted per frame: the noisy variant the
     // frame-coherence test and benchmark compare against.
     uint sample_salt;
-    uint pad0;
+    // Pixel samples one hair-visibility invocation draws at most (kVisibilityPieceSamples);
+    // larger segments are drawn in pieces of this many (visibility_hair.comp).
+    uint visibility_piece_samples;
     uint pad1;
     uint pad2;
 };
@@ -165,12 +167,29 @@ FG_CHECK_SIZE(RenderCounters, 72);
 // the budget after their last loop (fg_loop_budget_left) and count truncated_invocations; the
 // renderer refuses a frame with any.
 FG_CONST uint kGatherRaysPerDispatch = 64;
+// Hair visibility likewise: a segment covering more pixel samples than this (an upper bound
+// from its screen footprint) is drawn in pieces of at most this many, one invocation each, so
+// a strand at the lens at 256 spp stays inside the budget (one sample is one loop iteration).
+FG_CONST uint kVisibilityPieceSamples = 16384;
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters
 FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it
 FG_CONST uint kBindingReferenceValues = 35; // storage vec4 per sample and lobe (reference mode)
 FG_CONST uint kBindingReferenceTexel = 36;  // the same buffer as texel RGBA32F (resolve reads)
 FG_CONST uint kBindingSkinValues = 37;      // storage vec4 per sample: skin radiance (skin_shade)
 FG_CONST uint kBindingSkinTexel = 38;       // the same buffer as texel RGBA32F (resolve reads)
+FG_CONST uint kBindingBigSegments = 39;     // storage BigSegmentHeader + uvec2 per segment
+
+// Hair visibility's segments drawn in pieces: its first dispatch appends (segment's first
+// point, pieces) for each; the host rewrites each .y to the segment's first piece (an exclusive
+// prefix sum in list order) before the second dispatch, which finds every piece's segment by
+// binary search. One entry per hair point is always enough.
+struct BigSegmentHeader {
+    uint count;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+FG_CHECK_SIZE(BigSegmentHeader, 16);
 
 // Screen tiles of the skin's depth bound: hair wholly behind the skin of every tile it covers
 // is not rasterized at all (the back of a furball is half its segments).
@@ -192,7 +211,8 @@ struct PassPush {
     uint first_item;   // dispatch offset (large dispatches are split)
     uint item_count;
     uint pass_arg0;    // resolve, skin shade: group stride; gathers: first ray of this dispatch
-    uint pass_arg1;    // gathers: rays per lobe in this dispatch (kGatherRaysPerDispatch)
+    uint pass_arg1;    // gathers: rays per lobe in this dispatch (kGatherRaysPerDispatch);
+                       // hair visibility: 1 in the dispatch of pieces (BigSegmentHeader)
 };
 FG_CHECK_SIZE(PassPush, 16);
 

@@ -10,6 +10,7 @@
 #include "scene/overrides.h"
 #include "scene/procedural_skin.h"
 
+#include <cstring>
 #include <string>
 
 namespace fg::test {
@@ -80,21 +81,74 @@ TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
     }
 }
 
-TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsRefused) {
-    if (ctx().info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
-        GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
-    // One thick segment across the view at 256 spp: about 3,000 pixels times 256 samples, far
-    // more loop iterations than the budget, so hair visibility would draw it incompletely.
+// One thick segment across the view: about 3,000 pixels.
+struct ThickStrand {
+    std::unique_ptr<TestScene> t;
+    render::CameraDesc cam = look_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 64, 48);
+};
+
+ThickStrand thick_strand(uint32_t spp) {
     scene::Groom g = straight_strand({-1.8f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 3.6f, 1.0f, 2);
-    auto t = make_test_scene(g, std::nullopt, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
-    t->quality.spp = 256;
-    t->quality.diffuse_rays = 4;
-    t->quality.specular_rays = 4;
-    const render::CameraDesc cam = look_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 64, 48);
-    expect_refused(ctx(), t->scene, t->quality, cam, "hair visibility");
-    t->quality.spp = 1; // the same strand at 1 spp fits
-    render::Renderer r(ctx(), t->scene, t->quality);
-    EXPECT_GT(r.render(cam).stats.counters.hair_samples, 500u);
+    ThickStrand s{make_test_scene(g, std::nullopt, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f)};
+    s.t->quality.spp = spp;
+    s.t->quality.diffuse_rays = 4;
+    s.t->quality.specular_rays = 4;
+    return s;
+}
+
+render::Frame render_with_pieces(vk::Context& ctx, const ThickStrand& s, uint32_t piece_samples) {
+    render::Quality q = s.t->quality;
+    q.visibility_piece_samples = piece_samples;
+    render::Renderer r(ctx, s.t->scene, q);
+    return r.render(s.cam);
+}
+
+void expect_same_pixels(const render::Frame& a, const render::Frame& b) {
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        differ += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(gpu::PixelOut)) != 0;
+    EXPECT_EQ(differ, 0u) << "pixels differ";
+}
+
+TEST_F(LoopBudget, ASegmentDrawnInPiecesIsTheSegmentDrawnWhole) {
+    // At 9 spp the whole segment fits one invocation's budget: drawn whole, and cut into
+    // pieces of 64 pixel samples (hundreds of pieces, rows and columns both split), every
+    // sample must keep the same nearest hit, so the images agree to the bit.
+    const ThickStrand s = thick_strand(9);
+    const render::Frame whole = render_with_pieces(ctx(), s, 1u << 30);
+    const render::Frame pieces = render_with_pieces(ctx(), s, 64);
+    EXPECT_EQ(whole.stats.segments_in_pieces, 0u);
+    EXPECT_GT(pieces.stats.segments_in_pieces, 0u);
+    EXPECT_GT(pieces.stats.visibility_pieces, 300u);
+    EXPECT_GT(whole.stats.counters.hair_samples, 9u * 1500u);
+    EXPECT_EQ(pieces.stats.counters.hair_samples, whole.stats.counters.hair_samples);
+    expect_same_pixels(whole, pieces);
+}
+
+TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsDrawnInPieces) {
+    // At 256 spp the same segment is about 3,000 pixels times 256 samples, far more loop
+    // iterations than the budget: drawn whole it would be incomplete (refused, on lavapipe);
+    // in pieces it is complete, and any split gives the same image.
+    const ThickStrand s = thick_strand(256);
+    if (ctx().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+        render::Quality whole = s.t->quality;
+        whole.visibility_piece_samples = 1u << 30;
+        expect_refused(ctx(), s.t->scene, whole, s.cam, "hair visibility");
+    }
+    const render::Frame a = render_with_pieces(ctx(), s, gpu::kVisibilityPieceSamples);
+    const render::Frame b = render_with_pieces(ctx(), s, 1000);
+    EXPECT_EQ(a.stats.counters.truncated_invocations, 0u);
+    EXPECT_GT(a.stats.segments_in_pieces, 0u);
+    EXPECT_GT(b.stats.visibility_pieces, a.stats.visibility_pieces);
+    // 256 times the samples of the same strand at 1 spp, within the edge pixels' share.
+    render::Quality one = s.t->quality;
+    one.spp = 1;
+    render::Renderer r1(ctx(), s.t->scene, one);
+    const uint64_t at_one = r1.render(s.cam).stats.counters.hair_samples;
+    EXPECT_NEAR(double(a.stats.counters.hair_samples) / 256.0, double(at_one), 0.05 * double(at_one));
+    EXPECT_EQ(a.stats.counters.hair_samples, b.stats.counters.hair_samples);
+    expect_same_pixels(a, b);
 }
 
 TEST_F(LoopBudget, SkinRaysPastTheBudgetAreAllTraced) {
