@@ -80,11 +80,19 @@ bool segment_raster(uint i, out SegmentRaster r) {
     // samples of at most rows_per_piece rows of cols_per_piece columns.
     uint cols = uint(r.m1 - r.m0 + 1);
     uint rows = uint(min(2.0 * r.half_minor + 2.0, float(r.res_minor)));
+    r.cols_per_piece = cols;
+    r.rows_per_piece = rows;
+    r.row_blocks = 1u;
+    r.pieces = 1u;
+    // The product in float (it can pass 2^32); the divisions only for the few large segments
+    // (integer division is scalar on lavapipe).
     uint budget = max(frame.visibility_piece_samples, 1u);
-    r.rows_per_piece = clamp(budget / frame.spp, 1u, rows);
-    r.cols_per_piece = clamp(budget / (r.rows_per_piece * frame.spp), 1u, cols);
-    r.row_blocks = (rows + r.rows_per_piece - 1u) / r.rows_per_piece;
-    r.pieces = ((cols + r.cols_per_piece - 1u) / r.cols_per_piece) * r.row_blocks;
+    if (float(cols) * float(rows) * float(frame.spp) > float(budget)) {
+        r.rows_per_piece = clamp(budget / frame.spp, 1u, rows);
+        r.cols_per_piece = clamp(budget / (r.rows_per_piece * frame.spp), 1u, cols);
+        r.row_blocks = (rows + r.rows_per_piece - 1u) / r.rows_per_piece;
+        r.pieces = ((cols + r.cols_per_piece - 1u) / r.cols_per_piece) * r.row_blocks;
+    }
     return true;
 }
 
