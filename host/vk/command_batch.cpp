@@ -57,21 +57,32 @@ VkCommandBuffer CommandBatch::prepare(const DescriptorSet& set, const void* push
     return cmd;
 }
 
-void CommandBatch::begin_pass(const char* label, const std::string& fallback) {
-    ctx_.begin_label(cmd_.buffer(), label ? label : fallback.c_str());
-    pending_timed_ = label && queries_ && timings_.size() < max_timed_;
-    pending_query_ = static_cast<uint32_t>(2 * timings_.size());
-    if (pending_timed_)
-        vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, pending_query_);
+void CommandBatch::close_span() {
+    if (!span_open_) return;
+    const auto end_query = static_cast<uint32_t>(2 * timings_.size() - 1);
+    vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, end_query);
+    span_open_ = false;
 }
 
-void CommandBatch::end_pass(const char* label) {
-    if (pending_timed_)
-        vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_,
-                            pending_query_ + 1);
+void CommandBatch::begin_pass(const char* label, const std::string& fallback) {
+    ctx_.begin_label(cmd_.buffer(), label ? label : fallback.c_str());
+    if (label && !timings_.empty() && timings_.back().label == label &&
+        (span_open_ || timings_.size() > max_timed_))
+        return; // continues the span (timed or not) of the pass before
+    close_span();
+    if (!label) return;
+    // Entry k is timed by queries 2k and 2k + 1 when the pool has them.
+    if (queries_ && timings_.size() < max_timed_) {
+        vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_,
+                            static_cast<uint32_t>(2 * timings_.size()));
+        span_open_ = true;
+    }
+    timings_.push_back({label, 0.0});
+}
+
+void CommandBatch::end_pass() {
     ctx_.end_label(cmd_.buffer());
     barrier();
-    if (label) timings_.push_back({label, 0.0});
 }
 
 void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t push_bytes,
@@ -85,7 +96,7 @@ void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t
     VkCommandBuffer cmd = prepare(set, push, push_bytes);
     begin_pass(label, set.pipeline().name());
     vkCmdDispatch(cmd, gx, gy, gz);
-    end_pass(label);
+    end_pass();
 }
 
 void CommandBatch::fill(const Buffer& buffer, uint32_t value, VkDeviceSize offset, VkDeviceSize size) {
@@ -94,6 +105,7 @@ void CommandBatch::fill(const Buffer& buffer, uint32_t value, VkDeviceSize offse
 }
 
 void CommandBatch::submit_and_wait() {
+    close_span();
     cmd_.submit_and_wait();
     const uint32_t timed = std::min<uint32_t>(static_cast<uint32_t>(timings_.size()), max_timed_);
     if (!queries_ || timed == 0) return;

@@ -2,6 +2,8 @@
 // A sequence of compute passes recorded into one command buffer, each optionally timed with
 // GPU timestamps, with a full compute/transfer barrier between consecutive commands (the passes
 // of a render are dependent, so finer barriers would buy nothing). Submitted once, waited for.
+// Consecutive passes with the same label are timed as one span (a gather split over many
+// dispatches is one timing), so the timestamp pool bounds distinct spans, not dispatches.
 #include "vk/one_shot.h"
 
 #include <vulkan/vulkan.h>
@@ -27,7 +29,8 @@ public:
     CommandBatch(const CommandBatch&) = delete;
     CommandBatch& operator=(const CommandBatch&) = delete;
 
-    // Dispatches `groups` workgroups of the set's pipeline. A non-null label times the pass.
+    // Dispatches `groups` workgroups of the set's pipeline. A non-null label times the pass (with
+    // the passes of the same label right before it).
     void dispatch(const DescriptorSet& set, const void* push, uint32_t push_bytes, uint32_t groups_x,
                   uint32_t groups_y = 1, uint32_t groups_z = 1, const char* label = nullptr);
     template <class Push>
@@ -46,9 +49,9 @@ private:
     // Checks, binds and pushes; returns the command buffer ready for the dispatch command.
     VkCommandBuffer prepare(const DescriptorSet& set, const void* push, uint32_t push_bytes);
     void begin_pass(const char* label, const std::string& fallback);
-    void end_pass(const char* label);
-    uint32_t pending_query_ = 0;
-    bool pending_timed_ = false;
+    void end_pass();
+    void close_span(); // writes the open span's end timestamp
+    bool span_open_ = false; // timings_.back() is timed and still running
     Context& ctx_;
     OneShot cmd_;
     VkQueryPool queries_ = VK_NULL_HANDLE;

@@ -9,6 +9,7 @@
 #include "vk/spirv_registry.h"
 
 #include <bit>
+#include <memory>
 #include <vector>
 
 namespace fg::test {
@@ -19,36 +20,52 @@ using gpu::RuntimeTestPush;
 
 class RuntimeTest : public GpuTest {};
 
+// runtime.comp bound to n inputs, n texels and n + 1 outputs (the last one a guard).
+struct RuntimeSetup {
+    static constexpr float kOffset = 3.25f; // the specialization constant
+    std::vector<float> in;
+    std::vector<glm::vec4> texels;
+    vk::Buffer input, texel_buf, output;
+    std::unique_ptr<vk::TexelView> view;
+    std::unique_ptr<vk::ComputePipeline> pipeline;
+    std::unique_ptr<vk::DescriptorSet> set;
+
+    RuntimeSetup(vk::Context& c, uint32_t n) : in(n), texels(n) {
+        for (uint32_t i = 0; i < n; ++i) {
+            in[i] = static_cast<float>(i) * 0.5f;
+            texels[i] = {float(i), -float(i), 1.0f / float(i + 1), 7.0f};
+        }
+        input = vk::Buffer(c, n * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Device, "in");
+        texel_buf = vk::Buffer(c, n * sizeof(glm::vec4), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                               vk::MemoryUse::Device, "texels");
+        output = vk::Buffer(c, (n + 1) * sizeof(RuntimeTestOut), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                            vk::MemoryUse::Device, "out");
+        input.upload(std::span<const float>(in));
+        texel_buf.upload(std::span<const glm::vec4>(texels));
+        view = std::make_unique<vk::TexelView>(c, texel_buf, VK_FORMAT_R32G32B32A32_SFLOAT, "texels view");
+        pipeline = std::make_unique<vk::ComputePipeline>(
+            c, vk::PipelineDesc{"runtime test", spirv_test::find("test_runtime"),
+                                {{gpu::kRuntimeTestBindingInput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                                 {gpu::kRuntimeTestBindingTexels, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
+                                 {gpu::kRuntimeTestBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
+                                {std::bit_cast<uint32_t>(kOffset)},
+                                sizeof(RuntimeTestPush)});
+        set = std::make_unique<vk::DescriptorSet>(c, *pipeline);
+        set->bind(gpu::kRuntimeTestBindingInput, input)
+            .bind(gpu::kRuntimeTestBindingTexels, *view)
+            .bind(gpu::kRuntimeTestBindingOutput, output);
+    }
+};
+
 TEST_F(RuntimeTest, BuffersPushAndSpecializationConstantsReachTheShader) {
     vk::Context& c = ctx();
     const uint32_t n = 1000; // not a multiple of the group size: the tail must be guarded
-    std::vector<float> in(n);
-    std::vector<glm::vec4> texels(n);
-    for (uint32_t i = 0; i < n; ++i) {
-        in[i] = static_cast<float>(i) * 0.5f;
-        texels[i] = {float(i), -float(i), 1.0f / float(i + 1), 7.0f};
-    }
-    vk::Buffer input(c, n * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Device, "in");
-    vk::Buffer texel_buf(c, n * sizeof(glm::vec4), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                         vk::MemoryUse::Device, "texels");
-    vk::Buffer output(c, (n + 1) * sizeof(RuntimeTestOut), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                      vk::MemoryUse::Device, "out");
-    input.upload(std::span<const float>(in));
-    texel_buf.upload(std::span<const glm::vec4>(texels));
-    vk::TexelView view(c, texel_buf, VK_FORMAT_R32G32B32A32_SFLOAT, "texels view");
-
-    const float offset = 3.25f;
-    vk::ComputePipeline pipeline(
-        c, {"runtime test", spirv_test::find("test_runtime"),
-            {{gpu::kRuntimeTestBindingInput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-             {gpu::kRuntimeTestBindingTexels, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
-             {gpu::kRuntimeTestBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}},
-            {std::bit_cast<uint32_t>(offset)},
-            sizeof(RuntimeTestPush)});
-    vk::DescriptorSet set(c, pipeline);
-    set.bind(gpu::kRuntimeTestBindingInput, input)
-        .bind(gpu::kRuntimeTestBindingTexels, view)
-        .bind(gpu::kRuntimeTestBindingOutput, output);
+    RuntimeSetup r(c, n);
+    const std::vector<float>& in = r.in;
+    const std::vector<glm::vec4>& texels = r.texels;
+    const float offset = RuntimeSetup::kOffset;
+    vk::Buffer& output = r.output;
+    vk::DescriptorSet& set = *r.set;
 
     vk::CommandBatch batch(c, "runtime test");
     batch.fill(output, 0xffffffffu);
@@ -68,6 +85,29 @@ TEST_F(RuntimeTest, BuffersPushAndSpecializationConstantsReachTheShader) {
     ASSERT_EQ(batch.timings().size(), 1u);
     if (c.timestamps_supported()) {
         EXPECT_GT(batch.timings()[0].milliseconds, 0.0);
+    }
+}
+
+TEST_F(RuntimeTest, PassesWithTheSameLabelInARowAreTimedAsOneSpan) {
+    // 100 dispatches of one label (more than the pool's 64 timed spans), then another label:
+    // two timings, both measured; the label repeated after the other starts a third.
+    vk::Context& c = ctx();
+    const uint32_t n = 256;
+    RuntimeSetup r(c, n);
+    vk::CommandBatch batch(c, "spans");
+    const uint32_t groups = vk::group_count(n, gpu::kRuntimeTestGroupSize);
+    for (int i = 0; i < 100; ++i) batch.dispatch(*r.set, RuntimeTestPush{2.0f, n}, groups, 1, 1, "many");
+    batch.dispatch(*r.set, RuntimeTestPush{2.0f, n}, groups, 1, 1, "one");
+    batch.dispatch(*r.set, RuntimeTestPush{2.0f, n}, groups, 1, 1, "many");
+    batch.submit_and_wait();
+    ASSERT_EQ(batch.timings().size(), 3u);
+    EXPECT_EQ(batch.timings()[0].label, "many");
+    EXPECT_EQ(batch.timings()[1].label, "one");
+    EXPECT_EQ(batch.timings()[2].label, "many");
+    if (c.timestamps_supported()) {
+        for (const vk::PassTiming& t : batch.timings()) EXPECT_GT(t.milliseconds, 0.0) << t.label;
+        // The span holds all 100 dispatches: longer than the single ones around it.
+        EXPECT_GT(batch.timings()[0].milliseconds, batch.timings()[1].milliseconds);
     }
 }
 
