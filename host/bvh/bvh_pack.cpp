@@ -8,16 +8,16 @@
 namespace fg::bvh {
 namespace {
 
+// A leaf ref packs its count and first primitive (bvh_layout.h), which must fit their bits.
 uint32_t leaf_ref(uint32_t first, uint32_t count) {
+    if (count > gpu::kBvhMaxLeafSize || first + count > gpu::kBvhMaxPrimitives)
+        throw std::length_error("BVH leaf of " + std::to_string(count) + " primitives at " +
+                                std::to_string(first) + " exceeds the GPU layout's limits");
     return gpu::kBvhLeafBit | (count << gpu::kBvhLeafCountShift) | first;
 }
 
 void set_child(const Node& child, const std::vector<uint32_t>& gpu_index, glm::vec3& lo, glm::vec3& hi,
                uint32_t& ref, uint32_t& count, uint32_t host_index) {
-    // A leaf ref packs its count and first primitive (bvh_layout.h).
-    if (child.leaf() && (child.count > gpu::kBvhMaxLeafSize || child.first + child.count > gpu::kBvhMaxPrimitives))
-        throw std::length_error("BVH leaf of " + std::to_string(child.count) + " primitives at " +
-                                std::to_string(child.first) + " exceeds the GPU layout's limits");
     lo = child.box.lo;
     hi = child.box.hi;
     ref = child.leaf() ? leaf_ref(child.first, child.count) : gpu_index[host_index];

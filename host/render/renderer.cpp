@@ -172,7 +172,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                   quality_.use_cache ? 0 : uint64_t(samples) * 32},
                  {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0},
                  {"list of hair segments drawn in pieces (8 bytes per hair point)",
-                  uint64_t(scene_.hair->points.size()) * 8}};
+                  sizeof(gpu::BigSegmentHeader) + uint64_t(scene_.hair->points.size()) * 8}};
     for (const auto& n : needs)
         if (n.bytes > limit)
             throw DeviceError("render: the " + std::string(n.what) + " need " +
@@ -367,6 +367,10 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         gpu::BigSegmentHeader header{};
         f.big_segments.download(&header, sizeof(header));
         if (header.count == 0) return;
+        if (header.count >= std::max<std::size_t>(scene_.hair->points.size(), 1))
+            throw DeviceError("render: hair visibility listed " + std::to_string(header.count) +
+                              " segments for pieces, more than the hair has (the device "
+                              "returned garbage)");
         std::vector<glm::uvec2> list(header.count);
         const VkDeviceSize bytes = list.size() * sizeof(glm::uvec2);
         f.big_segments.download(list.data(), bytes, sizeof(header));

@@ -58,6 +58,7 @@ VkCommandBuffer CommandBatch::prepare(const DescriptorSet& set, const void* push
 }
 
 void CommandBatch::close_span() {
+    in_span_ = false;
     if (!span_open_) return;
     const auto end_query = static_cast<uint32_t>(2 * timings_.size() - 1);
     vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, end_query);
@@ -65,12 +66,10 @@ void CommandBatch::close_span() {
 }
 
 void CommandBatch::begin_pass(const char* label, const std::string& fallback) {
+    const bool continues = label && in_span_ && timings_.back().label == label;
+    if (!continues) close_span();
     ctx_.begin_label(cmd_.buffer(), label ? label : fallback.c_str());
-    if (label && !timings_.empty() && timings_.back().label == label &&
-        (span_open_ || timings_.size() > max_timed_))
-        return; // continues the span (timed or not) of the pass before
-    close_span();
-    if (!label) return;
+    if (continues || !label) return;
     // Entry k is timed by queries 2k and 2k + 1 when the pool has them.
     if (queries_ && timings_.size() < max_timed_) {
         vkCmdWriteTimestamp(cmd_.buffer(), VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_,
@@ -78,6 +77,7 @@ void CommandBatch::begin_pass(const char* label, const std::string& fallback) {
         span_open_ = true;
     }
     timings_.push_back({label, 0.0});
+    in_span_ = true;
 }
 
 void CommandBatch::end_pass() {
@@ -100,6 +100,7 @@ void CommandBatch::dispatch(const DescriptorSet& set, const void* push, uint32_t
 }
 
 void CommandBatch::fill(const Buffer& buffer, uint32_t value, VkDeviceSize offset, VkDeviceSize size) {
+    close_span(); // a fill is no part of the pass before
     vkCmdFillBuffer(cmd_.buffer(), buffer.handle(), offset, size, value);
     barrier();
 }

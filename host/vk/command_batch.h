@@ -2,8 +2,9 @@
 // A sequence of compute passes recorded into one command buffer, each optionally timed with
 // GPU timestamps, with a full compute/transfer barrier between consecutive commands (the passes
 // of a render are dependent, so finer barriers would buy nothing). Submitted once, waited for.
-// Consecutive passes with the same label are timed as one span (a gather split over many
-// dispatches is one timing), so the timestamp pool bounds distinct spans, not dispatches.
+// Consecutive passes with the same label (no other command between) are timed as one span (a
+// gather split over many dispatches is one timing), so the timestamp pool bounds distinct spans,
+// not dispatches; spans past the pool are listed with 0 ms.
 #include "vk/one_shot.h"
 
 #include <vulkan/vulkan.h>
@@ -50,8 +51,9 @@ private:
     VkCommandBuffer prepare(const DescriptorSet& set, const void* push, uint32_t push_bytes);
     void begin_pass(const char* label, const std::string& fallback);
     void end_pass();
-    void close_span(); // writes the open span's end timestamp
-    bool span_open_ = false; // timings_.back() is timed and still running
+    void close_span(); // ends the span; writes its end timestamp if it is timed
+    bool in_span_ = false;   // the last command was a pass labelled timings_.back().label
+    bool span_open_ = false; // ... and that span is timed: its end timestamp is still to write
     Context& ctx_;
     OneShot cmd_;
     VkQueryPool queries_ = VK_NULL_HANDLE;

@@ -19,8 +19,9 @@
 //   kBindingSkinTriangles  uniform texel buffer RGBA32F (host: GpuBvh::prims)
 //
 // Traversal: per step one node (4 texels, both child boxes), children visited nearer first with
-// the farther pushed on a local-array stack (as fast as shared memory on lavapipe) together
-// with its entry distance, so closest-hit queries skip it once a nearer hit is found.
+// the farther pushed on a local-array stack (as fast as shared memory on lavapipe). Closest-hit
+// queries push its entry distance too, to skip it once a nearer hit is found; any-hit queries
+// need none (a masked scatter and gather fewer per push and pop on lavapipe).
 #ifndef FG_BVH_SKIN_GLSL
 #define FG_BVH_SKIN_GLSL
 

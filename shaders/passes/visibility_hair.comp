@@ -17,7 +17,7 @@ layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingSamples) buffer Samples { uint64_t samples[]; };
 layout(scalar, set = 0, binding = kBindingSkinTiles) readonly buffer Tiles { float skin_tiles[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
-// Segments too large for one invocation (render_layout.h, BigSegmentList).
+// Segments too large for one invocation (render_layout.h, BigSegmentHeader).
 layout(scalar, set = 0, binding = kBindingBigSegments) buffer BigSegments {
     BigSegmentHeader big_header;
     uvec2 big[];
@@ -79,7 +79,9 @@ bool segment_raster(uint i, out SegmentRaster r) {
     // A column spans at most 2 half_minor + 2 rows (and the screen's); a piece takes whole
     // samples of at most rows_per_piece rows of cols_per_piece columns.
     uint cols = uint(r.m1 - r.m0 + 1);
-    uint rows = uint(min(2.0 * r.half_minor + 2.0, float(r.res_minor)));
+    // (One row of slack: c +- half_minor round at the precision of c, this bound at that of
+    // half_minor.)
+    uint rows = uint(min(2.0 * r.half_minor + 3.0, float(r.res_minor)));
     r.cols_per_piece = cols;
     r.rows_per_piece = rows;
     r.row_blocks = 1u;
@@ -100,7 +102,11 @@ bool segment_raster(uint i, out SegmentRaster r) {
 void draw_piece(uint i, SegmentRaster r, uint piece) {
     ScreenSegment seg = r.seg;
     vec2 d = seg.pb.xy - seg.pa.xy;
-    uint col_block = piece / r.row_blocks, row_block = piece % r.row_blocks;
+    uint col_block = 0u, row_block = 0u;
+    if (r.pieces > 1u) { // integer division is scalar on lavapipe: only for pieces
+        col_block = piece / r.row_blocks;
+        row_block = piece % r.row_blocks;
+    }
     int m_first = r.m0 + int(col_block * r.cols_per_piece);
     int m_last = min(r.m1, m_first + int(r.cols_per_piece) - 1);
     // Cheap rejects before the exact test: the pixel centre, then each sample, against the

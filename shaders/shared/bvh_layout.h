@@ -18,8 +18,10 @@
 // A child ref with kBvhLeafBit clear is the index of another node (texel index = 4 x ref);
 // with it set, the child is a leaf of `count` primitives stored consecutively in leaf order:
 // bits 26-29 of the ref repeat the count and bits 0-25 hold the first primitive, so the
-// traversal (and its stack) carries a child as this one word, as it is fetched. Node 0 is the root. A BVH that is a single leaf (or empty) gets
-// one node whose right child is an empty leaf (count 0), so traversal needs no special case.
+// traversal (and its stack) carries a child as this one word, as it is fetched; the count
+// words are kept for the host and its tests. Node 0 is the root. A BVH that is a single leaf
+// (or empty) gets one node whose right child is an empty leaf (count 0), so traversal needs no
+// special case.
 //
 // Skin triangle (kSkinTriangleTexels = 3 texels, 48 bytes), in leaf order:
 //   texel 0  bytes  0-11  v0.xyz (f32)   bytes 12-15  triangle index in the mesh (u32 bits)

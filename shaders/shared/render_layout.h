@@ -168,8 +168,9 @@ FG_CHECK_SIZE(RenderCounters, 72);
 // renderer refuses a frame with any.
 FG_CONST uint kGatherRaysPerDispatch = 64;
 // Hair visibility likewise: a segment covering more pixel samples than this (an upper bound
-// from its screen footprint) is drawn in pieces of at most this many, one invocation each, so
-// a strand at the lens at 256 spp stays inside the budget (one sample is one loop iteration).
+// from its screen footprint) is drawn in pieces of at most this many (or of one pixel's spp
+// samples, were spp larger), one invocation each, so a strand at the lens at 256 spp stays
+// inside the budget (one sample is one loop iteration).
 FG_CONST uint kVisibilityPieceSamples = 16384;
 FG_CONST uint kBindingCounters = 33; // storage RenderCounters
 FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it

@@ -31,7 +31,8 @@ scene::Groom furball(uint32_t strands = 52000, uint32_t segments = 16);
 std::vector<BenchRay> skin_surface_rays(const scene::Mesh& mesh, uint32_t points, uint32_t per_point);
 
 // Occlusion rays in the order a gather pass traces them (shaders/passes/gather.comp): a SIMD
-// group's 8 lanes are `points` neighbouring shading points of one strand (s = k / points) and
+// group's 8 lanes are `points` neighbouring shading points of one strand (s = k / points; a
+// gather spaces them by the strand's own cache level N, so closer on long strands) and
 // each traces ray i of the strand's `per_point` directions, uniform in the hemisphere of the
 // strand's N_O (the gathers rotate one canonical sample set per strand into each point's frame).
 // Index: (strand * per_point + ray) * points + point, over `strands` strands spread evenly

@@ -81,14 +81,16 @@ TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
     }
 }
 
-// One thick segment across the view: about 3,000 pixels.
+// One thick strand across the view, about 3,000 pixels: along x, or (steep) a diagonal whose
+// major axis is y and which runs off the top and bottom of the screen.
 struct ThickStrand {
     std::unique_ptr<TestScene> t;
     render::CameraDesc cam = look_at({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 64, 48);
 };
 
-ThickStrand thick_strand(uint32_t spp) {
-    scene::Groom g = straight_strand({-1.8f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 3.6f, 1.0f, 2);
+ThickStrand thick_strand(uint32_t spp, bool steep = false) {
+    const glm::vec3 dir = steep ? glm::normalize(glm::vec3(0.4f, 1.0f, 0.0f)) : glm::vec3(1.0f, 0.0f, 0.0f);
+    scene::Groom g = straight_strand(-1.8f * dir, dir, 3.6f, 1.0f, 2);
     ThickStrand s{make_test_scene(g, std::nullopt, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f)};
     s.t->quality.spp = spp;
     s.t->quality.diffuse_rays = 4;
@@ -112,18 +114,20 @@ void expect_same_pixels(const render::Frame& a, const render::Frame& b) {
 }
 
 TEST_F(LoopBudget, ASegmentDrawnInPiecesIsTheSegmentDrawnWhole) {
-    // At 9 spp the whole segment fits one invocation's budget: drawn whole, and cut into
-    // pieces of 64 pixel samples (hundreds of pieces, rows and columns both split), every
+    // At 9 spp the strand's segments each fit one invocation's budget: drawn whole, and cut
+    // into pieces of 64 pixel samples (hundreds of pieces, rows and columns both split), every
     // sample must keep the same nearest hit, so the images agree to the bit.
-    const ThickStrand s = thick_strand(9);
-    const render::Frame whole = render_with_pieces(ctx(), s, 1u << 30);
-    const render::Frame pieces = render_with_pieces(ctx(), s, 64);
-    EXPECT_EQ(whole.stats.segments_in_pieces, 0u);
-    EXPECT_GT(pieces.stats.segments_in_pieces, 0u);
-    EXPECT_GT(pieces.stats.visibility_pieces, 300u);
-    EXPECT_GT(whole.stats.counters.hair_samples, 9u * 1500u);
-    EXPECT_EQ(pieces.stats.counters.hair_samples, whole.stats.counters.hair_samples);
-    expect_same_pixels(whole, pieces);
+    for (bool steep : {false, true}) {
+        const ThickStrand s = thick_strand(9, steep);
+        const render::Frame whole = render_with_pieces(ctx(), s, 1u << 30);
+        const render::Frame pieces = render_with_pieces(ctx(), s, 64);
+        EXPECT_EQ(whole.stats.segments_in_pieces, 0u);
+        EXPECT_GE(pieces.stats.segments_in_pieces, 2u); // the refined strand's segments
+        EXPECT_GT(pieces.stats.visibility_pieces, 300u);
+        EXPECT_GT(whole.stats.counters.hair_samples, 9u * 1000u);
+        EXPECT_EQ(pieces.stats.counters.hair_samples, whole.stats.counters.hair_samples);
+        expect_same_pixels(whole, pieces);
+    }
 }
 
 TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsDrawnInPieces) {
@@ -139,7 +143,7 @@ TEST_F(LoopBudget, AStrandOverThousandsOfPixelsAtHighSppIsDrawnInPieces) {
     const render::Frame a = render_with_pieces(ctx(), s, gpu::kVisibilityPieceSamples);
     const render::Frame b = render_with_pieces(ctx(), s, 1000);
     EXPECT_EQ(a.stats.counters.truncated_invocations, 0u);
-    EXPECT_GT(a.stats.segments_in_pieces, 0u);
+    EXPECT_GE(a.stats.segments_in_pieces, 2u);
     EXPECT_GT(b.stats.visibility_pieces, a.stats.visibility_pieces);
     // 256 times the samples of the same strand at 1 spp, within the edge pixels' share.
     render::Quality one = s.t->quality;

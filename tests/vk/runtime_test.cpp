@@ -89,8 +89,8 @@ TEST_F(RuntimeTest, BuffersPushAndSpecializationConstantsReachTheShader) {
 }
 
 TEST_F(RuntimeTest, PassesWithTheSameLabelInARowAreTimedAsOneSpan) {
-    // 100 dispatches of one label (more than the pool's 64 timed spans), then another label:
-    // two timings, both measured; the label repeated after the other starts a third.
+    // 100 dispatches of one label (more than the 64 passes the pool could time one by one),
+    // then another label, then the first again: three spans, all measured.
     vk::Context& c = ctx();
     const uint32_t n = 256;
     RuntimeSetup r(c, n);
@@ -109,6 +109,20 @@ TEST_F(RuntimeTest, PassesWithTheSameLabelInARowAreTimedAsOneSpan) {
         // The span holds all 100 dispatches: longer than the single ones around it.
         EXPECT_GT(batch.timings()[0].milliseconds, batch.timings()[1].milliseconds);
     }
+    // A pool for one span: the spans after it are listed, untimed; a fill ends a span.
+    vk::CommandBatch small(c, "one span", 1);
+    for (const char* label : {"a", "b", "b", "c"})
+        small.dispatch(*r.set, RuntimeTestPush{2.0f, n}, groups, 1, 1, label);
+    small.fill(r.output, 0u);
+    small.dispatch(*r.set, RuntimeTestPush{2.0f, n}, groups, 1, 1, "c");
+    small.submit_and_wait();
+    ASSERT_EQ(small.timings().size(), 4u);
+    EXPECT_EQ(small.timings()[1].label, "b");
+    EXPECT_EQ(small.timings()[3].label, "c");
+    if (c.timestamps_supported()) {
+        EXPECT_GT(small.timings()[0].milliseconds, 0.0);
+    }
+    for (std::size_t i = 1; i < 4; ++i) EXPECT_EQ(small.timings()[i].milliseconds, 0.0) << i;
 }
 
 TEST_F(RuntimeTest, UnboundDescriptorsAndWrongPushSizesAreRefused) {
