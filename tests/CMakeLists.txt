@@ -79,9 +79,14 @@ set(FURGATHER_TEST_ENV
     "VK_ICD_FILENAMES=${FURGATHER_LAVAPIPE_ICD}"
     "FURGATHER_DEVICE="
     "XDG_RUNTIME_DIR=/tmp")
-gtest_discover_tests(furgather_tests
-    DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600)
+gtest_discover_tests(furgather_tests DISCOVERY_MODE PRE_TEST)
+# gtest_discover_tests flattens a list-valued ENVIRONMENT (CMake 3.25): only the first variable
+# would survive, and the properties after it would be lost. This script runs after the
+# discovered tests are added (TEST_INCLUDE_FILES run in order) and sets the properties whole.
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/furgather_tests_properties.cmake" CONTENT
+    "set_tests_properties(\${furgather_tests_TESTS} PROPERTIES ENVIRONMENT \"${FURGATHER_TEST_ENV}\" TIMEOUT 600)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+    "${CMAKE_CURRENT_BINARY_DIR}/furgather_tests_properties.cmake")
 
 # BVH benchmarks: built by default, never run by ctest (docs/benchmarks.md has the commands).
 add_executable(furgather_bench_bvh bench/bench_bvh.cpp bench/bench_scenes.cpp)
