@@ -1,6 +1,6 @@
 #version 460
 // Occlusion-ray throughput for tests/bench/bench_bvh.cpp: one any-hit query per ray, rays read
-// as two RGBA32F texels (origin, tmax), (dir, 0) so the ray fetch costs what a gather pass's
+// as two RGBA32F texels (origin, tmax), (dir, strand to ignore) so the ray fetch costs what a gather pass's
 // would; BENCH_HAIR selects the hair BVH instead of the skin's.
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_GOOGLE_include_directive : require
@@ -22,7 +22,7 @@ void main() {
     vec4 a = texelFetch(rays, int(2u * i));
     vec4 b = texelFetch(rays, int(2u * i + 1u));
 #ifdef BENCH_HAIR
-    bool hit = hair_any_hit(a.xyz, b.xyz, a.w, kBvhNoHit);
+    bool hit = hair_any_hit(a.xyz, b.xyz, a.w, floatBitsToUint(b.w)); // w: the strand to ignore
 #else
     bool hit = skin_any_hit(a.xyz, b.xyz, a.w);
 #endif

@@ -108,7 +108,7 @@ template <class AnyHit> double host_mrays(const std::vector<BenchRay>& rays, std
     n = std::min(n, rays.size());
     std::size_t hits = 0;
     const double s = seconds_of([&] {
-        for (std::size_t i = 0; i < n; ++i) hits += any(bvh::Ray{rays[i].origin, rays[i].dir, rays[i].tmax});
+        for (std::size_t i = 0; i < n; ++i) hits += any(rays[i]);
     });
     if (hits == n + 1) std::puts(""); // keep the loop
     return static_cast<double>(n) / s * 1e-6;
@@ -155,7 +155,7 @@ int run(int argc, char** argv) {
     const auto surface = skin_surface_rays(bear, skin_rays / 16, 16);
     const auto gather = strand_gather_rays(bear_hair(bear), skin_rays / 128, 8, 16);
     const auto random = random_rays(bear, skin_rays);
-    const auto skin_any = [&](const bvh::Ray& r) { return bvh::any_hit(skin, bear, r); };
+    const auto skin_any = [&](const BenchRay& r) { return bvh::any_hit(skin, bear, bvh::Ray{r.origin, r.dir, r.tmax}); };
     std::printf("occlusion rays (any hit):\n");
     report("bear, from the skin (x16)", surface, trace(ctx, skin_gpu, false, surface), host_mrays(surface, 200000, skin_any));
     report("bear, gather order (x16)", gather, trace(ctx, skin_gpu, false, gather), host_mrays(gather, 200000, skin_any));
@@ -164,8 +164,13 @@ int run(int argc, char** argv) {
     const bvh::GpuBvh hair_gpu = bvh::upload_hair_bvh(ctx, hair, fur, "furball");
     const auto through = furball_rays(hair_rays);
     const std::vector<uint32_t> strand_of = bvh::strand_of_points(fur);
-    const auto hair_any = [&](const bvh::Ray& r) { return bvh::any_hit(hair, fur, strand_of, r); };
+    const auto hair_any = [&](const BenchRay& r) {
+        return bvh::any_hit(hair, fur, strand_of, bvh::Ray{r.origin, r.dir, r.tmax}, r.ignore_strand);
+    };
     report("furball, through the fur", through, trace(ctx, hair_gpu, true, through), host_mrays(through, 20000, hair_any));
+    const auto fur_gather = strand_gather_rays(furball_hair(fur), hair_rays / 128, 8, 16);
+    report("furball, gather order (x16)", fur_gather, trace(ctx, hair_gpu, true, fur_gather),
+           host_mrays(fur_gather, 20000, hair_any));
     return 0;
 }
 

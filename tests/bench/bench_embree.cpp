@@ -40,7 +40,26 @@ RTCScene skin_scene(RTCDevice device, const scene::Mesh& mesh) {
     return scene;
 }
 
-RTCScene hair_scene(RTCDevice device, const scene::Groom& groom) {
+// Hair rays skip their own strand's segments, as hair_any_hit does: an occlusion filter that
+// rejects a hit on BenchRay::ignore_strand. `rays` is the batch being traced (RTCRay::id
+// indexes it).
+struct OwnStrandFilter {
+    std::vector<uint32_t> segment_strand; // per curve primitive
+    const std::vector<BenchRay>* rays = nullptr;
+};
+
+void skip_own_strand(const RTCFilterFunctionNArguments* args) {
+    const auto* f = static_cast<const OwnStrandFilter*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+        const unsigned id = RTCRayN_id(args->ray, args->N, i);
+        if (f->segment_strand[prim] == (*f->rays)[id].ignore_strand) args->valid[i] = 0;
+    }
+}
+
+// With a filter, hits on a ray's own strand are skipped (at the cost of a call per hit found).
+RTCScene hair_scene(RTCDevice device, const scene::Groom& groom, OwnStrandFilter* filter) {
     RTCScene scene = rtcNewScene(device);
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
@@ -51,10 +70,17 @@ RTCScene hair_scene(RTCDevice device, const scene::Groom& groom) {
     }
     std::vector<uint32_t> segs;
     for (std::size_t s = 0; s < groom.strand_count(); ++s)
-        for (uint32_t i = groom.strand_offsets[s]; i + 1 < groom.strand_offsets[s + 1]; ++i) segs.push_back(i);
+        for (uint32_t i = groom.strand_offsets[s]; i + 1 < groom.strand_offsets[s + 1]; ++i) {
+            segs.push_back(i);
+            if (filter) filter->segment_strand.push_back(static_cast<uint32_t>(s));
+        }
     auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
                                                                sizeof(uint32_t), segs.size()));
     std::memcpy(idx, segs.data(), segs.size() * sizeof(uint32_t));
+    if (filter) {
+        rtcSetGeometryUserData(g, filter);
+        rtcSetGeometryOccludedFilterFunction(g, skip_own_strand);
+    }
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
@@ -112,7 +138,9 @@ double trace(RTCScene scene, const std::vector<BenchRay>& in, unsigned threads, 
     return static_cast<double>(in.size()) / times[times.size() / 2] * 1e-6;
 }
 
-void report(const char* what, RTCScene scene, const std::vector<BenchRay>& rays, unsigned threads) {
+void report(const char* what, RTCScene scene, const std::vector<BenchRay>& rays, unsigned threads,
+            OwnStrandFilter* filter = nullptr) {
+    if (filter) filter->rays = &rays;
     std::size_t occluded = 0;
     const double mrays = trace(scene, rays, threads, occluded);
     std::printf("  %-28s %8zu rays  %6.2f%% occluded  %7.3f Mrays/s\n", what, rays.size(),
@@ -140,15 +168,21 @@ int run(int argc, char** argv) {
     RTCScene skin = skin_scene(device, bear);
     std::printf("  build skin:  %8.1f ms\n", commit_ms(skin));
     const scene::Groom fur = furball();
-    RTCScene hair = hair_scene(device, fur);
+    RTCScene hair = hair_scene(device, fur, nullptr);
     std::printf("  build hair:  %8.1f ms\n", commit_ms(hair));
+    OwnStrandFilter filter;
+    RTCScene own_strand_hair = hair_scene(device, fur, &filter);
+    commit_ms(own_strand_hair);
     std::printf("occlusion rays (rtcOccluded1M):\n");
     report("bear, from the skin (x16)", skin, skin_surface_rays(bear, skin_rays / 16, 16), threads);
     report("bear, gather order (x16)", skin, strand_gather_rays(bear_hair(bear), skin_rays / 128, 8, 16), threads);
     report("bear, random", skin, random_rays(bear, skin_rays), threads);
     report("furball, through the fur", hair, furball_rays(hair_rays), threads);
+    report("furball, gather order (x16)", own_strand_hair,
+           strand_gather_rays(furball_hair(fur), hair_rays / 128, 8, 16), threads, &filter);
     rtcReleaseScene(skin);
     rtcReleaseScene(hair);
+    rtcReleaseScene(own_strand_hair);
     rtcReleaseDevice(device);
     return 0;
 }

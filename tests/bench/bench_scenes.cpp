@@ -78,7 +78,7 @@ std::vector<BenchRay> skin_surface_rays(const scene::Mesh& mesh, uint32_t points
         for (uint32_t k = 0; k < per_point; ++k) {
             glm::vec3 d = direction(rng);
             if (glm::dot(d, n) < 0.0f) d = -d;
-            rays.push_back({o, kInf, d, 0.0f});
+            rays.push_back({o, kInf, d});
         }
     }
     return rays;
@@ -109,7 +109,7 @@ std::vector<BenchRay> strand_gather_rays(const scene::PreparedHair& hair, uint32
             if (glm::dot(d, n) < 0.0f) d = -d;
         }
         for (const glm::vec3& d : dirs)
-            for (const glm::vec3& o : origins) rays.push_back({o, kInf, d, 0.0f});
+            for (const glm::vec3& o : origins) rays.push_back({o, kInf, d, static_cast<uint32_t>(s)});
     }
     return rays;
 }
@@ -126,7 +126,7 @@ std::vector<BenchRay> random_rays(const scene::Mesh& mesh, uint32_t count) {
     std::vector<BenchRay> rays;
     rays.reserve(count);
     for (uint32_t i = 0; i < count; ++i)
-        rays.push_back({lo - 0.5f * size + 2.0f * size * glm::vec3(u(rng), u(rng), u(rng)), kInf, direction(rng), 0.0f});
+        rays.push_back({lo - 0.5f * size + 2.0f * size * glm::vec3(u(rng), u(rng), u(rng)), kInf, direction(rng)});
     return rays;
 }
 
@@ -138,13 +138,20 @@ std::vector<BenchRay> furball_rays(uint32_t count) {
     for (uint32_t i = 0; i < count; ++i) {
         const glm::vec3 o = 3.0f * direction(rng);
         const glm::vec3 target = 1.2f * std::cbrt(u(rng)) * direction(rng);
-        rays.push_back({o, kInf, glm::normalize(target - o), 0.0f});
+        rays.push_back({o, kInf, glm::normalize(target - o)});
     }
     return rays;
 }
 
 std::string bear_path() { return std::string(FURGATHER_SHARED_DATA) + "/bear/bear.obj"; }
 std::string bear_groom_path() { return std::string(FURGATHER_SHARED_DATA) + "/bear/bear.tfx"; }
+
+scene::PreparedHair furball_hair(const scene::Groom& fur) {
+    const scene::HairInput in{&fur, nullptr, nullptr, 1};
+    scene::PrepOptions keep;
+    keep.min_points = 2; // the points the hair BVH holds, unrefined
+    return scene::prepare_hair(std::span(&in, 1), scene::Occlusion{}, keep);
+}
 
 scene::PreparedHair bear_hair(const scene::Mesh& bear) {
     const scene::Groom groom = scene::load_tfx(bear_groom_path());

@@ -17,7 +17,7 @@ struct BenchRay {
     glm::vec3 origin;
     float tmax;
     glm::vec3 dir;
-    float pad;
+    uint32_t ignore_strand = 0xffffffffu; // hair rays skip this strand's segments (none: ~0)
 };
 
 // Furball: `strands` strands of `segments` segments rooted uniformly on the unit sphere, 0.4
@@ -36,7 +36,8 @@ std::vector<BenchRay> skin_surface_rays(const scene::Mesh& mesh, uint32_t points
 // each traces ray i of the strand's `per_point` directions, uniform in the hemisphere of the
 // strand's N_O (the gathers rotate one canonical sample set per strand into each point's frame).
 // Index: (strand * per_point + ray) * points + point, over `strands` strands spread evenly
-// through the groom; origins offset along N_O by offset_ray_origin, as the gathers do.
+// through the groom; origins offset along N_O by offset_ray_origin, as the gathers do; each
+// ray ignores its own strand (for the hair BVH, as the ray-traced gathers do).
 std::vector<BenchRay> strand_gather_rays(const scene::PreparedHair& hair, uint32_t strands, uint32_t points,
                                          uint32_t per_point);
 
@@ -51,7 +52,9 @@ std::vector<BenchRay> furball_rays(uint32_t count);
 std::string bear_path();
 std::string bear_groom_path();
 
-// The bear's groom prepared on its skin (N_O from the closest skin point), as the renderer does.
+// The bear's groom prepared on its skin (N_O from the closest skin point), as the renderer does;
+// the furball's without a skin (N_O the root tangent, which is the sphere's normal), unrefined.
 scene::PreparedHair bear_hair(const scene::Mesh& bear);
+scene::PreparedHair furball_hair(const scene::Groom& fur);
 
 } // namespace fg::bench
