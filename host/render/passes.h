@@ -6,6 +6,8 @@
 #include "render/pass.h"
 #include "render_layout.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +31,16 @@ struct FrameShape {
     }
 };
 
+// Hair segments drawn in pieces in a frame (VisibilityPass::plan_pieces).
+struct VisibilityPieces {
+    uint32_t segments = 0, pieces = 0;
+};
+
+// The list of segments drawn in pieces for `points` hair points: at most one entry per point.
+inline uint64_t big_segment_list_bytes(std::size_t points) {
+    return sizeof(gpu::BigSegmentHeader) + uint64_t(std::max<std::size_t>(points, 1)) * 8;
+}
+
 // Pass 1 and 2: skin camera rays (closest hit), then hair segments rasterized over them.
 class VisibilityPass {
 public:
@@ -38,7 +50,11 @@ public:
     // `big_segments` (render_layout.h, BigSegmentHeader) for record_pieces.
     void record(vk::CommandBatch& batch, const FrameShape& shape, const vk::Buffer& samples,
                 const vk::Buffer& big_segments) const;
-    // The listed segments' `pieces` pieces, once the host has made the list's offsets.
+    // After record() has run: reads the list back and rewrites its piece counts as first-piece
+    // offsets (an exclusive prefix sum, render_layout.h) for record_pieces. Throws
+    // DeviceError on a list longer than the hair's points or pieces past 2^32.
+    static VisibilityPieces plan_pieces(vk::Buffer& big_segments, std::size_t points);
+    // The listed segments' `pieces` pieces, once plan_pieces has made the list's offsets.
     void record_pieces(vk::CommandBatch& batch, uint32_t pieces) const;
 
 private:

@@ -172,7 +172,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                   quality_.use_cache ? 0 : uint64_t(samples) * 32},
                  {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0},
                  {"list of hair segments drawn in pieces (8 bytes per hair point)",
-                  sizeof(gpu::BigSegmentHeader) + uint64_t(scene_.hair->points.size()) * 8}};
+                  big_segment_list_bytes(scene_.hair->points.size())}};
     for (const auto& n : needs)
         if (n.bytes > limit)
             throw DeviceError("render: the " + std::string(n.what) + " need " +
@@ -236,10 +236,8 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.counters = vk::Buffer(ctx_, sizeof(gpu::RenderCounters), storage, vk::MemoryUse::Device,
                                 "render counters");
     if (!f.big_segments.valid()) // the hair points never change: one entry per point suffices
-        f.big_segments = vk::Buffer(ctx_,
-                                    sizeof(gpu::BigSegmentHeader) +
-                                        std::max<uint64_t>(scene_.hair->points.size(), 1) * 8,
-                                    storage, vk::MemoryUse::Device, "hair segments in pieces");
+        f.big_segments = vk::Buffer(ctx_, big_segment_list_bytes(scene_.hair->points.size()), storage,
+                                    vk::MemoryUse::Device, "hair segments in pieces");
 }
 
 gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_entries,
@@ -358,39 +356,6 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     auto report = [&](double fraction) {
         if (progress) progress(fraction);
     };
-    // Hair segments too large for one invocation, which the visibility pass listed: the list's
-    // piece counts become first-piece offsets (an exclusive prefix sum, render_layout.h), then
-    // one invocation draws each piece.
-    uint32_t segments_in_pieces = 0, visibility_pieces = 0;
-    auto draw_segments_in_pieces = [&] {
-        if (!has_hair_) return;
-        gpu::BigSegmentHeader header{};
-        f.big_segments.download(&header, sizeof(header));
-        if (header.count == 0) return;
-        if (header.count >= std::max<std::size_t>(scene_.hair->points.size(), 1))
-            throw DeviceError("render: hair visibility listed " + std::to_string(header.count) +
-                              " segments for pieces, more than the hair has (the device "
-                              "returned garbage)");
-        std::vector<glm::uvec2> list(header.count);
-        const VkDeviceSize bytes = list.size() * sizeof(glm::uvec2);
-        f.big_segments.download(list.data(), bytes, sizeof(header));
-        uint64_t pieces = 0;
-        for (glm::uvec2& e : list) {
-            const uint32_t n = e.y;
-            e.y = static_cast<uint32_t>(pieces);
-            pieces += n;
-        }
-        if (pieces > 0xffffffffull)
-            throw DeviceError("render: the hair's visibility needs " + std::to_string(pieces) +
-                              " pieces of work, more than one dispatch can count (2^32): lower "
-                              "the samples per pixel or the resolution");
-        f.big_segments.upload(list.data(), bytes, sizeof(header));
-        segments_in_pieces = header.count;
-        visibility_pieces = static_cast<uint32_t>(pieces);
-        vk::CommandBatch batch(ctx_, "visibility pieces");
-        visibility_->record_pieces(batch, visibility_pieces);
-        run(batch);
-    };
     // `items` in `parts` submissions of at least `min_chunk`, progress from `from` to `to`.
     auto chunked = [&](const char* label, uint32_t items, uint32_t min_chunk, uint32_t parts,
                        double from, double to, const auto& record) {
@@ -425,7 +390,14 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         visibility_->record(batch, shape, f.samples_buffer.buffer, f.big_segments);
         run(batch);
     }
-    draw_segments_in_pieces();
+    // Hair segments too large for one invocation, which the visibility pass listed.
+    VisibilityPieces pieces;
+    if (has_hair_) pieces = VisibilityPass::plan_pieces(f.big_segments, scene_.hair->points.size());
+    if (pieces.pieces > 0) {
+        vk::CommandBatch batch(ctx_, "visibility pieces");
+        visibility_->record_pieces(batch, pieces.pieces);
+        run(batch);
+    }
     if (gathers) {
         vk::CommandBatch batch(ctx_, "requests");
         batch.fill(f.requests, 0u);
@@ -477,8 +449,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.passes = timings;
     f.counters.download(&s.counters, sizeof(s.counters));
     s.requested_entries = requested;
-    s.segments_in_pieces = segments_in_pieces;
-    s.visibility_pieces = visibility_pieces;
+    s.segments_in_pieces = pieces.segments;
+    s.visibility_pieces = pieces.pieces;
     // Passes count invocations whose loops lavapipe's loop limiter cut short (render_layout.h):
     // refuse such a frame rather than write a wrong image.
     if (s.counters.truncated_invocations != 0)

@@ -1,8 +1,14 @@
 // Passes 1 and 2 (shaders/passes/visibility_skin.comp, visibility_hair.comp).
 #include "bindings.h"
+#include "core/error.h"
 #include "render/passes.h"
 #include "vk/buffer.h"
 #include "vk/command_batch.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
 
 namespace fg::render {
 
@@ -48,6 +54,31 @@ void VisibilityPass::record(vk::CommandBatch& batch, const FrameShape& shape,
     if (!hair_) return;
     batch.fill(big_segments, 0u, 0, sizeof(gpu::BigSegmentHeader)); // the renderer reads it back
     if (shape.point_count > 1) hair_->dispatch(batch, shape.point_count, {}, true, "visibility hair");
+}
+
+VisibilityPieces VisibilityPass::plan_pieces(vk::Buffer& big_segments, std::size_t points) {
+    gpu::BigSegmentHeader header{};
+    big_segments.download(&header, sizeof(header));
+    if (header.count == 0) return {};
+    if (header.count >= std::max<std::size_t>(points, 1))
+        throw DeviceError("render: hair visibility listed " + std::to_string(header.count) +
+                          " segments for pieces, more than the hair has (the device returned "
+                          "garbage)");
+    std::vector<glm::uvec2> list(header.count); // (segment, pieces), then (segment, first piece)
+    const VkDeviceSize bytes = list.size() * sizeof(glm::uvec2);
+    big_segments.download(list.data(), bytes, sizeof(header));
+    uint64_t pieces = 0;
+    for (glm::uvec2& e : list) {
+        const uint32_t n = e.y;
+        e.y = static_cast<uint32_t>(pieces);
+        pieces += n;
+    }
+    if (pieces > 0xffffffffull)
+        throw DeviceError("render: the hair's visibility needs " + std::to_string(pieces) +
+                          " pieces of work, more than one dispatch can count (2^32): lower the "
+                          "samples per pixel or the resolution");
+    big_segments.upload(list.data(), bytes, sizeof(header));
+    return {header.count, static_cast<uint32_t>(pieces)};
 }
 
 void VisibilityPass::record_pieces(vk::CommandBatch& batch, uint32_t pieces) const {

@@ -31,14 +31,19 @@ SmallFurball small_furball(const char* resolution) {
     return {render::make_render_setup(sc), render::camera_for_frame(sc, sc.camera.first_frame)};
 }
 
+// The furball's quality with `rays` per lobe, cached or reference.
+render::Quality many_rays(const SmallFurball& fb, bool cache, uint32_t rays) {
+    render::Quality q = fb.setup->quality;
+    q.use_cache = cache;
+    q.diffuse_rays = rays;
+    q.specular_rays = rays;
+    return q;
+}
+
 TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
     const SmallFurball fb = small_furball("40x30");
     for (bool cache : {true, false}) {
-        render::Quality q = fb.setup->quality;
-        q.use_cache = cache;
-        q.diffuse_rays = 1024;
-        q.specular_rays = 1024;
-        render::Renderer r(ctx(), fb.setup->scene, q);
+        render::Renderer r(ctx(), fb.setup->scene, many_rays(fb, cache, 1024));
         const render::Frame f = r.render(fb.cam);
         const gpu::RenderCounters& c = f.stats.counters;
         const uint64_t lobes = cache ? c.diffuse_gathered + c.specular_gathered : 2 * c.hair_samples;
@@ -72,10 +77,7 @@ TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
     // in one dispatch. The cache's gather and the reference's must both be caught.
     const SmallFurball fb = small_furball("20x15");
     for (bool cache : {true, false}) {
-        render::Quality q = fb.setup->quality;
-        q.use_cache = cache;
-        q.diffuse_rays = 2048;
-        q.specular_rays = 2048;
+        render::Quality q = many_rays(fb, cache, 2048);
         q.gather_rays_per_dispatch = 2048;
         expect_refused(ctx(), fb.setup->scene, q, fb.cam, cache ? "cache gather" : "reference gather");
     }
