@@ -128,3 +128,9 @@ furgather_embed_shaders(furgather_stress_tests TEST)
 # the first variable and drop TIMEOUT and LABELS.
 add_test(NAME stress COMMAND furgather_stress_tests)
 set_tests_properties(stress PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600 LABELS stress)
+
+# The farm test (issue 17, tools/farm): starts a real single-node Slurm on localhost (munged,
+# slurmctld, slurmd from tools/install-deps; needs root), renders 8 frames as a job array,
+# cancels a task and resumes; every frame must equal one process's to the bit. About a minute.
+add_test(NAME farm COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/farm/farm_test.sh" "$<TARGET_FILE:furgather>")
+set_tests_properties(farm PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 400 LABELS farm)
