@@ -174,4 +174,62 @@ say "ok: --resume rendered only frame 4; all 8 frames equal the one-process fram
 # A second --resume finds nothing to do.
 "$farm" submit "$scene" -o "$dir/orbit.exr" --frames 1-8 --resume --furgather "$furgather" \
     -- "${render_opts[@]}" | grep -q "nothing to submit" || fail "a complete sequence resubmitted"
+
+# 4. A node lost mid-run: the node goes DOWN once task 0 has written frame 1 and renders frame
+# 2. Slurm kills the running tasks and requeues them (tools/farm submits with --requeue); the
+# node returns on its own (ReturnToService=2) and the requeued tasks render only the frames
+# still missing. As with scancel, the failure can come too late (frame 2 done): then again.
+node=$(hostname -s)
+caught=""
+for attempt in 1 2 3; do
+    dir="$tmp/nodelost/$attempt"
+    mkdir -p "$dir"
+    out=$("$farm" submit "$scene" -o "$dir/orbit.exr" --frames 1-8 --tasks 4 \
+        --furgather "$furgather" -- "${render_opts[@]}")
+    job=$(sed -n 's/.*submitted job \([0-9]*\).*/\1/p' <<<"$out")
+    for ((i = 0; i < 1200; i++)); do
+        [ -e "$(frame "$dir" 1)" ] && break
+        sleep 0.05
+    done
+    [ -e "$(frame "$dir" 1)" ] || fail "frame 1 did not appear within 60 s"
+    scontrol update nodename="$node" state=down reason="farm test: node lost"
+    t0=$(now)
+    # Back in the queue, waiting to start again (or finished, if the failure came too late).
+    for ((i = 0; i < 200; i++)); do
+        squeue --noheader --array --jobs="$job" --format='%i %r' | grep -q "^${job}_0 BeginTime" && break
+        sleep 0.1
+    done
+    squeue --array --jobs="$job" >&2
+    present=$(cd "$dir" && ls orbit.*.exr | tr '\n' ' ')
+    say "present while the tasks wait to be requeued: $present"
+    stat -c '%n %i %Y.%y' "$dir"/orbit.*.exr >"$tmp/lost.stat"
+    for ((i = 0; i < 100; i++)); do
+        case "$(sinfo --noheader --nodes="$node" --format=%t)" in idle|alloc|mix) break ;; esac
+        sleep 0.2
+    done
+    "$farm" wait -o "$dir/orbit.exr" --timeout 150 || fail "the requeued tasks did not finish"
+    say "node lost: the sequence finished $(elapsed "$t0") s after the node went down"
+    if grep -q "DUE TO NODE FAILURE" "$dir/.farm/orbit/logs/${job}_0.out" &&
+        [[ "$present" != *orbit.0002.exr* ]]; then
+        caught=$dir
+        break
+    fi
+    say "attempt $attempt: task ${job}_0 finished frame 2 before the node failure reached it; again"
+done
+[ -n "$caught" ] || fail "the node failure never caught task 0 mid-run in 3 attempts"
+dir=$caught
+for log in "$dir/.farm/orbit/logs/${job}"_*.out; do
+    runs=$(grep -c "^farm: task ${job}_[0-9]* on" "$log")
+    if grep -q "DUE TO NODE FAILURE" "$log"; then
+        [ "$runs" = 2 ] || fail "$log: killed by the node failure but ran $runs times"
+    else
+        [ "$runs" = 1 ] || fail "$log: ran $runs times without a failure"
+    fi
+done
+grep -q "present 1, to render 2$" "$dir/.farm/orbit/logs/${job}_0.out" ||
+    fail "requeued task 0 did not render exactly frame 2"
+stat -c '%n %i %Y.%y' $(cut -d' ' -f1 "$tmp/lost.stat") | cmp -s - "$tmp/lost.stat" ||
+    fail "the requeued tasks rewrote frames that were present when the node was lost"
+same_as_one_process "$dir"
+say "ok: after the node loss only the missing frames were rendered again; all 8 equal the one-process frames to the bit"
 say "PASS"
