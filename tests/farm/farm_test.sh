@@ -13,8 +13,9 @@ repo=$(cd "$here/../.." && pwd)
 farm="$repo/tools/farm"
 pixels="$here/exr_pixels.py"
 scene="$repo/scenes/furball_orbit.json"
-# Small frames (about a second each on a busy 2-core machine), the scene's own camera path.
-render_opts=(--resolution 96x72 --spp 1 --diffuse-rays 4 --specular-rays 2 --skin-rays 2)
+# Small frames (about a second each on a busy 2-core machine), the scene's own camera path;
+# the Vulkan validation layers on: a validation message fails the render (exit 3, no file).
+render_opts=(--resolution 96x72 --spp 1 --diffuse-rays 4 --specular-rays 2 --skin-rays 2 --validation)
 
 . "$here/slurm_cluster.sh"
 
