@@ -28,6 +28,7 @@ fi
 . "$here/slurm_cluster.sh"
 tmp=$(mktemp -d /tmp/furgather-farm-bench.XXXXXX)
 chmod 755 "$tmp"
+cluster_owned_dir=$tmp # the renders write below it
 trap 'cluster_stop; rm -rf "$tmp"' EXIT
 cluster_start "$tmp/cluster"
 scene="$repo/scenes/furball_orbit.json"

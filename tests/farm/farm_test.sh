@@ -27,6 +27,7 @@ elapsed() { python3 -c "print(f'{$(now) - $1:.1f}')"; }
 
 tmp=$(mktemp -d /tmp/furgather-farm-test.XXXXXX)
 chmod 755 "$tmp" # munged wants every directory above its socket open to all (o+x)
+cluster_owned_dir=$tmp # the renders write below it
 cleanup() {
     local rc=$?
     cluster_stop

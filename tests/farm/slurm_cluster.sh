@@ -2,10 +2,13 @@
 # a generated munge key and its own munged, a generated slurm.conf with ports nobody else uses,
 # slurmctld and slurmd in the foreground (-D) in the background. No cgroups (a container has
 # none to give): processes are tracked by their parent ids, tasks are not confined.
-# Source it, then: cluster_start DIR; ... ; cluster_stop (from an EXIT trap).
+# Source it, then: cluster_start DIR; ... ; cluster_stop (from an EXIT trap). cluster_stop also
+# kills processes whose command line names $cluster_owned_dir (default DIR): renders of tasks
+# that were cancelled but had not yet exited; set it to the directory the renders write into.
 
 cluster_pids=()
 cluster_dir=""
+cluster_owned_dir=""
 
 cluster_log() { echo "farm-test: $*" >&2; }
 
@@ -90,7 +93,7 @@ EOF
     if ! scontrol ping 2>/dev/null | grep -q " is UP"; then
         cluster_log "slurmctld did not answer within 20 s:"; tail -20 "$d/log/slurmctld.log" >&2; return 1
     fi
-    slurmd -D >"$d/log/slurmd.out" 2>&1 &
+    slurmd -D -N "$host" >"$d/log/slurmd.out" 2>&1 &
     cluster_pids+=("$!")
     for ((i = 0; i < 150; i++)); do
         [ "$(sinfo --noheader --format=%t 2>/dev/null)" = idle ] && break
@@ -122,7 +125,7 @@ cluster_stop() {
         for ((i = 0; i < 50; i++)); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
         kill -KILL "$pid" 2>/dev/null || true
     done
-    for pid in $(grep -l -F -- "$cluster_dir" /proc/[0-9]*/cmdline 2>/dev/null | cut -d/ -f3); do
+    for pid in $(grep -l -F -- "${cluster_owned_dir:-$cluster_dir}" /proc/[0-9]*/cmdline 2>/dev/null | cut -d/ -f3); do
         [ "$pid" != "$$" ] && kill -KILL "$pid" 2>/dev/null || true
     done
     cluster_pids=()
