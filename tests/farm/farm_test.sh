@@ -3,7 +3,9 @@
 # furball turntable as a 4-task array; every frame equals, to the bit, the frame one
 # `furgather render --frames 1-8` process renders. Then a task is cancelled mid-run: no broken
 # EXR is left, and `tools/farm submit --resume` renders exactly the missing frames, after which
-# the whole sequence again equals the one-process frames.
+# the whole sequence again equals the one-process frames. Last, the node is lost mid-run: Slurm
+# requeues its tasks, which render only the frames still missing, again equal to the bit.
+# docs/farm.md describes the cluster and every step.
 #   tests/farm/farm_test.sh FURGATHER_EXE     (ctest runs it as the test "farm")
 set -euo pipefail
 
@@ -85,6 +87,12 @@ t0=$(now)
 "$furgather" render "$scene" --frames 1-8 -o "$tmp/one/orbit.exr" --quiet "${render_opts[@]}"
 say "one process, frames 1-8: $(elapsed "$t0") s wall"
 
+# The comparison can fail: two different frames differ, a truncated file is broken.
+python3 "$pixels" same "$(frame "$tmp/one" 1)" "$(frame "$tmp/one" 2)" >/dev/null &&
+    fail "exr_pixels.py finds frames 1 and 2 equal"
+head -c 20000 "$(frame "$tmp/one" 1)" >"$tmp/truncated.exr"
+python3 "$pixels" check "$tmp/truncated.exr" >/dev/null && fail "exr_pixels.py accepts a truncated EXR"
+
 same_as_one_process() {
     local dir=$1 f
     for f in 1 2 3 4 5 6 7 8; do
@@ -106,6 +114,10 @@ same_as_one_process "$tmp/array"
 say "ok: all 8 array frames equal the one-process frames to the bit"
 "$farm" status -o "$tmp/array/orbit.exr" | tee "$tmp/array/status.out" >&2
 grep -Eq "done +8 +1-8" "$tmp/array/status.out" || fail "status does not show 8 frames done"
+grep -Eq "device +8 +1-8 +llvmpipe" "$tmp/array/status.out" || fail "status does not show the frames' device"
+expect_exit2 "a plain submit over present frames" "frames 1-8 already exist" \
+    "$farm" submit "$scene" -o "$tmp/array/orbit.exr" --frames 1-8 --furgather "$furgather" \
+    -- "${render_opts[@]}"
 
 # 2. Cancel task 1 (frames 3-4) once it has written frame 3 and is rendering frame 4.
 # scancel could lose the race against frame 4 (the frame takes about a second): then the
