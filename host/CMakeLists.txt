@@ -50,6 +50,8 @@ add_library(furgather_core STATIC
     scene/default_scene.cpp
     scene/catmull_rom.cpp
     scene/strand_prep.cpp
+    scene/child_strands.cpp
+    scene/children_json.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/furball_json.cpp"
     image/image.cpp
     image/atomic_file.cpp
@@ -91,7 +93,7 @@ target_compile_definitions(furgather_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE
     FURGATHER_VERSION="${PROJECT_VERSION}")
 furgather_embed_shaders(furgather_core PRODUCT)
 # The procedural groom must give the same bytes on every machine: no fused multiply-adds.
-set_source_files_properties(scene/procedural_groom.cpp scene/stable_math.cpp
+set_source_files_properties(scene/procedural_groom.cpp scene/stable_math.cpp scene/child_strands.cpp
     PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(furgather_core PUBLIC nlohmann_json::nlohmann_json)
 # The built-in furball (scene/default_scene.h) is scenes/furball.json embedded as text; editing

@@ -117,6 +117,16 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
         if (!s.groom_drops[i].summary().empty())
             std::fprintf(out, "    dropped %s\n", s.groom_drops[i].summary().c_str());
         print_bounds(out, bounds_of(g.points));
+        const scene::ChildParams& cp = spec.children;
+        if (i < s.child_data.size() && cp.count > 0) {
+            const scene::Groom& ch = s.child_data[i];
+            const scene::ChildStats& cs = s.child_stats[i];
+            std::fprintf(out, "    children: %u per guide (%s, radius %.3g), %zu strands, %zu points, "
+                              "%zu dropped, generated in %.3f s on %u threads%s\n",
+                         cp.count, cp.mode == scene::ChildMode::Simple ? "simple" : "interpolated",
+                         double(cp.radius), ch.strand_count(), ch.points.size(), cs.dropped,
+                         cs.seconds, cs.threads, cp.keep_guides ? "" : "; the guides are not rendered");
+        }
     }
 
     // Skin BVHs (also used by the preprocessing for the closest skin point to each root).
@@ -144,9 +154,10 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
     const scene::PreparedHair hair = scene::prepare_hair(s, {}, &skin_bvhs);
     const double prep_s = seconds_since(t);
     const auto& ps = hair.stats;
-    std::fprintf(out, "strand preprocessing: %zu strands, %zu -> %zu points (%zu strands refined), "
-                      "%.2f s\n",
-                 ps.strands, ps.points_in, ps.points_out, ps.refined_strands, prep_s);
+    std::fprintf(out, "strand preprocessing: %zu strands (%zu guides, %zu children), %zu -> %zu points "
+                      "(%zu strands refined), %.2f s\n",
+                 ps.strands, ps.guide_strands, ps.child_strands, ps.points_in, ps.points_out,
+                 ps.refined_strands, prep_s);
     std::fprintf(out, "  layer thickness %.4g (%s), roots on skin %zu (distance mean %.3g, max %.3g)\n",
                  double(hair.layer_thickness), hair.thickness_derived ? "derived: p95 height" : "scene",
                  ps.roots_on_skin, ps.mean_root_distance, ps.max_root_distance);

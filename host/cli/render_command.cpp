@@ -45,7 +45,8 @@ const char* const kRenderUsage =
     "  --diffuse-rays N, --specular-rays N,\n"
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
     "  --cache on|off, --occlusion volumetric|raytraced|none, --lobes cone-shell|kajiya-kay,\n"
-    "  --resolution WxH\n"
+    "  --resolution WxH, --children N (children per guide of every groom with a children\n"
+    "  block; 0: the guides only)\n"
     "  Files are written complete or not at all (a temporary file renamed into place).\n"
     "  exit codes: 0 success, 2 bad usage or input (an unwritable output included),\n"
     "  3 device failure (out of device memory, a device limit, device loss)\n";
@@ -193,7 +194,8 @@ void check_outputs(const RenderArgs& args, int first, int last, bool sequence) {
     }
 }
 
-void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Context& ctx) {
+void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Context& ctx,
+                   const StatsRun& run) {
     std::fprintf(err, "furgather: frame in %.1f ms wall (host planning %.1f ms)\n", s.wall_ms,
                  s.plan_ms);
     double gpu_total = 0.0;
@@ -213,8 +215,8 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
                  s.diffuse_entries + s.specular_entries, s.diffuse_entries, s.specular_entries,
                  s.requested_entries,
                  (unsigned long long)(c.diffuse_gathered + c.specular_gathered));
-    std::fprintf(err, "  strands            %u, %u culled (outside the frame)\n", s.strands,
-                 s.culled_strands);
+    std::fprintf(err, "  strands            %u (%zu guides, %zu children), %u culled (outside the frame)\n",
+                 s.strands, run.guide_strands, run.child_strands, s.culled_strands);
     std::string skipped;
     if (!s.skin_pass) skipped += "skin passes (no skin); ";
     if (!s.specular) skipped += "specular gathers (no specular rays or Ks = 0); ";
@@ -245,7 +247,15 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
 
     say("loading and preparing the scene");
     const ModeOptions mode{args.reference, args.reference_rays, args.skin_rays};
+    const auto load_start = std::chrono::steady_clock::now();
     std::unique_ptr<render::RenderSetup> setup = prepare_render(sc, mode, err);
+    StatsRun run{{}, args.reference, args.random_rays, args.skin_rays};
+    run.load_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+    run.guide_strands = setup->prep.guide_strands;
+    run.child_strands = setup->prep.child_strands;
+    run.hair_points = setup->prep.points_out;
+    for (const scene::ChildStats& c : sc.child_stats) run.children_seconds += c.seconds;
 
     if (args.random_rays) setup->quality.random_rays_per_frame = true;
     std::vector<FrameRecord> records;
@@ -254,6 +264,7 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     options.validation = args.validation;
     options.print_device = !args.quiet;
     vk::Context ctx(options);
+    run.device = ctx.info().name;
     render::Renderer renderer(ctx, setup->scene, setup->quality);
 
     const int frames = last - first + 1;
@@ -278,13 +289,11 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
             args.preview ? std::optional(frame_path(*args.preview, f, sequence)) : std::nullopt;
         write_frame_files(frame, frame_path(args.output, f, sequence), preview, sc, setup->quality,
                           mode, ctx, f, err);
-        if (!args.quiet) print_summary(err, frame.stats, ctx);
+        if (!args.quiet) print_summary(err, frame.stats, ctx, run);
         records.push_back({f, frame.stats});
     }
     if (args.stats)
-        write_render_stats(*args.stats, sc, setup->quality,
-                           {ctx.info().name, args.reference, args.random_rays, args.skin_rays},
-                           records);
+        write_render_stats(*args.stats, sc, setup->quality, run, records);
     if (!args.quiet)
         std::fprintf(err, "furgather: wrote %s%s%s in %.2f s\n",
                      frame_path(args.output, first, sequence).c_str(), sequence ? " .. " : "",

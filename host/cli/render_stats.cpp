@@ -76,7 +76,13 @@ void write_render_stats(const std::filesystem::path& path, const scene::Scene& s
         {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},
         {"diffuse_importance", sc.hair.diffuse_importance},
         {"specular_importance", sc.hair.specular_importance}};
+    const nlohmann::json hair = {{"guide_strands", run.guide_strands},
+                                 {"child_strands", run.child_strands},
+                                 {"points", run.hair_points},
+                                 {"load_seconds", run.load_seconds},
+                                 {"children_seconds", run.children_seconds}};
     nlohmann::json doc = {{"furgather_stats", 1}, {"device", run.device}, {"settings", settings},
+                          {"hair", hair},
                           {"frames", nlohmann::json::array()}};
     for (const FrameRecord& f : frames) doc["frames"].push_back(frame_json(f));
 

@@ -15,6 +15,10 @@ struct StatsRun {
     bool reference = false;
     bool random_rays = false;
     uint32_t skin_rays = 0;
+    // The hair as prepared: guides and generated children apart, and the host's time to load the
+    // scene (children and strand preparation included) and to generate the children alone.
+    std::size_t guide_strands = 0, child_strands = 0, hair_points = 0;
+    double load_seconds = 0, children_seconds = 0;
 };
 
 struct FrameRecord {

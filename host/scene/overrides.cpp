@@ -12,10 +12,10 @@
 namespace fg::scene {
 namespace {
 
-constexpr std::array<std::string_view, 11> kKeys = {
+constexpr std::array<std::string_view, 12> kKeys = {
     "spp",        "diffuse-rays", "specular-rays", "diffuse-density", "specular-density",
     "min-points", "max-points",   "cache",         "occlusion",       "lobes",
-    "resolution"};
+    "resolution", "children"};
 
 [[noreturn]] void bad(std::string_view key, const std::string& problem, std::string_view value) {
     throw InputError("--" + std::string(key) + ": " + problem + ", got '" + std::string(value) + "'");
@@ -95,6 +95,13 @@ void apply_override(Scene& scene, std::string_view key, std::string_view value) 
             h > kMaxResolution)
             bad(key, range, value);
         scene.camera.resolution = {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
+    } else if (key == "children") {
+        // Children per guide of every groom with a children block (0: the guides only).
+        const auto n = static_cast<uint32_t>(parse_integer(key, value, 0, kMaxChildrenPerGuide));
+        bool any = false;
+        for (GroomSpec& g : scene.grooms)
+            if (g.has_children_block) g.children.count = n, any = true;
+        if (!any) bad(key, "the scene has no groom with a children block", value);
     } else {
         throw InputError("--" + std::string(key) + ": " +
                          unknown_name_message("render setting", key, kKeys));

@@ -2,6 +2,7 @@
 // Everything the renderer consumes, as described by a scene file (docs/scene-format.md) and,
 // after load_scene_assets, with its meshes and grooms loaded, transformed and checked.
 // Angles are stored in degrees as written; lengths in scene units.
+#include "scene/child_strands.h"
 #include "scene/groom.h"
 #include "scene/groom_builder.h"
 #include "scene/mesh.h"
@@ -70,6 +71,8 @@ struct GroomSpec {
     std::optional<glm::mat4> transform; // Tfx, Hair; unset: the skin's transform (shared frame)
     std::optional<float> root_radius, tip_radius; // unset: the file's, or derived (see docs)
     uint64_t seed = 1;                 // procedural growth and per-strand sample seeds
+    ChildParams children;              // count 0: no children block (the guides only)
+    bool has_children_block = false;   // the file gave one (--children applies to these)
 };
 
 enum class LobeModel { ConeShell, KajiyaKay };
@@ -141,6 +144,8 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<Groom> groom_data;
     std::vector<StrandDrops> groom_drops;
+    std::vector<Groom> child_data;      // one per groom spec: its children (maybe none)
+    std::vector<ChildStats> child_stats;
     std::vector<std::string> warnings; // "bear.tfx: dropped 12 strands (single point)"
 };
 

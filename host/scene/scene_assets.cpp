@@ -1,14 +1,19 @@
 #include "scene/scene_assets.h"
 
+#include "bvh/triangle_bvh.h"
 #include "core/error.h"
+#include "scene/child_strands.h"
 #include "scene/file_bytes.h"
 #include "scene/hair_reader.h"
 #include "scene/obj_reader.h"
 #include "scene/procedural_skin.h"
+#include "scene/render_limits.h"
+#include "scene/strand_prep.h"
 #include "scene/tfx_reader.h"
 #include "scene/transform.h"
 
 #include <functional>
+#include <optional>
 
 namespace fg::scene {
 namespace {
@@ -98,6 +103,81 @@ Groom load_groom(Scene& scene, const GroomSpec& spec, std::size_t i, StrandDrops
     return g;
 }
 
+std::string with_commas(uint64_t v) {
+    std::string s = std::to_string(v);
+    for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+    return s;
+}
+
+// The hair the scene prepares (guides refined as strand_prep does, children as generated),
+// against the renderer's limits (render_limits.h), before any child is generated: a refusal
+// names the children block that asked for too much and the largest count that fits.
+void check_hair_budget(const Scene& scene) {
+    const uint32_t min_points = PrepOptions{}.min_points;
+    uint64_t strands = 0, points = 0;
+    std::optional<std::size_t> last_children;
+    std::vector<uint64_t> per_child(scene.grooms.size(), 0); // points one child per guide adds
+    for (std::size_t i = 0; i < scene.grooms.size(); ++i) {
+        const Groom& g = scene.groom_data[i];
+        const ChildParams& c = scene.grooms[i].children;
+        if (c.count == 0 || c.keep_guides) {
+            strands += g.strand_count();
+            for (std::size_t s = 0; s < g.strand_count(); ++s)
+                points += refined_point_count(g.point_count(s), min_points);
+        }
+        if (c.count > 0) {
+            ChildParams one = c;
+            one.count = 1;
+            per_child[i] = child_point_count(g, one);
+            strands += uint64_t(c.count) * g.strand_count();
+            points += uint64_t(c.count) * per_child[i];
+            last_children = i;
+        }
+    }
+    if (points <= kMaxHairPoints && strands <= kMaxHairStrands) return;
+    const uint64_t bytes = points * kHairDeviceBytesPerPoint + strands * kHairDeviceBytesPerStrand;
+    std::string msg = "the hair would be " + with_commas(strands) + " strands of " + with_commas(points) +
+                      " points (about " + std::to_string(bytes >> 20) +
+                      " MiB of device buffers), more than the renderer's limit of " +
+                      with_commas(kMaxHairPoints) + " points and " + with_commas(kMaxHairStrands) +
+                      " strands (8 bytes per point in one storage buffer within 128 MiB, "
+                      "lavapipe's maxStorageBufferRange)";
+    if (!last_children) throw InputError(scene.source + ": " + msg);
+    const std::size_t i = *last_children;
+    const Groom& g = scene.groom_data[i];
+    const uint64_t count = scene.grooms[i].children.count;
+    const uint64_t other_points = points - count * per_child[i];
+    const uint64_t other_strands = strands - count * g.strand_count();
+    uint64_t fit = 0;
+    if (other_points <= kMaxHairPoints && other_strands <= kMaxHairStrands)
+        fit = std::min((kMaxHairPoints - other_points) / std::max<uint64_t>(1, per_child[i]),
+                       (kMaxHairStrands - other_strands) / std::max<uint64_t>(1, g.strand_count()));
+    throw InputError(scene.source + ": grooms[" + std::to_string(i) + "].children.count: " +
+                     std::to_string(count) + " children per guide of " +
+                     with_commas(g.strand_count()) + " guides: " + msg + "; at most " +
+                     std::to_string(fit) + " children per guide fit");
+}
+
+void generate_all_children(Scene& scene) {
+    scene.child_data.assign(scene.grooms.size(), Groom{});
+    scene.child_stats.assign(scene.grooms.size(), ChildStats{});
+    std::vector<std::optional<bvh::Bvh>> bvhs(scene.meshes.size());
+    for (std::size_t i = 0; i < scene.grooms.size(); ++i) {
+        const GroomSpec& spec = scene.grooms[i];
+        Groom& out = scene.child_data[i];
+        out.strand_offsets.assign(1, 0);
+        if (spec.children.count == 0) continue;
+        const Mesh* skin = spec.skin ? &scene.meshes[*spec.skin] : nullptr;
+        if (skin && !bvhs[*spec.skin]) bvhs[*spec.skin] = bvh::build_triangle_bvh(*skin);
+        out = generate_children(scene.groom_data[i], spec.children, skin,
+                                skin ? &*bvhs[*spec.skin] : nullptr, 0, &scene.child_stats[i]);
+        out.source = spec.name + " children";
+        if (scene.child_stats[i].dropped > 0)
+            scene.warnings.push_back(spec.name + ": dropped " + std::to_string(scene.child_stats[i].dropped) +
+                                     " children (their guide is too short to give two distinct points)");
+    }
+}
+
 } // namespace
 
 void load_scene_assets(Scene& scene) {
@@ -135,6 +215,8 @@ void load_scene_assets(Scene& scene) {
             throw InputError(scene.source + ": environment.path: cannot read '" +
                              scene.environment.path.string() + "': no such file");
     }
+    check_hair_budget(scene);
+    generate_all_children(scene);
     scene.assets_loaded = true;
 }
 

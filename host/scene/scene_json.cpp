@@ -1,6 +1,7 @@
 #include "scene/scene_json.h"
 
 #include "core/error.h"
+#include "scene/children_json.h"
 #include "scene/closest_name.h"
 #include "scene/file_bytes.h"
 #include "scene/json_fields.h"
@@ -166,7 +167,8 @@ GrowParams parse_procedural(const JsonObject& p) {
 
 GroomSpec parse_groom(const JsonValue& v, std::size_t index, const std::filesystem::path& base,
                       const std::vector<SkinSpec>& skins) {
-    const JsonObject g(v, {"name", "tfx", "hair", "procedural", "skin", "transform", "radius", "seed"});
+    const JsonObject g(v, {"name", "tfx", "hair", "procedural", "skin", "transform", "radius", "seed",
+                             "children"});
     GroomSpec groom;
     groom.name = g.string("name", "groom" + std::to_string(index));
     if (groom.name.empty()) g.fail("name", "must not be empty");
@@ -219,6 +221,12 @@ GroomSpec parse_groom(const JsonValue& v, std::size_t index, const std::filesyst
         // the tip (visible fur at typical framings; set "radius" for anything else).
         groom.grow.root_radius = groom.root_radius.value_or(0.02f * groom.grow.length);
         groom.grow.tip_radius = groom.tip_radius.value_or(0.25f * groom.grow.root_radius);
+    }
+    if (auto c = g.find("children")) {
+        groom.children = parse_children(*c);
+        groom.has_children_block = true;
+        if (groom.children.mode == ChildMode::Interpolated && !groom.skin)
+            c->fail("interpolated children scatter their roots over the skin: the groom needs one");
     }
     return groom;
 }

@@ -87,8 +87,8 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
             const std::size_t n = b - a;
             std::span<const glm::vec3> pts(g.points.data() + a, n);
             std::span<const float> rad(g.radii.data() + a, n);
-            if (n < options.min_points && n >= 2) {
-                const std::size_t pieces = (options.min_points - 1 + n - 2) / (n - 1);
+            if (refined_point_count(n, options.min_points) != n) {
+                const std::size_t pieces = (refined_point_count(n, options.min_points) - 1) / (n - 1);
                 catmull_rom_refine(pts, rad, pieces, refined, refined_radii);
                 pts = refined;
                 rad = refined_radii;
@@ -139,6 +139,7 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
             out.lengths.push_back(static_cast<float>(length));
             out.seeds.push_back(strand_seed(in.seed, s));
             out.groom_of_strand.push_back(static_cast<uint32_t>(gi));
+            ++(in.children ? out.stats.child_strands : out.stats.guide_strands);
         }
     }
 
@@ -189,7 +190,14 @@ PreparedHair prepare_hair(const Scene& scene, const PrepOptions& options,
             in.skin = &scene.meshes.at(*g.skin);
             in.skin_bvh = &skin_bvhs->at(*g.skin);
         }
-        inputs.push_back(in);
+        const bool children = i < scene.child_data.size() && scene.child_data[i].strand_count() > 0;
+        if (!children || g.children.keep_guides) inputs.push_back(in);
+        if (children) {
+            in.groom = &scene.child_data[i];
+            in.seed = children_sample_seed(g.seed, g.children.seed);
+            in.children = true;
+            inputs.push_back(in);
+        }
     }
     return prepare_hair(inputs, scene.occlusion, options);
 }

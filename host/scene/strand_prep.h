@@ -13,6 +13,7 @@
 #include "scene/groom.h"
 #include "scene/mesh.h"
 #include "scene/scene.h"
+#include "scene/stable_random.h"
 
 #include <glm/glm.hpp>
 
@@ -34,6 +35,7 @@ struct PrepOptions {
 
 struct PrepStats {
     std::size_t strands = 0;
+    std::size_t guide_strands = 0, child_strands = 0; // strands = their sum
     std::size_t points_in = 0, points_out = 0;
     std::size_t refined_strands = 0;
     std::size_t roots_on_skin = 0;      // N_O from a skin's closest point
@@ -62,7 +64,19 @@ struct HairInput {
     const Mesh* skin = nullptr;       // null: no skin (N_O from the override or root tangent)
     const bvh::Bvh* skin_bvh = nullptr; // required with a skin
     uint64_t seed = 1;
+    bool children = false;            // generated child strands (counted apart from the guides)
 };
+
+// The sample seed of a groom's children: apart from its guides' (strand_seed(seed, index)).
+inline uint64_t children_sample_seed(uint64_t groom_seed, uint64_t children_seed) {
+    return hash3(groom_seed, children_seed, 0xc41dull);
+}
+
+// The points a strand of `n` control points has after refinement (the rule above).
+inline std::size_t refined_point_count(std::size_t n, uint32_t min_points) {
+    if (n >= min_points || n < 2) return n;
+    return (n - 1) * ((min_points - 1 + n - 2) / (n - 1)) + 1;
+}
 
 PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& occlusion,
                           const PrepOptions& options = {});
