@@ -180,8 +180,13 @@ public:
         for (const GuideCurve& c : d.curves) ++start_[index(cell_of(root(c))) + 1];
         for (std::size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
         items_.resize(d.curves.size());
+        roots_.resize(d.curves.size());
         std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-        for (uint32_t g = 0; g < d.curves.size(); ++g) items_[fill[index(cell_of(root(d.curves[g])))]++] = g;
+        for (uint32_t g = 0; g < d.curves.size(); ++g) {
+            const uint32_t at = fill[index(cell_of(root(d.curves[g])))]++;
+            items_[at] = g;
+            roots_[at] = root(d.curves[g]); // beside its cell's others: no cache miss per guide
+        }
     }
 
     // The k + 1 guides nearest p (fewer when the groom has fewer), nearest first, ties by index.
@@ -191,18 +196,21 @@ public:
         const glm::ivec3 c = cell_of(p);
         const int max_ring = std::max({dims_[0], dims_[1], dims_[2]});
         for (int r = 0; r <= max_ring; ++r) {
-            for (int x = c.x - r; x <= c.x + r; ++x)
-                for (int y = c.y - r; y <= c.y + r; ++y)
-                    for (int z = c.z - r; z <= c.z + r; ++z) {
-                        if (std::max({std::abs(x - c.x), std::abs(y - c.y), std::abs(z - c.z)}) != r) continue;
-                        if (x < 0 || y < 0 || z < 0 || x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) continue;
+            // The shell of cells at Chebyshev distance r: whole x rows (contiguous in the grid)
+            // on its z and y faces, the two x faces elsewhere.
+            for (int z = std::max(0, c.z - r); z <= std::min(dims_[2] - 1, c.z + r); ++z)
+                for (int y = std::max(0, c.y - r); y <= std::min(dims_[1] - 1, c.y + r); ++y) {
+                    const bool side = std::abs(z - c.z) == r || std::abs(y - c.y) == r;
+                    const int step = side || r == 0 ? 1 : 2 * r;
+                    for (int x = c.x - r; x <= c.x + r; x += step) {
+                        if (x < 0 || x >= dims_[0]) continue;
                         const std::size_t cell = index({x, y, z});
                         for (uint32_t i = start_[cell]; i < start_[cell + 1]; ++i) {
-                            const uint32_t g = items_[i];
-                            const glm::dvec3 v = root(d_.curves[g]) - p;
-                            out.emplace_back(glm::dot(v, v), g);
+                            const glm::dvec3 v = roots_[i] - p;
+                            out.emplace_back(glm::dot(v, v), items_[i]);
                         }
                     }
+                }
             // Every guide within r cells of p's cell is in: the ring's inner distance bounds the rest.
             if (out.size() >= want) {
                 std::partial_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(want), out.end());
@@ -232,6 +240,7 @@ private:
     double cell_ = 1;
     int dims_[3] = {1, 1, 1};
     std::vector<uint32_t> start_, items_;
+    std::vector<glm::dvec3> roots_; // of items_
 };
 
 } // namespace
