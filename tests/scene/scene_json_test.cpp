@@ -383,6 +383,9 @@ TEST(SceneFiles, TheShippedScenesLoadWithTheirAssets) {
         const Scene s = load_scene(source_dir() / "scenes" / c.file);
         ASSERT_EQ(s.groom_data.size(), 1u) << c.file;
         EXPECT_EQ(s.groom_data[0].strand_count(), c.strands) << c.file;
+        // Each renders children by default (a full pelt or head of hair), the guides unchanged.
+        EXPECT_GT(s.grooms[0].children.count, 0u) << c.file;
+        EXPECT_EQ(s.child_data.at(0).strand_count(), c.strands * s.grooms[0].children.count) << c.file;
         ASSERT_FALSE(s.meshes.empty()) << c.file;
         std::size_t tris = 0;
         for (const auto& m : s.meshes) tris += m.triangles.size();
