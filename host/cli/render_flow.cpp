@@ -74,6 +74,8 @@ std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const Mode
                                                     std::FILE* err) {
     scene::load_scene_assets(sc);
     for (const std::string& w : sc.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
+    scene::check_cache_budget(sc, !mode.reference && sc.render.cache,
+                              sc.render.specular_rays > 0 && glm::length(sc.hair.ks) > 0.0f);
     std::unique_ptr<render::RenderSetup> setup = render::make_render_setup(sc);
     apply_settings(sc, mode, *setup);
     return setup;

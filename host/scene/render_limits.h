@@ -32,5 +32,10 @@ inline constexpr uint64_t kMaxHairStrands = uint64_t(1) << 24;
 // each), for the estimate in the refusal message and `furgather inspect`.
 inline constexpr uint64_t kHairDeviceBytesPerPoint = 16 * 3 + 4 + 8;
 inline constexpr uint64_t kHairDeviceBytesPerStrand = 32;
+// The shading cache's pool (render/cache_plan.h) gives every strand in the frame at least
+// 2^(floor(log2 min_points) + 1) + 1 entries per lobe, 16 bytes each, in one storage buffer:
+// with every strand in the frame, that bound must fit lavapipe's 128 MiB as well.
+inline constexpr uint64_t kMaxStorageBufferBytes = uint64_t(128) << 20;
+inline constexpr uint64_t kCacheEntryBytes = 16;
 
 } // namespace fg::scene

@@ -158,6 +158,22 @@ void check_hair_budget(const Scene& scene) {
                      std::to_string(fit) + " children per guide fit");
 }
 
+// The strands the scene renders, and the children block that adds the most of them (if any).
+struct StrandTally {
+    uint64_t strands = 0;
+    std::optional<std::size_t> children_groom;
+};
+StrandTally rendered_strands(const Scene& scene) {
+    StrandTally t;
+    for (std::size_t i = 0; i < scene.grooms.size(); ++i) {
+        const ChildParams& c = scene.grooms[i].children;
+        const uint64_t guides = scene.groom_data[i].strand_count();
+        if (c.count == 0 || c.keep_guides) t.strands += guides;
+        if (c.count > 0) t.strands += uint64_t(c.count) * guides, t.children_groom = i;
+    }
+    return t;
+}
+
 void generate_all_children(Scene& scene) {
     scene.child_data.assign(scene.grooms.size(), Groom{});
     scene.child_stats.assign(scene.grooms.size(), ChildStats{});
@@ -179,6 +195,36 @@ void generate_all_children(Scene& scene) {
 }
 
 } // namespace
+
+void check_cache_budget(const Scene& scene, bool cache, bool specular) {
+    if (!cache || !scene.assets_loaded) return;
+    uint64_t n = 2; // N of the cache plan's level for n = min_points
+    while (n <= scene.render.min_points) n *= 2;
+    const uint64_t per_strand = (n + 1) * (specular ? 2 : 1) * kCacheEntryBytes;
+    const StrandTally t = rendered_strands(scene);
+    if (t.strands * per_strand <= kMaxStorageBufferBytes) return;
+    std::string where = scene.source + ": ";
+    std::string fit;
+    if (t.children_groom) {
+        const std::size_t i = *t.children_groom;
+        const uint64_t guides = scene.groom_data[i].strand_count();
+        const uint64_t count = scene.grooms[i].children.count;
+        const uint64_t others = t.strands - count * guides;
+        const uint64_t room = kMaxStorageBufferBytes / per_strand;
+        where += "grooms[" + std::to_string(i) + "].children.count: " + std::to_string(count) +
+                 " children per guide: ";
+        fit = "; at most " + std::to_string(room > others ? (room - others) / guides : 0) +
+              " children per guide fit";
+    }
+    throw InputError(where + with_commas(t.strands) + " strands need at least " +
+                     std::to_string((t.strands * per_strand) >> 20) +
+                     " MiB of shading-cache entries (" + std::to_string(per_strand / kCacheEntryBytes) +
+                     " per strand at min_points " + std::to_string(scene.render.min_points) +
+                     (specular ? ", diffuse and specular" : "") +
+                     ", when every strand is in the frame), more than the 128 MiB storage-buffer "
+                     "budget (lavapipe's maxStorageBufferRange)" + fit +
+                     " (--min-points 1 or --specular-rays 0 lower the need)");
+}
 
 void load_scene_assets(Scene& scene) {
     scene.meshes.clear();

@@ -11,6 +11,12 @@ namespace fg::scene {
 // inside a referenced file name that file and its line or byte offset).
 void load_scene_assets(Scene& scene);
 
+// Before the renderer allocates anything: the shading cache's smallest pool for the loaded
+// guides and children (every strand in the frame, render_limits.h) against the storage-buffer
+// budget. Throws InputError naming the children block and the largest count that fits.
+// `cache` false (reference mode): nothing to check. Needs load_scene_assets() first.
+void check_cache_budget(const Scene& scene, bool cache, bool specular);
+
 // Radius defaults for a groom whose scene entry has no "radius" and whose file has no absolute
 // radii (TressFX): the root radius is this fraction of the mean strand length, the tip radius a
 // quarter of the root's.

@@ -299,6 +299,27 @@ TEST(ChildrenBudget, RenderRefusesWithExitTwo) {
     EXPECT_FALSE(std::filesystem::exists(dir / "x.exr"));
 }
 
+TEST(ChildrenBudget, CachePoolBoundRefusedBeforeTheRendererAllocates) {
+    // The check counts strands only: 100,000 guides (no points needed) with 9 children each
+    // are 10^6 strands; at min_points 2 each in the frame has at least 2 x 5 cache entries of
+    // 16 bytes: 153 MiB, over 128 MiB; 8 children (900,000 strands, 137 MiB) neither, 7 fit.
+    Scene s = parse_scene_description(scene_with_children(R"({"count": 9, "radius": 0.05})"), "/s", "s.json");
+    s.groom_data.resize(1);
+    s.groom_data[0].strand_offsets.assign(100001, 0);
+    s.assets_loaded = true;
+    s.render.min_points = 2;
+    EXPECT_TRUE(throws_input_error([&] { check_cache_budget(s, true, true); },
+                                   {"s.json", "grooms[0].children.count: 9 children per guide",
+                                    "1,000,000 strands", "at most 7 children per guide fit"}));
+    EXPECT_NO_THROW(check_cache_budget(s, false, true)); // reference mode: no cache
+    EXPECT_NO_THROW(check_cache_budget(s, true, false)); // diffuse only: 76 MiB
+    s.render.min_points = 1; // N = 2: 3 entries a lobe, 92 MiB
+    EXPECT_NO_THROW(check_cache_budget(s, true, true));
+    s.render.min_points = 2;
+    s.grooms[0].children.count = 7;
+    EXPECT_NO_THROW(check_cache_budget(s, true, true));
+}
+
 TEST(ChildrenInspect, ShowsGuidesAndChildrenApart) {
     const auto dir = test_temp_dir();
     write_file(dir / "c.json", scene_with_children(R"({"count": 4, "mode": "interpolated", "radius": 0.1})"));
