@@ -40,7 +40,7 @@ TEST(Overrides, EachKeySetsItsSetting) {
     EXPECT_TRUE(s.render.cache);
     EXPECT_EQ(s.occlusion.mode, OcclusionMode::None);
     EXPECT_EQ(s.hair.model, LobeModel::ConeShell);
-    EXPECT_EQ(override_keys().size(), 11u);
+    EXPECT_EQ(override_keys().size(), 12u); // "children": tests/scene/child_strands_test.cpp
 }
 
 TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
