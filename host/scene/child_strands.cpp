@@ -318,9 +318,10 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
                     if (blend[i].first > 0) used[child * p.guides + i] = blend[i].second;
             }
             // Simple: the offset in the root frame's coordinates, carried along the guide.
-            const glm::dvec3 local(glm::dot(offset, d.fx.empty() ? e1 : d.fx[own.first]),
-                                   glm::dot(offset, d.fy.empty() ? e2 : d.fy[own.first]),
-                                   glm::dot(offset, d.ft.empty() ? own.skin_normal : d.ft[own.first]));
+            glm::dvec3 local(0.0);
+            if (!grid)
+                local = {glm::dot(offset, d.fx[own.first]), glm::dot(offset, d.fy[own.first]),
+                         glm::dot(offset, d.ft[own.first])};
             const glm::dvec3 shift = root - (guide_root + offset); // onto the skin
             for (uint32_t i = 0; i < np; ++i) {
                 const double s = static_cast<double>(i) / (np - 1);
