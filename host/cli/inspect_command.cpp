@@ -122,10 +122,10 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
             const scene::Groom& ch = s.child_data[i];
             const scene::ChildStats& cs = s.child_stats[i];
             std::fprintf(out, "    children: %u per guide (%s, radius %.3g), %zu strands, %zu points, "
-                              "%zu dropped, generated in %.3f s on %u threads%s\n",
+                              "%zu dropped, generated in %.3f s (%.3f s CPU) on %u threads%s\n",
                          cp.count, cp.mode == scene::ChildMode::Simple ? "simple" : "interpolated",
                          double(cp.radius), ch.strand_count(), ch.points.size(), cs.dropped,
-                         cs.seconds, cs.threads, cp.keep_guides ? "" : "; the guides are not rendered");
+                         cs.seconds, cs.cpu_seconds, cs.threads, cp.keep_guides ? "" : "; the guides are not rendered");
         }
     }
 

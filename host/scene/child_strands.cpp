@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <optional>
 #include <span>
@@ -256,6 +257,7 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
                         const bvh::Bvh* skin_bvh, unsigned threads, ChildStats* stats,
                         std::vector<uint32_t>* guides_of_child) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     if (skin && !skin_bvh) throw std::invalid_argument("generate_children: a skin needs its BVH");
     const bool on_skin = skin && skin_bvh && !skin->triangles.empty();
@@ -374,6 +376,7 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
     if (builder.strand_count() > 0) out = builder.finish();
     else out.source = guides.source + " children", out.strand_offsets.push_back(0);
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    st.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (stats) *stats = st;
     return out;
 }

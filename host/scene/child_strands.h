@@ -62,7 +62,8 @@ uint64_t child_point_count(const Groom& guides, const ChildParams& p);
 struct ChildStats {
     std::size_t children = 0;
     std::size_t dropped = 0;  // children left with fewer than two distinct points
-    double seconds = 0;
+    double seconds = 0;      // wall
+    double cpu_seconds = 0;  // the process's CPU time over the generation, all threads
     unsigned threads = 0;
 };
 
