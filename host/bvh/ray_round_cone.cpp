@@ -39,6 +39,30 @@ bool solve_sphere(const glm::vec<3, T>& e, const glm::vec<3, T>& dn, T r, T& t0,
 } // namespace
 
 template <class T>
+bool round_cone_contains(const glm::vec<3, T>& point, const glm::vec<4, T>& p0r0, const glm::vec<4, T>& p1r1) {
+    using V = glm::vec<3, T>;
+    const V v = point - V(p0r0), ba = V(p1r1) - V(p0r0);
+    const T r0 = p0r0.w, r1 = p1r1.w;
+    // The union of the end spheres and the frustum of the tangent cone between their tangent
+    // circles (the intersector's three parts).
+    if (glm::dot(v, v) < r0 * r0) return true;
+    const V w = v - ba;
+    if (glm::dot(w, w) < r1 * r1) return true;
+    const T len2 = glm::dot(ba, ba);
+    const T len = std::sqrt(len2);
+    const T dr = r0 - r1;
+    if (len <= std::abs(dr)) return false; // one sphere holds the other: tested above
+    const V axis = ba * (T(1.0) / len);
+    const T sin_a = dr / len;
+    const T cos2 = (len - dr) * (len + dr) / len2;
+    const T y = glm::dot(v, axis);
+    const V perp = v - y * axis;
+    const T p = r0 - sin_a * y;
+    const T s = (y - r0 * sin_a) / (len * cos2);
+    return s >= T(0.0) && s <= T(1.0) && cos2 * glm::dot(perp, perp) < p * p;
+}
+
+template <class T>
 bool intersect_round_cone(const glm::vec<3, T>& origin, const glm::vec<3, T>& dir, T tmax,
                           const glm::vec<4, T>& p0r0, const glm::vec<4, T>& p1r1, T& t_out, T& s_out) {
     using V = glm::vec<3, T>;
@@ -113,11 +137,16 @@ bool intersect_round_cone(const glm::vec<3, T>& origin, const glm::vec<3, T>& di
     if (!hit) return false;
     const T t = (best + shift) / dir_len;
     if (!(t > T(0.0) && t < tmax)) return false;
+    // The nearest root past an origin inside the cone is its exit: no hit (only then tested,
+    // so rays that miss pay nothing for it).
+    if (round_cone_contains(origin, p0r0, p1r1)) return false;
     t_out = t;
     s_out = best_s;
     return true;
 }
 
+template bool round_cone_contains<float>(const glm::vec3&, const glm::vec4&, const glm::vec4&);
+template bool round_cone_contains<double>(const glm::dvec3&, const glm::dvec4&, const glm::dvec4&);
 template bool intersect_round_cone<float>(const glm::vec3&, const glm::vec3&, float, const glm::vec4&,
                                           const glm::vec4&, float&, float&);
 template bool intersect_round_cone<double>(const glm::dvec3&, const glm::dvec3&, double, const glm::dvec4&,

@@ -8,7 +8,9 @@
 //   bool hair_any_hit(vec3 origin, vec3 dir, float tmax, uint ignore_strand)
 //         whether any segment lies at t in (0, tmax), stopping at the first found.
 // ignore_strand: the strand a ray leaves from, whose own segments are skipped (no epsilon
-// needed for rays that start inside or on their own strand); kBvhNoHit to skip none.
+// needed for rays that start on their own strand's surface, and its other segments, at bends,
+// never shadow it); kBvhNoHit to skip none. A segment whose round cone holds the origin is
+// never hit (lib/ray_round_cone.glsl: only entries count), whichever strand it belongs to.
 //
 // A pass that includes this file binds (set 0):
 //   kBindingHairNodes       uniform texel buffer RGBA32F  (host: GpuBvh::nodes)

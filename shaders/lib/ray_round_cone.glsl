@@ -5,6 +5,7 @@
 //   bool intersect_round_cone(vec3 origin, vec3 dir, float tmax, vec4 p0r0, vec4 p1r1,
 //                             out float t, out float s)
 //         nearest hit at t in (0, tmax) (units of |dir|); s in [0, 1] along the segment.
+//         Only entries count: an origin inside the round cone does not hit it.
 #ifndef FG_RAY_ROUND_CONE_GLSL
 #define FG_RAY_ROUND_CONE_GLSL
 
@@ -46,6 +47,29 @@ bool rc_solve_sphere(vec3 e, vec3 dn, float r, out float t0, out float t1) {
         t1 = k;
     }
     return true;
+}
+
+// Whether `point` lies strictly inside the round cone: the union of the end spheres and the
+// frustum of the tangent cone between their tangent circles.
+bool round_cone_contains(vec3 point, vec4 p0r0, vec4 p1r1) {
+    precise vec3 v = point - p0r0.xyz;
+    precise vec3 ba = p1r1.xyz - p0r0.xyz;
+    float r0 = p0r0.w, r1 = p1r1.w;
+    if (dot(v, v) < r0 * r0) return true;
+    precise vec3 w = v - ba;
+    if (dot(w, w) < r1 * r1) return true;
+    precise float len2 = dot(ba, ba);
+    precise float len = sqrt(len2);
+    precise float dr = r0 - r1;
+    if (len <= abs(dr)) return false;
+    precise vec3 axis = ba * (1.0 / len);
+    precise float sin_a = dr / len;
+    precise float cos2 = (len - dr) * (len + dr) / len2;
+    precise float y = dot(v, axis);
+    precise vec3 perp = v - y * axis;
+    precise float p = r0 - sin_a * y;
+    precise float s = (y - r0 * sin_a) / (len * cos2);
+    return s >= 0.0 && s <= 1.0 && cos2 * dot(perp, perp) < p * p;
 }
 
 bool intersect_round_cone(vec3 origin, vec3 dir, float tmax, vec4 p0r0, vec4 p1r1, out float t_out,
@@ -109,6 +133,8 @@ bool intersect_round_cone(vec3 origin, vec3 dir, float tmax, vec4 p0r0, vec4 p1r
     if (!hit) return false;
     precise float t = (best + shift) / dir_len;
     if (!(t > 0.0 && t < tmax)) return false;
+    // From inside, the nearest root is the exit: no hit (host twin says why).
+    if (round_cone_contains(origin, p0r0, p1r1)) return false;
     t_out = t;
     s_out = best_s;
     return true;

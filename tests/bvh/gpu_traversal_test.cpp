@@ -293,9 +293,9 @@ TEST_F(GpuHairTraversal, AgreesAtTinyAndHugeScalesAndFarFromTheOrigin) {
 }
 
 TEST_F(GpuHairTraversal, RaysLeavingAStrandIgnoreItOnlyWhenAsked) {
-    // From a point inside a strand (on its axis), outward: the strand's own surface is hit
-    // unless its id is ignored (except where another strand's cone overlaps it there, as the
-    // brute force tells); other strands are still found.
+    // From a point just outside a strand (three radii off its axis), aimed at its axis: the
+    // strand is hit unless its id is ignored (except where another strand comes first, as the
+    // brute force tells); past it, other strands are still found.
     const scene::Groom groom = sphere_groom(400, 8, 0.3f, 0.01f, 0.002f, 5);
     std::mt19937 rng(6);
     std::vector<gpu::BvhTestRay> rays;
@@ -303,9 +303,14 @@ TEST_F(GpuHairTraversal, RaysLeavingAStrandIgnoreItOnlyWhenAsked) {
     for (int i = 0; i < 2000; ++i) {
         const uint32_t s = static_cast<uint32_t>(rng() % groom.strand_count());
         const uint32_t p = groom.strand_offsets[s] + 1;
-        const bvh::Ray r{0.5f * (groom.points[p] + groom.points[p + 1]), random_direction(rng)};
-        rays.push_back(to_test_ray(r));
-        rays.push_back(to_test_ray(r, s));
+        const glm::vec3 mid = 0.5f * (groom.points[p] + groom.points[p + 1]);
+        const glm::vec3 axis = glm::normalize(groom.points[p + 1] - groom.points[p]);
+        glm::vec3 off = random_direction(rng);
+        off = glm::normalize(off - glm::dot(off, axis) * axis);
+        const float r = 0.5f * (groom.radii[p] + groom.radii[p + 1]);
+        const bvh::Ray ray{mid + 3.0f * r * off, -off};
+        rays.push_back(to_test_ray(ray));
+        rays.push_back(to_test_ray(ray, s));
         strands.push_back(s);
     }
     const bvh::GpuBvh g = bvh::upload_hair_bvh(ctx(), bvh::build_segment_bvh(groom), groom, "own strand");
@@ -319,9 +324,46 @@ TEST_F(GpuHairTraversal, RaysLeavingAStrandIgnoreItOnlyWhenAsked) {
         others_with += results[2 * i + 1].closest.segment != gpu::kBvhNoHit;
     }
     EXPECT_EQ(own_without, own_expected);
-    EXPECT_GT(own_expected, strands.size() * 9 / 10) << "from inside, the own strand is nearly always first";
+    EXPECT_GT(own_expected, strands.size() * 9 / 10) << "aimed at its axis, the strand is nearly always first";
     EXPECT_EQ(own_with, 0u);
     EXPECT_GT(others_with, 0u);
+}
+
+TEST_F(GpuHairTraversal, RaysFromInsideAStrandSeeOut) {
+    // From a point on a strand's axis (inside its round cone and, where strands cross, inside
+    // others'), with no strand ignored: the cones holding the origin never count (only entries
+    // do, ray_round_cone.h); the GPU agrees with the brute force ray by ray, and the rays that
+    // are blocked are blocked by what lies outside (the brute force's closest hit from outside).
+    const scene::Groom groom = sphere_groom(400, 8, 0.3f, 0.01f, 0.002f, 5);
+    std::mt19937 rng(7);
+    std::vector<gpu::BvhTestRay> rays;
+    std::vector<uint32_t> strands;
+    for (int i = 0; i < 4000; ++i) {
+        const uint32_t s = static_cast<uint32_t>(rng() % groom.strand_count());
+        const uint32_t p = groom.strand_offsets[s] + 1;
+        rays.push_back(to_test_ray(bvh::Ray{0.5f * (groom.points[p] + groom.points[p + 1]), random_direction(rng)}));
+        strands.push_back(s);
+    }
+    const bvh::GpuBvh g = bvh::upload_hair_bvh(ctx(), bvh::build_segment_bvh(groom), groom, "from inside");
+    const auto results = run_hair_queries(ctx(), g, rays);
+    std::size_t own_segment = 0, disagree = 0, ambiguous = 0, blocked = 0;
+    for (std::size_t i = 0; i < strands.size(); ++i) {
+        const bvh::Ray r{rays[i].origin, rays[i].dir, rays[i].tmax};
+        const bvh::SegmentHit c = bvh::brute_closest_hit(groom, r);
+        const uint32_t seg = groom.strand_offsets[strands[i]] + 1;
+        own_segment += results[i].closest.segment == seg;
+        blocked += results[i].any != 0;
+        if ((c.hit() != (results[i].any != 0)) || c.segment != results[i].closest.segment) {
+            // Numerically ambiguous rays (ambiguity.h) may differ; any other difference fails.
+            const uint32_t a = c.hit() ? c.segment : results[i].closest.segment;
+            if (ambiguous_for_segment(groom, a, r)) ++ambiguous; else ++disagree;
+        }
+    }
+    EXPECT_EQ(own_segment, 0u) << "the segment holding the origin blocked a ray from inside";
+    EXPECT_EQ(disagree, 0u);
+    EXPECT_LT(blocked, strands.size() / 2) << "most rays leave a sparse groom";
+    std::printf("from inside: %zu of %zu rays blocked (by other segments), %zu ambiguous\n", blocked,
+                strands.size(), ambiguous);
 }
 
 } // namespace

@@ -73,9 +73,8 @@ TEST(RoundCone, CylinderSidesCapsAndTaper) {
     // Just past the cap's rim misses; tmax before the surface misses.
     EXPECT_FALSE(bvh::intersect_round_cone(glm::vec3(0.51f, 0, -3), glm::vec3(0, 0, 1), 100.0f, p0, p1, t, s));
     EXPECT_FALSE(bvh::intersect_round_cone(glm::vec3(5, 0, 1), glm::vec3(-1, 0, 0), 4.4f, p0, p1, t, s));
-    // From inside: the exit point.
-    ASSERT_TRUE(bvh::intersect_round_cone(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), 100.0f, p0, p1, t, s));
-    EXPECT_NEAR(t, 0.5f, 1e-6f);
+    // From inside: only entries count, the exit is no hit (round_cone_inside_test below).
+    EXPECT_FALSE(bvh::intersect_round_cone(glm::vec3(0, 0, 1), glm::vec3(1, 0, 0), 100.0f, p0, p1, t, s));
     // Tapered: radius 1 at z=0 to 0 at z=10 (tip), ray across at z=5 hits the lateral cone at
     // the distance to the tangent cone: its half-angle a has sin a = 1/10, the surface line at
     // height z lies (1 - z sin a)/cos a from the axis.
@@ -88,6 +87,48 @@ TEST(RoundCone, CylinderSidesCapsAndTaper) {
     ASSERT_TRUE(bvh::intersect_round_cone(glm::vec3(5, 0, 0), glm::vec3(-1, 0, 0), 100.0f, glm::vec4(0, 0, 0, 2),
                                           glm::vec4(0.5f, 0, 0, 0.1f), t, s));
     EXPECT_NEAR(t, 3.0f, 1e-6f);
+}
+
+TEST(RoundCone, AnOriginInsideANeighbourSeesOut) {
+    // The bear's case: a shading point on one strand's axis, inside a thick neighbour rooted
+    // 0.2 away (radius 0.3 at the root, 0.1 at the tip). Every direction out of the neighbour
+    // would hit its wall from inside; none may count. The same rays from just outside it, aimed
+    // back across it, do hit it (the test cannot pass by never hitting).
+    const glm::vec4 n0(0.2f, 0, 0, 0.3f), n1(0.2f, 0, 4, 0.1f);
+    std::mt19937 rng(3);
+    std::normal_distribution<float> g;
+    int inside = 0, outside_hits = 0, rays = 0;
+    for (float z : {0.05f, 0.5f, 1.0f, 2.0f}) {
+        const glm::vec3 o(0, 0, z);
+        ASSERT_TRUE(bvh::round_cone_contains(o, n0, n1)) << "z " << z;
+        for (int i = 0; i < 256; ++i) {
+            const glm::vec3 d = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
+            float t, s;
+            ++rays;
+            inside += bvh::intersect_round_cone(o, d, 100.0f, n0, n1, t, s);
+            // From 10 away along -d (outside: the cone is 4.4 long), through the same axis point.
+            const glm::vec3 far = glm::vec3(0.2f, 0, z) - 10.0f * d;
+            outside_hits += bvh::intersect_round_cone(far, d, 100.0f, n0, n1, t, s);
+        }
+    }
+    EXPECT_EQ(inside, 0) << "rays from inside the neighbour counted as blocked by it";
+    EXPECT_EQ(outside_hits, rays);
+    // The contains test against the definition (union of spheres along the axis, sampled).
+    std::uniform_real_distribution<float> ux(-0.2f, 0.6f), uy(-0.4f, 0.4f), uz(-0.5f, 4.5f);
+    int disagree = 0, in = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const glm::vec3 p(ux(rng), uy(rng), uz(rng));
+        float m = 1e30f;
+        for (int k = 0; k <= 4000; ++k) {
+            const float a = static_cast<float>(k) / 4000.0f;
+            m = std::min(m, glm::length(p - glm::mix(glm::vec3(n0), glm::vec3(n1), a)) - glm::mix(n0.w, n1.w, a));
+        }
+        if (std::abs(m) < 1e-3f) continue; // on the surface, to the sampling's precision
+        in += m < 0;
+        disagree += bvh::round_cone_contains(p, n0, n1) != (m < 0);
+    }
+    EXPECT_EQ(disagree, 0);
+    EXPECT_GT(in, 1000);
 }
 
 TEST(RoundCone, ThinStrandsFarAwayStillHit) {
