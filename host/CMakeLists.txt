@@ -64,6 +64,7 @@ add_library(furgather_core STATIC
     image/compare.cpp
     image/flip.cpp
     image/diff_images.cpp
+    image/image_mean.cpp
     model/volumetric_occlusion_ref.cpp
     render/camera.cpp
     render/cache_plan.cpp

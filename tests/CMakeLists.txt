@@ -11,6 +11,7 @@ list(GET FURGATHER_LAVAPIPE_ICD 0 FURGATHER_LAVAPIPE_ICD)
 
 add_executable(furgather_tests
     image/compare_mask_test.cpp
+    image/image_mean_test.cpp
     render/render_fixture.cpp
     render/analytic_render_test.cpp
     render/cache_render_test.cpp

@@ -5,6 +5,7 @@
 #include "image/diff_images.h"
 #include "image/flip.h"
 #include "image/exr_reader.h"
+#include "image/image_mean.h"
 
 #include <cstdlib>
 
@@ -14,6 +15,7 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
     std::vector<std::string> files;
     image::CompareOptions options;
     std::string heatmap, side_by_side;
+    int block = 1;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> const std::string& {
@@ -38,6 +40,13 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
                 if (!item.empty()) options.channels.push_back(item);
                 item.clear();
             }
+        } else if (a == "--block") {
+            const std::string& v = value();
+            char* end = nullptr;
+            const long k = std::strtol(v.c_str(), &end, 10);
+            if (v.empty() || *end || k < 1 || k > 1024)
+                throw UsageError("diff: --block must be an integer in [1, 1024], got '" + v + "'");
+            block = static_cast<int>(k);
         } else if (a == "--heatmap") {
             heatmap = value();
         } else if (a == "--side-by-side") {
@@ -48,10 +57,25 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
             files.push_back(a);
         }
     }
-    if (files.size() != 2) throw UsageError("diff needs two EXR files: the image and the reference");
-    const image::Image a = image::read_exr(files[0]);
-    const image::Image b = image::read_exr(files[1]);
-    const image::CompareResult r = image::compare_images(a, b, options, files[0], files[1]);
+    if (files.size() < 2)
+        throw UsageError("diff needs two EXR files or more: the image and the reference (several: their mean)");
+    // More than one reference: independent renders of one image, compared as their mean.
+    image::Image a = image::read_exr(files[0]);
+    image::Image b;
+    std::string b_name = files[1];
+    if (files.size() == 2) {
+        b = image::read_exr(files[1]);
+    } else {
+        std::vector<image::Image> refs;
+        for (std::size_t i = 1; i < files.size(); ++i) refs.push_back(image::read_exr(files[i]));
+        b = image::mean_of(refs, std::vector<std::string>(files.begin() + 1, files.end()));
+        b_name = "the mean of " + std::to_string(refs.size()) + " references";
+    }
+    if (block > 1) { // compared at the coarser resolution, noise of independent pixels / block
+        a = image::block_mean(a, block, files[0]);
+        b = image::block_mean(b, block, b_name);
+    }
+    const image::CompareResult r = image::compare_images(a, b, options, files[0], b_name);
     std::fprintf(out, "relative RMSE %.6g\nmean abs error %.6g\nmax error %.6g\n"
                       "over threshold %.6g (threshold %g)\nmean %.6g (reference %.6g)\npixels %zu\n",
                  r.relative_rmse, r.mean_abs_error, r.max_error, r.fraction_over_threshold,
@@ -66,9 +90,11 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
         return 0;
     }
     const image::SrgbImage sa = image::preview_srgb(a), sb = image::preview_srgb(b);
-    const std::vector<float> map = image::flip_map(sa, sb, image::flip_default_ppd());
+    // A block spans k pixels of the display FLIP assumes.
+    const double ppd = image::flip_default_ppd() / block;
+    const std::vector<float> map = image::flip_map(sa, sb, ppd);
     std::fprintf(out, "FLIP mean %.6g (LDR-FLIP of the previews, %.1f pixels per degree)\n",
-                 image::flip_mean(map), image::flip_default_ppd());
+                 image::flip_mean(map), ppd);
     if (!heatmap.empty()) image::write_heat_map(heatmap, a.width, a.height, map);
     if (!side_by_side.empty()) image::write_side_by_side(side_by_side, sa, sb, map);
     return 0;
