@@ -72,8 +72,8 @@ int diff_command(const std::vector<std::string>& args, std::FILE* out) {
         b_name = "the mean of " + std::to_string(refs.size()) + " references";
     }
     if (block > 1) { // compared at the coarser resolution, noise of independent pixels / block
-        a = image::block_mean(a, block, files[0]);
-        b = image::block_mean(b, block, b_name);
+        a = image::block_mean(a, block, files[0], options.mask_channel);
+        b = image::block_mean(b, block, b_name, options.mask_channel);
     }
     const image::CompareResult r = image::compare_images(a, b, options, files[0], b_name);
     std::fprintf(out, "relative RMSE %.6g\nmean abs error %.6g\nmax error %.6g\n"

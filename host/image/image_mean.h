@@ -4,8 +4,9 @@
 //   that of one render over sqrt(count) when they are independent (--random-rays and not);
 // - block_mean: each k x k block of pixels averaged into one, so a comparison at the coarser
 //   resolution sees the bias of an image and 1/k of the per-pixel noise of independent pixels.
-//   A coverage channel averages too: a block's hairCoverage is 1 only when all of its pixels'
-//   are, so "fully covered hair pixels" keeps its meaning at the coarser resolution.
+//   With a mask channel (hairCoverage), a block is the mean of its fully covered pixels only
+//   (mask >= 1) and its mask is 1 when it has any, else 0: the comparison stays one over fully
+//   covered hair pixels, and thin hair (a strip a few pixels wide) keeps its blocks.
 // Only Half and Float channels are kept (ids have no mean).
 #include "image/image.h"
 
@@ -18,7 +19,8 @@ namespace fg::image {
 // images in the message, one per image).
 Image mean_of(const std::vector<Image>& images, const std::vector<std::string>& names);
 
-// fg::InputError unless k >= 1 divides both sides (`name` names the image in the message).
-Image block_mean(const Image& image, int k, const std::string& name);
+// fg::InputError unless k >= 1 divides both sides, or when `mask` is named and missing
+// (`name` names the image in the message).
+Image block_mean(const Image& image, int k, const std::string& name, const std::string& mask = "");
 
 } // namespace fg::image

@@ -32,8 +32,9 @@ TEST(ImageMean, MeanOfRendersIsPerSampleAndDropsIds) {
     EXPECT_THROW(image::mean_of({a, small}, {"a", "small"}), InputError);
 }
 
-TEST(ImageMean, BlocksAverageAndAreFullyCoveredOnlyWhenEveryPixelIs) {
-    // 4x2 in 2x2 blocks: left block all covered, right block one pixel half covered.
+TEST(ImageMean, BlocksAverageAllPixelsOrTheFullyCoveredOnes) {
+    // 4x2 in 2x2 blocks: left block all covered, right block one pixel half covered; unmasked,
+    // the coverage averages like any channel.
     const auto im = rgb_coverage(4, 2, {1, 2, 5, 5, 3, 6, 5, 9}, {1, 1, 1, 1, 1, 1, 0.5f, 1});
     const image::Image b = image::block_mean(im, 2, "im");
     ASSERT_EQ(b.width, 2);
@@ -43,6 +44,17 @@ TEST(ImageMean, BlocksAverageAndAreFullyCoveredOnlyWhenEveryPixelIs) {
     EXPECT_LT(b.values("hairCoverage")[1], 1.0f);
     EXPECT_THROW(image::block_mean(im, 3, "im"), InputError); // 3 does not tile 4x2
     EXPECT_THROW(image::block_mean(im, 0, "im"), InputError);
+    // Masked: the right block is the mean of its three fully covered pixels, (5 + 5 + 9) / 3,
+    // and counts as covered; a block with none is uncovered.
+    const image::Image m = image::block_mean(im, 2, "im", "hairCoverage");
+    EXPECT_EQ(m.values("R")[0], 3.0f);
+    EXPECT_FLOAT_EQ(m.values("R")[1], 19.0f / 3.0f);
+    EXPECT_EQ(m.values("hairCoverage"), (std::vector<float>{1.0f, 1.0f}));
+    const auto bare = rgb_coverage(2, 2, {1, 2, 3, 4}, {0, 0.5f, 0, 0});
+    const image::Image mb = image::block_mean(bare, 2, "bare", "hairCoverage");
+    EXPECT_EQ(mb.values("hairCoverage")[0], 0.0f);
+    EXPECT_EQ(mb.values("R")[0], 2.5f); // the plain mean, for the preview FLIP looks at
+    EXPECT_THROW(image::block_mean(im, 2, "im", "nope"), InputError);
 }
 
 TEST(ImageMean, DiffAgainstTheMeanOfReferencesInBlocks) {
