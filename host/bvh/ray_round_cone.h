@@ -16,9 +16,9 @@ namespace fg::bvh {
 // Nearest hit at t in (0, tmax) (t in units of |dir|): true with t and the segment parameter s
 // in [0, 1] of the sphere that generates the hit point (0 on the p0 cap, 1 on the p1 cap).
 // Only entries count: a ray whose origin lies inside the round cone does not hit it. Thick
-// strands interpenetrate near their roots (the bear's guides, 0.3 thick, are rooted closer
-// than that), so a shading point on one strand's axis can lie inside a neighbour; were the
-// neighbour's wall an occluder from inside, every ray from there would be blocked and the
+// strands interpenetrate near their roots (the bear's guides, of radius 0.3 there, are rooted
+// closer than that), so a shading point on one strand's axis can lie inside a neighbour; were
+// the neighbour's wall an occluder from inside, every ray from there would be blocked and the
 // strand render black. A point inside hair sees out through it, as through its own strand.
 // Instantiated for float (what the traversals use) and double (tests' reference for deciding
 // which rays are numerically ambiguous).
