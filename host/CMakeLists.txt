@@ -72,6 +72,7 @@ add_library(furgather_core STATIC
     render/pass_bindings.cpp
     render/hair_upload.cpp
     render/fur_coverage.cpp
+    render/occlusion_density.cpp
     render/visibility_pass.cpp
     render/request_pass.cpp
     render/compact_pass.cpp

@@ -21,6 +21,7 @@ add_executable(furgather_tests
     render/occlusion_mode_test.cpp
     render/skin_shading_test.cpp
     render/fur_coverage_test.cpp
+    render/layer_known_answer_test.cpp
     render/loop_budget_test.cpp
     test_main.cpp
     gpu.cpp

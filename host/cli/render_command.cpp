@@ -45,7 +45,7 @@ const char* const kRenderUsage =
     "  --diffuse-rays N, --specular-rays N,\n"
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
     "  --cache on|off, --occlusion volumetric|raytraced|none, --lobes cone-shell|kajiya-kay,\n"
-    "  --resolution WxH\n"
+    "  --resolution WxH, --density auto|D (the occlusion layer's), --density-scale X\n"
     "  Files are written complete or not at all (a temporary file renamed into place).\n"
     "  exit codes: 0 success, 2 bad usage or input (an unwritable output included),\n"
     "  3 device failure (out of device memory, a device limit, device loss)\n";

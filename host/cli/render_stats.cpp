@@ -73,6 +73,8 @@ void write_render_stats(const std::filesystem::path& path, const scene::Scene& s
         {"random_rays", run.random_rays},
         {"occlusion", occlusion_name(sc.occlusion.mode)},
         {"skin_occlusion", sc.occlusion.skin},
+        {"density", sc.occlusion.density_auto ? nlohmann::json("auto") : nlohmann::json(sc.occlusion.density)},
+        {"density_scale", sc.occlusion.density_scale},
         {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},
         {"diffuse_importance", sc.hair.diffuse_importance},
         {"specular_importance", sc.hair.specular_importance}};

@@ -6,4 +6,9 @@ namespace fg::model {
 // cosine mu to the occlusion normal; density is the layer's optical depth at normal incidence.
 double volumetric_transmittance(double h, double mu, double density);
 
+// The auto layer (shaders/lib/layer_density.glsl): `above` and `total` are the projected areas
+// per unit skin area along the ray's line of the fur above the point and of the whole column;
+// the ray crosses `above` upward (mu > 0), `total - above` downward; scale multiplies the depth.
+double layer_transmittance(double above, double total, double mu, double scale);
+
 } // namespace fg::model

@@ -28,6 +28,8 @@ std::vector<vk::Binding> gathering_bindings() {
     auto b = hair_bindings();
     for (auto list : {skin_bindings(), hair_bvh_bindings(), environment_bindings()})
         b.insert(b.end(), list.begin(), list.end());
+    b.push_back(texel(gpu::kBindingStrandLayer)); // the auto layer (hair_gather.glsl)
+    b.push_back(texel(gpu::kBindingSkinLayer));
     return b;
 }
 

@@ -8,6 +8,7 @@
 #include "environment_bindings.h"
 #include "image/gpu_environment.h"
 #include "render/fur_coverage.h"
+#include "render/occlusion_density.h"
 #include "render/scene_upload.h"
 #include "scene/mesh.h"
 #include "vk/context.h"
@@ -24,6 +25,7 @@ struct Renderer::Static {
     std::vector<BoundTexels> hair;  // the per-point and per-strand arrays
     std::optional<bvh::GpuBvh> skin_bvh, hair_bvh;
     vk::TexelBuffer skin_normals;
+    vk::TexelBuffer strand_layer, skin_layer; // the auto-density layer's tables
     vk::TexelBuffer dummy_rgba, dummy_rg; // for the BVH bindings a scene lacks
     std::optional<image::GpuEnvironment> environment;
 };
@@ -70,8 +72,11 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
 
     spec_.assign(gpu::kSpecCount, 0u);
     spec_[gpu::kSpecHasSkin] = as_bool(has_skin_);
+    const OcclusionSettings& occ = scene.occlusion;
+    const bool density_auto = occ.density_auto && occ.mode == OcclusionMode::Volumetric;
     spec_[gpu::kSpecOcclusionMode] =
-        scene.occlusion.mode == OcclusionMode::None || scene.occlusion.density <= 0.0f
+        occ.mode == OcclusionMode::None ||
+                (density_auto ? occ.density_scale <= 0.0f : occ.density <= 0.0f)
             ? gpu::kOcclusionNone
             : (raytraced_ ? gpu::kOcclusionRaytraced : gpu::kOcclusionVolumetric);
     spec_[gpu::kSpecLobeModel] =
@@ -81,6 +86,8 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     spec_[gpu::kSpecHasSpecular] = as_bool(specular);
     spec_[gpu::kSpecSkinOcclusion] = as_bool(has_skin_ && scene.occlusion.skin);
     spec_[gpu::kSpecReference] = as_bool(!quality.use_cache);
+    spec_[gpu::kSpecDensityAuto] =
+        as_bool(density_auto && spec_[gpu::kSpecOcclusionMode] == gpu::kOcclusionVolumetric);
 
     Static& st = *static_;
     st.hair = upload_hair(ctx, *scene_.hair);
@@ -89,7 +96,8 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     st.dummy_rgba = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32B32A32_SFLOAT, "no BVH");
     st.dummy_rg = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32_UINT, "no BVH ids");
     for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
-                       gpu::kBindingHairNodes, gpu::kBindingHairSegments})
+                       gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
+                       gpu::kBindingSkinLayer})
         table_.set(b, st.dummy_rgba.view);
     table_.set(gpu::kBindingHairSegmentIds, st.dummy_rg.view);
     if (has_skin_) {
@@ -104,6 +112,17 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         table_.set(gpu::kBindingSkinNodes, st.skin_bvh->nodes);
         table_.set(gpu::kBindingSkinTriangles, st.skin_bvh->prims);
         table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);
+    }
+    if (spec_[gpu::kSpecDensityAuto]) {
+        const OcclusionDensity d = bake_occlusion_density(*scene_.hair, has_skin_ ? scene_.skin : nullptr);
+        st.strand_layer = vk::TexelBuffer::create(ctx, std::span<const glm::vec4>(d.strand_texels),
+                                                  VK_FORMAT_R32G32B32A32_SFLOAT, "strand layer");
+        table_.set(gpu::kBindingStrandLayer, st.strand_layer.view);
+        if (has_skin_) {
+            st.skin_layer = vk::TexelBuffer::create(ctx, std::span<const glm::vec4>(d.skin_texels),
+                                                    VK_FORMAT_R32G32B32A32_SFLOAT, "skin layer");
+            table_.set(gpu::kBindingSkinLayer, st.skin_layer.view);
+        }
     }
     if (raytraced_) {
         const scene::Groom groom = groom_of(*scene_.hair);
@@ -264,7 +283,8 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     u.diffuse_rays = quality_.diffuse_rays;
     u.specular_rays = spec_[gpu::kSpecHasSpecular] ? quality_.specular_rays : 0u;
     u.skin_rays = quality_.skin_rays;
-    u.density = scene_.occlusion.density;
+    // With the auto layer the density is its scale (lib/layer_density.glsl).
+    u.density = spec_[gpu::kSpecDensityAuto] ? scene_.occlusion.density_scale : scene_.occlusion.density;
     u.cache_entries = entries;
     u.skin_albedo = scene_.skin_albedo;
     u.diffuse_entries = diffuse_entries;

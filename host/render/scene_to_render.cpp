@@ -98,6 +98,8 @@ void set_render_settings(const scene::Scene& s, RenderSetup& setup) {
                            ? OcclusionMode::Raytraced
                            : OcclusionMode::Volumetric;
     r.occlusion.density = s.occlusion.density;
+    r.occlusion.density_auto = s.occlusion.density_auto;
+    r.occlusion.density_scale = s.occlusion.density_scale;
     r.occlusion.skin = s.occlusion.skin;
 
     Quality& q = setup.quality;

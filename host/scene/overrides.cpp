@@ -12,10 +12,10 @@
 namespace fg::scene {
 namespace {
 
-constexpr std::array<std::string_view, 11> kKeys = {
+constexpr std::array<std::string_view, 13> kKeys = {
     "spp",        "diffuse-rays", "specular-rays", "diffuse-density", "specular-density",
     "min-points", "max-points",   "cache",         "occlusion",       "lobes",
-    "resolution"};
+    "resolution", "density",      "density-scale"};
 
 [[noreturn]] void bad(std::string_view key, const std::string& problem, std::string_view value) {
     throw InputError("--" + std::string(key) + ": " + problem + ", got '" + std::string(value) + "'");
@@ -78,6 +78,13 @@ void apply_override(Scene& scene, std::string_view key, std::string_view value) 
         else if (value == "raytraced") scene.occlusion.mode = OcclusionMode::Raytraced;
         else if (value == "none") scene.occlusion.mode = OcclusionMode::None;
         else bad(key, "must be volumetric, raytraced or none", value);
+    } else if (key == "density") { // the occlusion layer's: auto or a hand-set optical depth
+        scene.occlusion.density_auto = value == "auto";
+        if (!scene.occlusion.density_auto)
+            scene.occlusion.density = static_cast<float>(parse_number(key, value, {0, 1e6}));
+    } else if (key == "density-scale") {
+        if (!scene.occlusion.density_auto) bad(key, "scales the auto density only (--density auto)", value);
+        scene.occlusion.density_scale = static_cast<float>(parse_number(key, value, {0, 1e6}));
     } else if (key == "lobes") {
         if (value == "cone-shell") scene.hair.model = LobeModel::ConeShell;
         else if (value == "kajiya-kay") scene.hair.model = LobeModel::KajiyaKay;

@@ -96,7 +96,12 @@ enum class OcclusionNormal { Skin, RootTangent, Fixed };
 
 struct Occlusion {
     OcclusionMode mode = OcclusionMode::Volumetric;
-    float density = 2;                  // optical depth of the whole layer along N_O
+    // The layer's density: from the groom by default (density "auto", render/occlusion_density.h),
+    // its optical depth scaled by density_scale; or hand-set, `density` being the whole layer's
+    // optical depth along N_O (density_auto false).
+    bool density_auto = true;
+    float density_scale = 1;
+    float density = 2;
     std::optional<float> thickness;     // layer thickness, scene units; unset: derived
     OcclusionNormal normal = OcclusionNormal::Skin;
     glm::vec3 fixed_normal{0.0f, 1.0f, 0.0f}; // Fixed: unit

@@ -251,13 +251,21 @@ HairMaterial parse_hair_material(const JsonValue& v) {
 }
 
 Occlusion parse_occlusion(const JsonValue& v) {
-    const JsonObject o(v, {"mode", "density", "thickness", "normal_override", "skin"});
+    const JsonObject o(v, {"mode", "density", "density_scale", "thickness", "normal_override", "skin"});
     Occlusion occ;
     const std::string mode = o.choice("mode", "volumetric", {"volumetric", "raytraced", "none"});
     occ.mode = mode == "volumetric"  ? OcclusionMode::Volumetric
                : mode == "raytraced" ? OcclusionMode::Raytraced
                                      : OcclusionMode::None;
-    occ.density = static_cast<float>(o.number("density", 2.0, {0, 1e6}));
+    if (auto d = o.find("density"); d && !d->is_string()) {
+        occ.density_auto = false;
+        occ.density = static_cast<float>(d->number({0, 1e6}));
+        if (o.has("density_scale"))
+            o.fail("density_scale", "scales the auto density only; with a number density, set the number");
+    } else {
+        if (d) d->choice({"auto"});
+        occ.density_scale = static_cast<float>(o.number("density_scale", 1.0, {0, 1e6}));
+    }
     if (auto t = o.find("thickness")) {
         if (t->is_string()) t->choice({"auto"});
         else occ.thickness = static_cast<float>(t->number(kPositive));

@@ -9,6 +9,7 @@
 #include "render_environment.glsl"
 #include "lib/lobes.glsl"
 #include "lib/volumetric_occlusion.glsl"
+#include "lib/layer_density.glsl"
 #include "lib/bvh_skin.glsl"
 #include "lib/bvh_hair.glsl"
 
@@ -16,12 +17,31 @@
 // radiance) is negligible: it is not traced and counts as blocked. Bias < 1e-4 of the lobe.
 const float kSkipTransmittance = 1e-4;
 
+// The auto-density layer's tables (density "auto"; lib/layer_density.glsl).
+layout(set = 0, binding = kBindingStrandLayer) uniform samplerBuffer strand_layer;
+layout(set = 0, binding = kBindingSkinLayer) uniform samplerBuffer skin_layer;
+
+// A hair point's column of the auto layer (zero, and unused, with a hand-set density).
+LayerColumn hair_layer_column(HairPoint hp) {
+    LayerColumn c;
+    c.above_diag = c.total_diag = vec4(0.0);
+    c.above_off = c.total_off = vec3(0.0);
+    if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric)
+        c = layer_column_of_strand(strand_layer, hp.strand, hp.h);
+    return c;
+}
+
 // Radiance reaching a hair point from world direction w, with every occluder the scene asks
 // for. `traced` counts rays that went through a BVH, `skipped` those the layer made pointless.
-vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, inout uint traced, inout uint skipped) {
+// `column`: the point's auto layer (hair_layer_column), read only with DENSITY_AUTO, where
+// frame.density is the density_scale.
+vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, inout uint traced,
+                   inout uint skipped) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
-        transmittance = volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density * hp.layer);
+        transmittance = DENSITY_AUTO
+            ? layer_transmittance(column, w, dot(w, hp.n_o), frame.density)
+            : volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
             ++skipped;
             return vec3(0.0);
@@ -53,6 +73,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
     // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
     // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
     vec3 origin = offset_ray_origin(hp.p, hp.n_o);
+    LayerColumn column = hair_layer_column(hp);
     uint seed = hp.seed;
     if (frame.sample_salt != 0u) // the per-point random variant: a seed per point and frame
         seed = strand_hash(seed ^ strand_hash(frame.sample_salt ^ strand_hash(floatBitsToUint(hp.p.x) ^
@@ -68,7 +89,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             float q = lobe == kLobeDiffuse ? kajiya_kay_diffuse_weight(d)
                                            : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
             sum_q += q;
-            if (q > 0.0) sum += q * hair_incident(hp, origin, frame_to_world(f, d), traced, skipped);
+            if (q > 0.0) sum += q * hair_incident(hp, column, origin, frame_to_world(f, d), traced, skipped);
             ++i;
         }
     } else {
@@ -81,7 +102,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
             sum_q += ls.weight;
             if (ls.weight > 0.0)
-                sum += ls.weight * hair_incident(hp, origin, frame_to_world(f, ls.dir), traced, skipped);
+                sum += ls.weight * hair_incident(hp, column, origin, frame_to_world(f, ls.dir), traced, skipped);
             ++i;
         }
     }

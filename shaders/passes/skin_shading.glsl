@@ -49,6 +49,27 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     root.h = 0.0;
     root.layer = clamp(nc.w, 0.0, 1.0); // bare skin (no strand near) sees no fur above it
     root.strand = kBvhNoHit;
+    // The auto layer over the skin: its corners' whole columns, interpolated (h = 0: the fur
+    // above is all of it).
+    LayerColumn column;
+    column.above_diag = column.total_diag = vec4(0.0);
+    column.above_off = column.total_off = vec3(0.0);
+    if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric) {
+        vec3 b = vec3(1.0 - hit.barycentric.x - hit.barycentric.y, hit.barycentric.x, hit.barycentric.y);
+        for (uint c = 0u; c < 3u; ++c) {
+            vec4 d;
+            vec3 o;
+            layer_entry(skin_layer, hit.triangle * 3u + c, d, o);
+            // S weighted by A, so a corner with no fur adds nothing to the mean.
+            column.total_diag += b[c] * vec4(d.w * d.xyz, d.w);
+            column.total_off += b[c] * d.w * o;
+        }
+        float a = column.total_diag.w;
+        column.total_diag.xyz /= max(a, 1e-30);
+        column.total_off /= max(a, 1e-30);
+        column.above_diag = column.total_diag;
+        column.above_off = column.total_off;
+    }
     uint count = skin_rays_per_sample();
     uint end = min(count, first + kGatherRaysPerDispatch);
     uint traced = 0u, skipped = 0u;
@@ -61,7 +82,7 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
         float r = sqrt(u1), phi = 2.0 * kPi * u2;
         vec3 w = r * cos(phi) * b1 + r * sin(phi) * b2 + sqrt(max(0.0, 1.0 - u1)) * n;
         if (dot(w, ng) > 0.0) // below the true surface the skin itself blocks it
-            sum += hair_incident(root, origin, w, traced, skipped);
+            sum += hair_incident(root, column, origin, w, traced, skipped);
         ++j;
     }
     rays += uint64_t(traced);

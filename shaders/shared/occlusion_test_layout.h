@@ -24,5 +24,25 @@ struct OcclusionEvalPush {
 };
 FG_CHECK_SIZE(OcclusionEvalPush, 4);
 
+// shaders/tests/layer_eval.comp: the auto layer (lib/layer_density.glsl) at a strand's point,
+// for tests/render/layer_known_answer_test.cpp.
+FG_CONST uint kLayerEvalBindingInput = 0;  // storage LayerEvalIn[]
+FG_CONST uint kLayerEvalBindingOutput = 1; // storage float[]: the transmittance
+FG_CONST uint kLayerEvalBindingTable = 2;  // texel RGBA32F: the strand layer table
+
+struct LayerEvalIn {
+    vec3 w;      // unit ray direction
+    float h;     // normalized height on the strand
+    vec3 n_o;    // the strand's occlusion normal
+    uint strand;
+};
+FG_CHECK_SIZE(LayerEvalIn, 32);
+
+struct LayerEvalPush {
+    uint count;
+    float scale; // density_scale
+};
+FG_CHECK_SIZE(LayerEvalPush, 8);
+
 FG_END_NAMESPACE
 #endif

@@ -51,6 +51,13 @@ FG_CONST uint kBindingCacheTexel = 30;     // the same buffer as texel RGBA32F (
 FG_CONST uint kBindingPixels = 31;         // storage PixelOut per pixel
 FG_CONST uint kBindingSkinNormals = 32;    // texel RGBA32F, 3 per skin triangle: vertex normals
 
+// Entry k of a strand's layer table is the fur above normalized height k / (kLayerHeights - 1)
+// (entry 0: the whole column). Texels (Sxx, Syy, Szz, A), (Sxy, Sxz, Syz, 0): A is the fur's
+// length times diameter per unit skin area, S the mean of I - t t^T over it (weighted by
+// length times diameter), and A sqrt(w^T S w) the projected area seen along w.
+FG_CONST uint kLayerHeights = 9;
+FG_CONST uint kLayerEntryTexels = 2;
+
 // Lobe model and occlusion mode, specialization constants of the gather and resolve passes.
 FG_CONST uint kLobeConeShell = 0;
 FG_CONST uint kLobeKajiyaKay = 1;
@@ -68,7 +75,8 @@ FG_CONST uint kSpecHasSpecular = 5;      // bool: specular rays > 0 and Ks != 0
 FG_CONST uint kSpecSkinOcclusion = 6;    // bool: gather rays test the skin BVH
 FG_CONST uint kSpecEnvironmentKind = 7;  // environment kind (environment_layout.h)
 FG_CONST uint kSpecReference = 8;        // bool: no cache, every sample gathers
-FG_CONST uint kSpecCount = 9;
+FG_CONST uint kSpecDensityAuto = 9;     // bool: the layer's density from the groom (tables)
+FG_CONST uint kSpecCount = 10;
 
 // Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
 // scalar layout; vec3 + scalar pairs keep it naturally packed.
@@ -179,6 +187,11 @@ FG_CONST uint kBindingReferenceTexel = 36;  // the same buffer as texel RGBA32F 
 FG_CONST uint kBindingSkinValues = 37;      // storage vec4 per sample: skin radiance (skin_shade)
 FG_CONST uint kBindingSkinTexel = 38;       // the same buffer as texel RGBA32F (resolve reads)
 FG_CONST uint kBindingBigSegments = 39;     // storage BigSegmentHeader + uvec2 per segment
+// The auto-density layer (density "auto", host/render/occlusion_density.h): the fur's projected
+// area above a height, kLayerEntryTexels RGBA32F texels per entry (kLayerHeights, above).
+// (40, 41: bvh_test_layout.h.)
+FG_CONST uint kBindingStrandLayer = 42;     // texel: kLayerHeights entries per strand
+FG_CONST uint kBindingSkinLayer = 43;       // texel: 3 entries per skin triangle (its corners)
 
 // Hair visibility's segments drawn in pieces: its first dispatch appends (segment's first
 // point, pieces) for each; the host rewrites each .y to the segment's first piece (an exclusive

@@ -1,0 +1,205 @@
+#include "render/occlusion_density.h"
+
+#include "render_layout.h"
+#include "scene/mesh.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <unordered_map>
+
+namespace fg::render {
+namespace {
+
+constexpr uint32_t kHeights = gpu::kLayerHeights;
+
+// One column's additive sums at every table height: A = sum l d, S = sum l d (I - t t^T)
+// (xx, yy, zz, xy, xz, yz), over the part of the fur above the height.
+struct Column {
+    std::array<std::array<double, 7>, kHeights> e{};
+    void add(const std::array<std::array<float, 7>, kHeights>& o, double weight) {
+        for (uint32_t k = 0; k < kHeights; ++k)
+            for (int c = 0; c < 7; ++c) e[k][c] += weight * o[k][c];
+    }
+};
+using OwnColumn = std::array<std::array<float, 7>, kHeights>;
+
+bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// A strand's own sums. Entry 0 holds all of it; entry k the parts above k / (kHeights - 1),
+// each segment's height taken linear between its points.
+OwnColumn own_column(const HairArrays& hair, uint32_t strand) {
+    OwnColumn col{};
+    const uint32_t first = hair.strands[strand].x, count = hair.strands[strand].y;
+    for (uint32_t i = first; i + 1 < first + count; ++i) {
+        const glm::vec3 pa(hair.points[i]), pb(hair.points[i + 1]);
+        const glm::vec3 d = pb - pa;
+        const float l = glm::length(d);
+        if (!(l > 0.0f) || !std::isfinite(l)) continue;
+        const glm::vec3 t = d / l;
+        const float ld = l * (hair.points[i].w + hair.points[i + 1].w); // length x mean diameter
+        if (!(ld > 0.0f) || !std::isfinite(ld)) continue;
+        const float s[7] = {ld,
+                            ld * (1.0f - t.x * t.x), ld * (1.0f - t.y * t.y), ld * (1.0f - t.z * t.z),
+                            -ld * t.x * t.y,          -ld * t.x * t.z,          -ld * t.y * t.z};
+        const float ha = hair.tangents[i].w, hb = hair.tangents[i + 1].w;
+        const float lo = std::min(ha, hb), hi = std::max(ha, hb);
+        for (uint32_t k = 0; k < kHeights; ++k) {
+            const float z = float(k) / float(kHeights - 1);
+            float f = 1.0f;
+            if (k > 0) f = hi <= z ? 0.0f : lo >= z ? 1.0f : (hi - z) / (hi - lo);
+            if (f == 0.0f) break; // higher entries see even less of it
+            for (int c = 0; c < 7; ++c) col[k][c] += f * s[c];
+        }
+    }
+    return col;
+}
+
+// Roots hashed into cubes of side r: those within r of a point lie in its 27 cubes.
+class RootGrid {
+public:
+    RootGrid(const std::vector<glm::vec3>& roots, double r) : roots_(roots), r_(r) {
+        for (uint32_t i = 0; i < roots.size(); ++i)
+            if (finite(roots[i])) cells_[key(roots[i])].push_back(i);
+    }
+    template <class F> void within(const glm::vec3& p, F&& f) const {
+        if (!finite(p)) return;
+        const glm::dvec3 c = glm::floor(glm::dvec3(p) / r_);
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    auto it = cells_.find(key(c + glm::dvec3(dx, dy, dz)));
+                    if (it == cells_.end()) continue;
+                    for (uint32_t j : it->second) {
+                        const glm::dvec3 v = glm::dvec3(roots_[j]) - glm::dvec3(p);
+                        const double q = glm::dot(v, v) / (r_ * r_);
+                        if (q <= 1.0) f(j, q);
+                    }
+                }
+    }
+
+private:
+    uint64_t key(const glm::vec3& p) const { return key(glm::floor(glm::dvec3(p) / r_)); }
+    static uint64_t key(const glm::dvec3& c) {
+        auto u = [](double x) {
+            return uint64_t(int64_t(std::clamp(x, -1048574.0, 1048574.0)) + (int64_t(1) << 20)) & 0x1fffffu;
+        };
+        return u(c.x) | (u(c.y) << 21) | (u(c.z) << 42);
+    }
+    const std::vector<glm::vec3>& roots_;
+    double r_;
+    std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return *mid;
+}
+
+// R with about kLayerNeighbours roots within it around a typical root: from the roots' spread
+// (over the skin's area, or the roots' bounding box without one), then corrected by the
+// median count over up to 2048 roots (a count grows as R^2 on a surface).
+double neighbourhood_radius(const std::vector<glm::vec3>& roots, const scene::Mesh* skin) {
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const glm::vec3& p : roots)
+        if (finite(p)) { lo = glm::min(lo, glm::dvec3(p)); hi = glm::max(hi, glm::dvec3(p)); }
+    if (!(lo.x <= hi.x)) return 0.0;
+    double area = 0.0;
+    if (skin)
+        for (const glm::uvec3& t : skin->triangles) {
+            const glm::dvec3 a(skin->positions[t.x]), b(skin->positions[t.y]), c(skin->positions[t.z]);
+            const double ta = 0.5 * glm::length(glm::cross(b - a, c - a));
+            if (std::isfinite(ta)) area += ta;
+        }
+    if (!(area > 0.0)) {
+        glm::dvec3 e = hi - lo;
+        std::sort(&e.x, &e.x + 3);
+        area = std::max(e.y * e.z, e.z * e.z * 1e-6);
+    }
+    const double n = double(roots.size());
+    double r = std::sqrt(kLayerNeighbours * area / (std::numbers::pi * n));
+    if (!(r > 0.0) || !std::isfinite(r)) return 0.0;
+    const uint32_t stride = std::max<uint32_t>(1, uint32_t(roots.size() / 2048));
+    for (int round = 0; round < 6; ++round) {
+        const RootGrid grid(roots, r);
+        std::vector<double> counts;
+        for (uint32_t i = 0; i < roots.size(); i += stride) {
+            double c = 0;
+            grid.within(roots[i], [&](uint32_t, double) { c += 1; });
+            counts.push_back(c);
+        }
+        const double typical = median(counts);
+        if (typical <= 0.0) break;
+        const double ratio = kLayerNeighbours / typical;
+        if (ratio > 0.85 && ratio < 1.18) break;
+        r *= std::clamp(std::sqrt(ratio), 0.25, 2.0);
+    }
+    return r;
+}
+
+// A column's table entry: A per unit area and the l d-weighted mean of I - t t^T, so the
+// projected area is A sqrt(w^T S w) = A sqrt(mean sin^2), and both parts are linear in height
+// for straight strands (their product is not: interpolating it would overestimate).
+void put_entry(std::vector<glm::vec4>& out, const std::array<double, 7>& e, double inv_area) {
+    const double a = e[0] * inv_area, m = e[0] > 0.0 ? 1.0 / e[0] : 0.0;
+    out.emplace_back(float(m * e[1]), float(m * e[2]), float(m * e[3]), float(a));
+    out.emplace_back(float(m * e[4]), float(m * e[5]), float(m * e[6]), 0.0f);
+}
+
+} // namespace
+
+OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin) {
+    const auto start = std::chrono::steady_clock::now();
+    OcclusionDensity out;
+    const uint32_t n = uint32_t(hair.strand_count());
+    std::vector<glm::vec3> roots(n);
+    for (uint32_t s = 0; s < n; ++s) roots[s] = glm::vec3(hair.points[hair.strands[s].x]);
+    out.radius = n > 0 ? neighbourhood_radius(roots, skin) : 0.0;
+    // Neighbours weigh 1 - (r / R)^2 (smooth in the root positions, less noisy than a disc's
+    // count); the weight integrates to pi R^2 / 2 over the disc.
+    const double inv_area = out.radius > 0.0 ? 2.0 / (std::numbers::pi * out.radius * out.radius) : 0.0;
+
+    std::vector<OwnColumn> own(n);
+    for (uint32_t s = 0; s < n; ++s) own[s] = own_column(hair, s);
+
+    out.strand_texels.reserve(std::size_t(n) * kHeights * gpu::kLayerEntryTexels);
+    std::vector<double> depths;
+    depths.reserve(n);
+    if (out.radius > 0.0) {
+        const RootGrid grid(roots, out.radius);
+        for (uint32_t s = 0; s < n; ++s) {
+            Column col;
+            grid.within(roots[s], [&](uint32_t j, double q) {
+                if (j != s) col.add(own[j], 1.0 - q);
+            });
+            for (uint32_t k = 0; k < kHeights; ++k) put_entry(out.strand_texels, col.e[k], inv_area);
+            depths.push_back(col.e[0][0] * inv_area);
+        }
+        if (skin) {
+            std::vector<Column> vertex(skin->positions.size());
+            for (std::size_t v = 0; v < vertex.size(); ++v)
+                grid.within(skin->positions[v], [&](uint32_t j, double q) {
+                    for (int c = 0; c < 7; ++c) vertex[v].e[0][c] += (1.0 - q) * own[j][0][c];
+                });
+            out.skin_texels.reserve(skin->triangles.size() * 3 * gpu::kLayerEntryTexels);
+            for (const glm::uvec3& t : skin->triangles)
+                for (uint32_t v : {t.x, t.y, t.z})
+                    put_entry(out.skin_texels, v < vertex.size() ? vertex[v].e[0] : std::array<double, 7>{},
+                              inv_area);
+        }
+    }
+    // No neighbourhood to measure (no strands, or roots all in one point): no fur layer.
+    out.strand_texels.resize(std::size_t(n) * kHeights * gpu::kLayerEntryTexels, glm::vec4(0.0f));
+    if (skin) out.skin_texels.resize(skin->triangles.size() * 3 * gpu::kLayerEntryTexels, glm::vec4(0.0f));
+    out.median_depth = median(std::move(depths));
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+} // namespace fg::render

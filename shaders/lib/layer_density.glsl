@@ -1,0 +1,60 @@
+// The volumetric layer with its density from the groom (density "auto", DESIGN.md 1.5b). A
+// segment of length l, diameter d and tangent t hides l d sqrt(1 - (w.t)^2) of the view along
+// w. Summed over the fur above normalized height h per unit skin area, that is the column's
+// projected area C(h, w), and the slab's optical depth along w is C / |mu| (mu = w.N_O):
+//     T = exp(-scale * C / |mu|),  C = C(h, w) upward (mu > 0), C(0, w) - C(h, w) downward.
+// C is taken as A sqrt(w^T S w), A the sum of l d per unit area and S the l d-weighted mean of
+// I - t t^T (an SGGX-like second moment of the tangents): exact for parallel strands; for
+// spread tangents it takes sqrt(mean sin^2) for mean sin (a few % more depth). The host bakes M per
+// strand and per height (host/render/occlusion_density.h); a shading point fetches its column
+// once (two entries interpolated in height, plus the whole column), a ray pays a quadratic form.
+// C++ twin: host/model/volumetric_occlusion_ref.h.
+#ifndef FG_LAYER_DENSITY_GLSL
+#define FG_LAYER_DENSITY_GLSL
+#include "render_layout.h"
+
+// A per unit area and the symmetric S as diagonal (xx, yy, zz) and off-diagonal (xy, xz, yz).
+struct LayerColumn {
+    vec4 above_diag; vec3 above_off; // the fur above the point (A in w)
+    vec4 total_diag; vec3 total_off; // the whole column, skin to tip
+};
+
+float layer_form(vec4 diag, vec3 off, vec3 w) {
+    float q = dot(diag.xyz, w * w) + 2.0 * (off.x * w.x * w.y + off.y * w.x * w.z + off.z * w.y * w.z);
+    return diag.w * sqrt(max(q, 0.0));
+}
+
+// Transmittance along unit w with mu = dot(w, N_O); scale multiplies the optical depth.
+float layer_transmittance(LayerColumn c, vec3 w, float mu, float scale) {
+    float above = layer_form(c.above_diag, c.above_off, w);
+    float area = mu > 0.0 ? above : max(layer_form(c.total_diag, c.total_off, w) - above, 0.0);
+    // As volumetric_transmittance: no fur stays T = 1 however small |mu|, grazing goes to 0.
+    return exp(-(scale * area) / max(abs(mu), 1e-30));
+}
+
+// Entry `entry` of a layer table: (S diagonal, A), S off-diagonal (kLayerEntryTexels texels each).
+void layer_entry(samplerBuffer table, uint entry, out vec4 diag, out vec3 off) {
+    int base = int(entry * kLayerEntryTexels);
+    diag = texelFetch(table, base);
+    off = texelFetch(table, base + 1).xyz;
+}
+
+// The column of a strand at normalized height h: its entries linear in height (the projected
+// area above a height is continuous in it), clamped to [0, 1].
+LayerColumn layer_column_of_strand(samplerBuffer table, uint strand, float h) {
+    uint first = strand * kLayerHeights;
+    float x = clamp(h, 0.0, 1.0) * float(kLayerHeights - 1u);
+    uint k = min(uint(x), kLayerHeights - 2u);
+    float f = x - float(k);
+    vec4 d0, d1;
+    vec3 o0, o1;
+    layer_entry(table, first + k, d0, o0);
+    layer_entry(table, first + k + 1u, d1, o1);
+    LayerColumn c;
+    c.above_diag = mix(d0, d1, f);
+    c.above_off = mix(o0, o1, f);
+    layer_entry(table, first, c.total_diag, c.total_off);
+    return c;
+}
+
+#endif
