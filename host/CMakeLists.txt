@@ -73,6 +73,7 @@ add_library(furgather_core STATIC
     render/hair_upload.cpp
     render/fur_coverage.cpp
     render/occlusion_density.cpp
+    render/layer_calibration.cpp
     render/visibility_pass.cpp
     render/request_pass.cpp
     render/compact_pass.cpp

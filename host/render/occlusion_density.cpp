@@ -59,25 +59,39 @@ OwnColumn own_column(const HairArrays& hair, uint32_t strand) {
     return col;
 }
 
-// Roots hashed into cubes of side r: those within r of a point lie in its 27 cubes.
+// Roots hashed into cubes of side r: those within r of a point lie in its 27 cubes. A cube's
+// roots are contiguous (`order`: root indices sorted by cube), so a query reads memory in runs
+// and callers can keep per-root data in the same order (index `slot` below).
 class RootGrid {
 public:
-    RootGrid(const std::vector<glm::vec3>& roots, double r) : roots_(roots), r_(r) {
+    RootGrid(const std::vector<glm::vec3>& roots, double r) : r_(r) {
+        std::vector<std::pair<uint64_t, uint32_t>> keyed;
         for (uint32_t i = 0; i < roots.size(); ++i)
-            if (finite(roots[i])) cells_[key(roots[i])].push_back(i);
+            if (finite(roots[i])) keyed.emplace_back(key(roots[i]), i);
+        std::sort(keyed.begin(), keyed.end());
+        for (std::size_t k = 0; k < keyed.size(); ++k) {
+            if (k == 0 || keyed[k].first != keyed[k - 1].first) cells_[keyed[k].first] = {uint32_t(k), uint32_t(k)};
+            ++cells_[keyed[k].first].second;
+            order.push_back(keyed[k].second);
+            sorted_.push_back(roots[keyed[k].second]);
+        }
     }
+    std::vector<uint32_t> order; // slot -> root index
+    // f(slot, (distance / r)^2) for every root within r of p.
     template <class F> void within(const glm::vec3& p, F&& f) const {
         if (!finite(p)) return;
         const glm::dvec3 c = glm::floor(glm::dvec3(p) / r_);
+        const glm::vec3 pf = p;
+        const float inv_r2 = float(1.0 / (r_ * r_));
         for (int dz = -1; dz <= 1; ++dz)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     auto it = cells_.find(key(c + glm::dvec3(dx, dy, dz)));
                     if (it == cells_.end()) continue;
-                    for (uint32_t j : it->second) {
-                        const glm::dvec3 v = glm::dvec3(roots_[j]) - glm::dvec3(p);
-                        const double q = glm::dot(v, v) / (r_ * r_);
-                        if (q <= 1.0) f(j, q);
+                    for (uint32_t slot = it->second.first; slot < it->second.second; ++slot) {
+                        const glm::vec3 v = sorted_[slot] - pf;
+                        const float q = glm::dot(v, v) * inv_r2;
+                        if (q <= 1.0f) f(slot, double(q));
                     }
                 }
     }
@@ -90,9 +104,9 @@ private:
         };
         return u(c.x) | (u(c.y) << 21) | (u(c.z) << 42);
     }
-    const std::vector<glm::vec3>& roots_;
     double r_;
-    std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;
+    std::unordered_map<uint64_t, std::pair<uint32_t, uint32_t>> cells_; // key -> slots [first, end)
+    std::vector<glm::vec3> sorted_;
 };
 
 double median(std::vector<double> v) {
@@ -165,27 +179,32 @@ OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mes
     // count); the weight integrates to pi R^2 / 2 over the disc.
     const double inv_area = out.radius > 0.0 ? 2.0 / (std::numbers::pi * out.radius * out.radius) : 0.0;
 
-    std::vector<OwnColumn> own(n);
-    for (uint32_t s = 0; s < n; ++s) own[s] = own_column(hair, s);
 
-    out.strand_texels.reserve(std::size_t(n) * kHeights * gpu::kLayerEntryTexels);
     std::vector<double> depths;
     depths.reserve(n);
     if (out.radius > 0.0) {
         const RootGrid grid(roots, out.radius);
-        for (uint32_t s = 0; s < n; ++s) {
+        std::vector<OwnColumn> own(grid.order.size()); // by slot
+        for (std::size_t slot = 0; slot < own.size(); ++slot) own[slot] = own_column(hair, grid.order[slot]);
+        out.strand_texels.assign(std::size_t(n) * kHeights * gpu::kLayerEntryTexels, glm::vec4(0.0f));
+        std::vector<glm::vec4> entries;
+        for (std::size_t slot = 0; slot < own.size(); ++slot) { // in slot order: neighbours are near
+            const uint32_t s = grid.order[slot];
             Column col;
-            grid.within(roots[s], [&](uint32_t j, double q) {
-                if (j != s) col.add(own[j], 1.0 - q);
+            grid.within(roots[s], [&](uint32_t other, double q) {
+                if (other != slot) col.add(own[other], 1.0 - q);
             });
-            for (uint32_t k = 0; k < kHeights; ++k) put_entry(out.strand_texels, col.e[k], inv_area);
+            entries.clear();
+            for (uint32_t k = 0; k < kHeights; ++k) put_entry(entries, col.e[k], inv_area);
+            std::copy(entries.begin(), entries.end(),
+                      out.strand_texels.begin() + std::ptrdiff_t(std::size_t(s) * kHeights * gpu::kLayerEntryTexels));
             depths.push_back(col.e[0][0] * inv_area);
         }
         if (skin) {
             std::vector<Column> vertex(skin->positions.size());
             for (std::size_t v = 0; v < vertex.size(); ++v)
-                grid.within(skin->positions[v], [&](uint32_t j, double q) {
-                    for (int c = 0; c < 7; ++c) vertex[v].e[0][c] += (1.0 - q) * own[j][0][c];
+                grid.within(skin->positions[v], [&](uint32_t other, double q) {
+                    for (int c = 0; c < 7; ++c) vertex[v].e[0][c] += (1.0 - q) * own[other][0][c];
                 });
             out.skin_texels.reserve(skin->triangles.size() * 3 * gpu::kLayerEntryTexels);
             for (const glm::uvec3& t : skin->triangles)

@@ -30,6 +30,7 @@ std::vector<vk::Binding> gathering_bindings() {
         b.insert(b.end(), list.begin(), list.end());
     b.push_back(texel(gpu::kBindingStrandLayer)); // the auto layer (hair_gather.glsl)
     b.push_back(texel(gpu::kBindingSkinLayer));
+    b.push_back(texel(gpu::kBindingLayerCalibration));
     return b;
 }
 

@@ -8,6 +8,7 @@
 #include "environment_bindings.h"
 #include "image/gpu_environment.h"
 #include "render/fur_coverage.h"
+#include "render/layer_calibration.h"
 #include "render/occlusion_density.h"
 #include "render/scene_upload.h"
 #include "scene/mesh.h"
@@ -16,6 +17,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 
@@ -25,7 +28,7 @@ struct Renderer::Static {
     std::vector<BoundTexels> hair;  // the per-point and per-strand arrays
     std::optional<bvh::GpuBvh> skin_bvh, hair_bvh;
     vk::TexelBuffer skin_normals;
-    vk::TexelBuffer strand_layer, skin_layer; // the auto-density layer's tables
+    vk::TexelBuffer strand_layer, skin_layer, layer_calibration; // the auto-density layer's tables
     vk::TexelBuffer dummy_rgba, dummy_rg; // for the BVH bindings a scene lacks
     std::optional<image::GpuEnvironment> environment;
 };
@@ -97,12 +100,13 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     st.dummy_rg = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32_UINT, "no BVH ids");
     for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
                        gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
-                       gpu::kBindingSkinLayer})
+                       gpu::kBindingSkinLayer, gpu::kBindingLayerCalibration})
         table_.set(b, st.dummy_rgba.view);
     table_.set(gpu::kBindingHairSegmentIds, st.dummy_rg.view);
+    std::optional<bvh::Bvh> skin_host_bvh; // kept for the auto layer's calibration
     if (has_skin_) {
-        st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene_.skin), *scene_.skin,
-                                           "skin BVH");
+        skin_host_bvh = bvh::build_triangle_bvh(*scene_.skin);
+        st.skin_bvh = bvh::upload_skin_bvh(ctx, *skin_host_bvh, *scene_.skin, "skin BVH");
         // Skin under no strand is bare: the volumetric layer dims skin by its coverage.
         std::vector<glm::vec3> roots;
         roots.reserve(scene_.hair->strand_count());
@@ -122,6 +126,23 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
             st.skin_layer = vk::TexelBuffer::create(ctx, std::span<const glm::vec4>(d.skin_texels),
                                                     VK_FORMAT_R32G32B32A32_SFLOAT, "skin layer");
             table_.set(gpu::kBindingSkinLayer, st.skin_layer.view);
+        }
+        const LayerCalibration cal = calibrate_layer(*scene_.hair, d, has_skin_ ? scene_.skin : nullptr,
+                                                     skin_host_bvh ? &*skin_host_bvh : nullptr);
+        const std::vector<glm::vec2> cal_texels = cal.texels();
+        st.layer_calibration = vk::TexelBuffer::create(ctx, std::span<const glm::vec2>(cal_texels),
+                                                       VK_FORMAT_R32G32_SFLOAT, "layer calibration");
+        table_.set(gpu::kBindingLayerCalibration, st.layer_calibration.view);
+        if (std::getenv("FURGATHER_LAYER_DEBUG")) {
+            std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
+                                 "calibration %llu rays, %.2f s; Omega (rows: height, columns: mu -1..1):\n",
+                         d.radius, d.median_depth, d.seconds, (unsigned long long)cal.traced, cal.seconds);
+            for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
+                for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j)
+                    std::fprintf(stderr, " %5.2f(%u)", cal.omega[k * gpu::kCalibrationCosines + j],
+                                 cal.rays[k * gpu::kCalibrationCosines + j]);
+                std::fprintf(stderr, "\n");
+            }
         }
     }
     if (raytraced_) {

@@ -17,7 +17,25 @@
 struct LayerColumn {
     vec4 above_diag; vec3 above_off; // the fur above the point (A in w)
     vec4 total_diag; vec3 total_off; // the whole column, skin to tip
+    uint cal_row;    // the calibration's height rows cal_row, cal_row + 1 ...
+    float cal_frac;  // ... and the point's fraction between them
 };
+
+// The point's place between the calibration's height rows (layer_calibration.h).
+void layer_calibration_row(inout LayerColumn c, float h) {
+    float x = clamp(h * float(kCalibrationHeights) - 0.5, 0.0, float(kCalibrationHeights - 1u));
+    c.cal_row = min(uint(x), kCalibrationHeights - 2u);
+    c.cal_frac = x - float(c.cal_row);
+}
+
+// Omega at (the point's height, mu): two RG texels, linear in both.
+float layer_calibration(samplerBuffer cal, LayerColumn c, float mu) {
+    float y = clamp((mu + 1.0) * 0.5 * float(kCalibrationCosines) - 0.5, 0.0, float(kCalibrationCosines - 1u));
+    uint j = min(uint(y), kCalibrationCosines - 2u);
+    int base = int(c.cal_row * kCalibrationCosines + j);
+    vec2 a = texelFetch(cal, base).xy, b = texelFetch(cal, base + 1).xy;
+    return mix(mix(a.x, a.y, c.cal_frac), mix(b.x, b.y, c.cal_frac), y - float(j));
+}
 
 float layer_form(vec4 diag, vec3 off, vec3 w) {
     float q = dot(diag.xyz, w * w) + 2.0 * (off.x * w.x * w.y + off.y * w.x * w.z + off.z * w.y * w.z);
@@ -54,6 +72,7 @@ LayerColumn layer_column_of_strand(samplerBuffer table, uint strand, float h) {
     c.above_diag = mix(d0, d1, f);
     c.above_off = mix(o0, o1, f);
     layer_entry(table, first, c.total_diag, c.total_off);
+    layer_calibration_row(c, h);
     return c;
 }
 

@@ -20,12 +20,15 @@ const float kSkipTransmittance = 1e-4;
 // The auto-density layer's tables (density "auto"; lib/layer_density.glsl).
 layout(set = 0, binding = kBindingStrandLayer) uniform samplerBuffer strand_layer;
 layout(set = 0, binding = kBindingSkinLayer) uniform samplerBuffer skin_layer;
+layout(set = 0, binding = kBindingLayerCalibration) uniform samplerBuffer layer_calibration_texels;
 
 // A hair point's column of the auto layer (zero, and unused, with a hand-set density).
 LayerColumn hair_layer_column(HairPoint hp) {
     LayerColumn c;
     c.above_diag = c.total_diag = vec4(0.0);
     c.above_off = c.total_off = vec3(0.0);
+    c.cal_row = 0u;
+    c.cal_frac = 0.0;
     if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric)
         c = layer_column_of_strand(strand_layer, hp.strand, hp.h);
     return c;
@@ -34,13 +37,15 @@ LayerColumn hair_layer_column(HairPoint hp) {
 // Radiance reaching a hair point from world direction w, with every occluder the scene asks
 // for. `traced` counts rays that went through a BVH, `skipped` those the layer made pointless.
 // `column`: the point's auto layer (hair_layer_column), read only with DENSITY_AUTO, where
-// frame.density is the density_scale.
+// frame.density is the density_scale and the calibration's Omega multiplies the depth.
 vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, inout uint traced,
                    inout uint skipped) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
+        float mu = dot(w, hp.n_o);
         transmittance = DENSITY_AUTO
-            ? layer_transmittance(column, w, dot(w, hp.n_o), frame.density)
+            ? layer_transmittance(column, w, mu,
+                                  frame.density * layer_calibration(layer_calibration_texels, column, mu))
             : volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
             ++skipped;

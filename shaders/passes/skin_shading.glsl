@@ -54,6 +54,7 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     LayerColumn column;
     column.above_diag = column.total_diag = vec4(0.0);
     column.above_off = column.total_off = vec3(0.0);
+    layer_calibration_row(column, 0.0);
     if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric) {
         vec3 b = vec3(1.0 - hit.barycentric.x - hit.barycentric.y, hit.barycentric.x, hit.barycentric.y);
         for (uint c = 0u; c < 3u; ++c) {
@@ -67,6 +68,9 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
         float a = column.total_diag.w;
         column.total_diag.xyz /= max(a, 1e-30);
         column.total_off /= max(a, 1e-30);
+        // The column's disc (about 96 roots) reaches over the edge of the fur onto bare skin;
+        // the fur coverage (32 roots) says where the layer ends, as in the hand-set mode.
+        column.total_diag.w = a * root.layer;
         column.above_diag = column.total_diag;
         column.above_off = column.total_off;
     }

@@ -57,6 +57,12 @@ FG_CONST uint kBindingSkinNormals = 32;    // texel RGBA32F, 3 per skin triangle
 // length times diameter), and A sqrt(w^T S w) the projected area seen along w.
 FG_CONST uint kLayerHeights = 9;
 FG_CONST uint kLayerEntryTexels = 2;
+// The layer's calibration against the traced strands (host/render/layer_calibration.h): a
+// factor Omega on its optical depth per bin of normalized height (centres (k + 0.5) / H) and
+// of mu = w.N_O (centres -1 + (j + 0.5) 2 / C). Texel k * C + j, RG32F, for k < H - 1:
+// (Omega[k][j], Omega[k + 1][j]).
+FG_CONST uint kCalibrationHeights = 4;
+FG_CONST uint kCalibrationCosines = 8;
 
 // Lobe model and occlusion mode, specialization constants of the gather and resolve passes.
 FG_CONST uint kLobeConeShell = 0;
@@ -192,6 +198,7 @@ FG_CONST uint kBindingBigSegments = 39;     // storage BigSegmentHeader + uvec2 
 // (40, 41: bvh_test_layout.h.)
 FG_CONST uint kBindingStrandLayer = 42;     // texel: kLayerHeights entries per strand
 FG_CONST uint kBindingSkinLayer = 43;       // texel: 3 entries per skin triangle (its corners)
+FG_CONST uint kBindingLayerCalibration = 44; // texel RG32F: Omega per (height, mu) bin pair
 
 // Hair visibility's segments drawn in pieces: its first dispatch appends (segment's first
 // point, pieces) for each; the host rewrites each .y to the segment's first piece (an exclusive

@@ -1,0 +1,57 @@
+#pragma once
+// The auto layer calibrated against the strands themselves, once at load (DESIGN.md 1.5b, "what
+// is left after the mean"). The mean-field depth of occlusion_density.h is right for strands
+// placed independently; real grooms are clumped (children around their guides, locks), and
+// clumped strands shadow less than their projected area says: attenuation slower than
+// exponential. So the groom is traced once: rays in uniformly random directions from random
+// points on the strands (each skipping its own strand, as a gather ray does; rays the skin
+// blocks are left out, the gathers test the skin exactly) against the host hair BVH, and per
+// (height, direction) bin a factor Omega on the layer's optical depth is solved for, so that
+// the layer's mean transmittance over the bin's rays, mean exp(-Omega tau), equals the traced
+// mean visibility: a clumping index, as in forest canopies' gap fraction exp(-G Omega LAI / mu).
+// Bins: kCalibrationHeights in normalized height by kCalibrationCosines in mu = w.N_O over
+// [-1, 1]; a gather ray interpolates Omega in both (two texel fetches, lib/layer_density.glsl).
+#include "render/occlusion_density.h"
+#include "render/render_input.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace fg::bvh {
+struct Bvh;
+}
+namespace fg::scene {
+struct Mesh;
+}
+
+namespace fg::render {
+
+struct CalibrationOptions {
+    uint32_t points = 12288;  // random points on the strands
+    uint32_t directions = 8;  // uniform random directions from each
+    uint64_t seed = 1;
+};
+
+struct LayerCalibration {
+    // Omega per bin, row-major by height: omega[k * kCalibrationCosines + j].
+    std::vector<float> omega;
+    std::vector<uint32_t> rays; // per bin: the rays that decided it (0: filled from neighbours)
+    // The texels the GPU reads (render_layout.h, kBindingLayerCalibration).
+    std::vector<glm::vec2> texels() const;
+    uint64_t traced = 0;
+    double seconds = 0;
+};
+
+// skin and skin_bvh may be null (no skin: no ray is left out). Without strands: Omega = 1.
+LayerCalibration calibrate_layer(const HairArrays& hair, const OcclusionDensity& density,
+                                 const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
+                                 const CalibrationOptions& options = {});
+
+// The mean-field layer's projected area crossed by a ray along unit w (mu = w.N_O) from
+// normalized height h on `strand`, as the GLSL computes it (lib/layer_density.glsl).
+double layer_area_crossed(const OcclusionDensity& density, uint32_t strand, double h,
+                          const glm::dvec3& w, double mu);
+
+} // namespace fg::render
