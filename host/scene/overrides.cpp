@@ -79,9 +79,12 @@ void apply_override(Scene& scene, std::string_view key, std::string_view value) 
         else if (value == "none") scene.occlusion.mode = OcclusionMode::None;
         else bad(key, "must be volumetric, raytraced or none", value);
     } else if (key == "density") { // the occlusion layer's: auto or a hand-set optical depth
-        scene.occlusion.density_auto = value == "auto";
-        if (!scene.occlusion.density_auto)
+        if (value == "auto") {
+            scene.occlusion.density_auto = true;
+        } else {
             scene.occlusion.density = static_cast<float>(parse_number(key, value, {0, 1e6}));
+            scene.occlusion.density_auto = false;
+        }
     } else if (key == "density-scale") {
         if (!scene.occlusion.density_auto) bad(key, "scales the auto density only (--density auto)", value);
         scene.occlusion.density_scale = static_cast<float>(parse_number(key, value, {0, 1e6}));

@@ -40,7 +40,14 @@ TEST(Overrides, EachKeySetsItsSetting) {
     EXPECT_TRUE(s.render.cache);
     EXPECT_EQ(s.occlusion.mode, OcclusionMode::None);
     EXPECT_EQ(s.hair.model, LobeModel::ConeShell);
-    EXPECT_EQ(override_keys().size(), 11u);
+    apply_override(s, "density", "1.5");
+    EXPECT_FALSE(s.occlusion.density_auto);
+    EXPECT_EQ(s.occlusion.density, 1.5f);
+    apply_override(s, "density", "auto");
+    apply_override(s, "density-scale", "0.5");
+    EXPECT_TRUE(s.occlusion.density_auto);
+    EXPECT_EQ(s.occlusion.density_scale, 0.5f);
+    EXPECT_EQ(override_keys().size(), 13u);
 }
 
 TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
@@ -61,6 +68,7 @@ TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
     EXPECT_TRUE(bad("cache", "maybe", {"--cache: must be on or off, got 'maybe'"}));
     EXPECT_TRUE(bad("occlusion", "fast", {"--occlusion: must be volumetric, raytraced or none"}));
     EXPECT_TRUE(bad("lobes", "phong", {"--lobes"}));
+    EXPECT_TRUE(bad("density", "thick", {"--density: must be a number in [0, 1e+06], got 'thick'"}));
     EXPECT_TRUE(bad("resolution", "640", {"--resolution: must be WIDTHxHEIGHT"}));
     EXPECT_TRUE(bad("resolution", "0x480", {"--resolution"}));
     EXPECT_TRUE(bad("resolution", "640x16385", {"--resolution"}));
@@ -69,6 +77,7 @@ TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
     // Nothing changed on failure.
     EXPECT_EQ(s.render.spp, 4u);
     EXPECT_EQ(s.camera.resolution, glm::uvec2(640, 480));
+    EXPECT_TRUE(s.occlusion.density_auto);
 }
 
 } // namespace

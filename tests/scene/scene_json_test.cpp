@@ -262,6 +262,23 @@ TEST(SceneJson, OcclusionAndEnvironmentForms) {
     EXPECT_TRUE(bad(minimal(R"("environment": {"type": "sky", "color": [1, 1, 1]})"), {"environment.color: only an environment of type 'constant'"}));
 }
 
+TEST(SceneJson, DensityIsAutoByDefaultANumberOverridesIt) {
+    const Scene d = describe(minimal(""));
+    EXPECT_TRUE(d.occlusion.density_auto);
+    EXPECT_EQ(d.occlusion.density_scale, 1.0f);
+    const Scene a = describe(minimal(R"("occlusion": {"density": "auto", "density_scale": 0.5})"));
+    EXPECT_TRUE(a.occlusion.density_auto);
+    EXPECT_EQ(a.occlusion.density_scale, 0.5f);
+    const Scene n = describe(minimal(R"("occlusion": {"density": 1.5})"));
+    EXPECT_FALSE(n.occlusion.density_auto);
+    EXPECT_EQ(n.occlusion.density, 1.5f);
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"density": "automatic"})"), {"occlusion.density: must be one of 'auto'"}));
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"density": 2, "density_scale": 2})"),
+                    {"occlusion.density_scale: scales the auto density only"}));
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"density_scale": -1})"), {"occlusion.density_scale: must be in [0, "}));
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"density": -1})"), {"occlusion.density: must be in [0, "}));
+}
+
 TEST(SceneJson, SkinsAndGroomsAreCheckedAgainstEachOther) {
     EXPECT_TRUE(bad(minimal(R"("grooms": [{"procedural": {"count": 5, "length": 1}}])"),
                     {"grooms[0].skin: a procedural groom needs a skin"}));
