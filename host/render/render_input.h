@@ -39,10 +39,10 @@ struct HairMaterial {
 struct OcclusionSettings {
     OcclusionMode mode = OcclusionMode::Volumetric;
     float density = 4.0f; // optical depth of the whole layer at normal incidence (hand-set)
+    bool skin = true;     // gather rays test the skin BVH
     // From the groom instead (render/occlusion_density.h), optical depth times density_scale.
     bool density_auto = false;
     float density_scale = 1.0f;
-    bool skin = true;     // gather rays test the skin BVH
 };
 
 struct Quality {

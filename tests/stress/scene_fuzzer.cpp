@@ -236,8 +236,13 @@ std::unique_ptr<FuzzScene> make_fuzz_scene(uint64_t seed, uint32_t index) {
     const uint32_t dk = d.integer(0, 3);
     o.density = dk == 0 ? 0.0f : dk == 1 ? 1e6f : d.log_uniform(-3.0f, 3.0f);
     o.skin = d.chance(0.7f);
+    // The auto layer (bake and calibration on whatever groom was drawn), scaled 0 to 1e3.
+    o.density_auto = d.chance(0.5f);
+    o.density_scale = d.chance(0.2f) ? 0.0f : d.log_uniform(-3.0f, 3.0f);
     desc << " occlusion=" << (mode == 0 ? "none" : mode == 1 ? "raytraced" : "volumetric")
-         << " density=" << o.density << " skin_occ=" << o.skin;
+         << " density=" << (o.density_auto ? std::string("auto") : std::to_string(o.density))
+         << " scale=" << o.density_scale
+         << " skin_occ=" << o.skin;
 
     // Quality: ray counts from 1 to 1024, cache densities from 0.01 to 1000 px per point; the
     // work (rays times cache points) is capped so that every scene stays a tiny render.
