@@ -28,6 +28,9 @@ SmallFurball small_furball(const char* resolution) {
     scene::Scene sc = scene::default_scene();
     scene::apply_override(sc, "spp", "1");
     scene::apply_override(sc, "resolution", resolution);
+    // The hand-set layer the budgets were sized with: the auto layer skips more rays toward the
+    // skin (calibrated opaque there), so 2048 rays in one dispatch do not always spend it.
+    scene::apply_override(sc, "density", "3");
     return {render::make_render_setup(sc), render::camera_for_frame(sc, sc.camera.first_frame)};
 }
 
