@@ -75,6 +75,8 @@ add_library(furgather_core STATIC
     render/pass_bindings.cpp
     render/hair_upload.cpp
     render/fur_coverage.cpp
+    render/occlusion_density.cpp
+    render/layer_calibration.cpp
     render/visibility_pass.cpp
     render/request_pass.cpp
     render/compact_pass.cpp
