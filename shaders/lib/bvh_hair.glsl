@@ -15,14 +15,15 @@
 //   kBindingHairSegments    uniform texel buffer RGBA32F  (host: GpuBvh::prims)
 //   kBindingHairSegmentIds  uniform texel buffer RG32UI   (host: GpuBvh::ids)
 //
-// Traversal as in bvh_skin.glsl (while-while); a segment's ids are fetched only once its cone
-// is hit.
+// Traversal: lib/bvh_traverse_loop.glsl with the leaf test below; a segment's ids are fetched
+// only once its cone is hit.
 #ifndef FG_BVH_HAIR_GLSL
 #define FG_BVH_HAIR_GLSL
 
 #include "bindings.h"
 #include "bvh_layout.h"
 #include "lib/ray.glsl"
+#include "lib/bvh_traverse.glsl"
 #include "lib/ray_round_cone.glsl"
 
 layout(set = 0, binding = kBindingHairNodes) uniform samplerBuffer fg_hair_nodes;
@@ -49,40 +50,9 @@ bool fg_hair_leaf(vec3 origin, vec3 dir, uint first, uint count, uint ignore_str
 HairHit fg_hair_trace(vec3 origin, vec3 dir, float tmax, uint ignore_strand, bool any) {
     HairHit hit = HairHit(tmax, kBvhNoHit, kBvhNoHit, 0.0);
     vec3 inv = safe_inverse(dir);
-    uint stack_node[kBvhStackSize];
-    float stack_entry[kBvhStackSize];
-    uint sp = 0u;
-    uint node = 0u; // an inner node, a leaf ref or kBvhTraversalDone
-    for (;;) {
-        // While-while, as in bvh_skin.glsl.
-        while ((node & kBvhLeafBit) == 0u) {
-            int base = int(node * kBvhNodeTexels);
-            vec4 l_lo = texelFetch(fg_hair_nodes, base);
-            vec4 l_hi = texelFetch(fg_hair_nodes, base + 1);
-            vec4 r_lo = texelFetch(fg_hair_nodes, base + 2);
-            vec4 r_hi = texelFetch(fg_hair_nodes, base + 3);
-            float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
-            float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
-            uint l = floatBitsToUint(l_lo.w);
-            uint r = floatBitsToUint(r_lo.w);
-            bool l_visit = tl < hit.t, r_visit = tr < hit.t;
-            if (l_visit && r_visit) {
-                bool left_first = tl <= tr;
-                node = left_first ? l : r;
-                stack_node[sp] = left_first ? r : l;
-                if (!any) stack_entry[sp] = left_first ? tr : tl;
-                ++sp;
-            } else if (l_visit || r_visit) {
-                node = l_visit ? l : r;
-            } else {
-                FG_BVH_POP(node, hit.t, any)
-            }
-        }
-        if (node == kBvhTraversalDone) break;
-        if (fg_hair_leaf(origin, dir, fg_leaf_first(node), fg_leaf_count(node), ignore_strand, any, hit)) return hit;
-        FG_BVH_POP(node, hit.t, any)
-        if (node == kBvhTraversalDone) break;
-    }
+#define FG_BVH_NODES fg_hair_nodes
+#define FG_BVH_LEAF(first, count) fg_hair_leaf(origin, dir, first, count, ignore_strand, any, hit)
+#include "lib/bvh_traverse_loop.glsl"
     return hit;
 }
 

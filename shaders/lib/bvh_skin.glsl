@@ -18,16 +18,14 @@
 //   kBindingSkinNodes      uniform texel buffer RGBA32F (host: GpuBvh::nodes)
 //   kBindingSkinTriangles  uniform texel buffer RGBA32F (host: GpuBvh::prims)
 //
-// Traversal: per step one node (4 texels, both child boxes), children visited nearer first with
-// the farther pushed on a local-array stack (as fast as shared memory on lavapipe). Closest-hit
-// queries push its entry distance too, to skip it once a nearer hit is found; any-hit queries
-// need none (a masked scatter and gather fewer per push and pop on lavapipe).
+// Traversal: lib/bvh_traverse_loop.glsl (one loop for both BVHs) with the leaf test below.
 #ifndef FG_BVH_SKIN_GLSL
 #define FG_BVH_SKIN_GLSL
 
 #include "bindings.h"
 #include "bvh_layout.h"
 #include "lib/ray.glsl"
+#include "lib/bvh_traverse.glsl"
 #include "lib/ray_triangle.glsl"
 
 layout(set = 0, binding = kBindingSkinNodes) uniform samplerBuffer fg_skin_nodes;
@@ -59,41 +57,9 @@ SkinHit fg_skin_trace(vec3 origin, vec3 dir, float tmax, bool any, out vec3 poin
     SkinHit hit = SkinHit(tmax, kBvhNoHit, vec2(0.0));
     WatertightRay wr = watertight_setup(origin, dir);
     vec3 inv = safe_inverse(dir);
-    uint stack_node[kBvhStackSize];
-    float stack_entry[kBvhStackSize];
-    uint sp = 0u;
-    uint node = 0u; // an inner node, a leaf ref or kBvhTraversalDone
-    for (;;) {
-        // While-while (Aila and Laine 2009): inner nodes until this ray holds a leaf, so the
-        // lanes of a SIMD group intersect their leaves together.
-        while ((node & kBvhLeafBit) == 0u) {
-            int base = int(node * kBvhNodeTexels);
-            vec4 l_lo = texelFetch(fg_skin_nodes, base);
-            vec4 l_hi = texelFetch(fg_skin_nodes, base + 1);
-            vec4 r_lo = texelFetch(fg_skin_nodes, base + 2);
-            vec4 r_hi = texelFetch(fg_skin_nodes, base + 3);
-            float tl = ray_box_entry(origin, inv, hit.t, l_lo.xyz, l_hi.xyz);
-            float tr = ray_box_entry(origin, inv, hit.t, r_lo.xyz, r_hi.xyz);
-            uint l = floatBitsToUint(l_lo.w);
-            uint r = floatBitsToUint(r_lo.w);
-            bool l_visit = tl < hit.t, r_visit = tr < hit.t;
-            if (l_visit && r_visit) {
-                bool left_first = tl <= tr;
-                node = left_first ? l : r;
-                stack_node[sp] = left_first ? r : l;
-                if (!any) stack_entry[sp] = left_first ? tr : tl;
-                ++sp;
-            } else if (l_visit || r_visit) {
-                node = l_visit ? l : r;
-            } else {
-                FG_BVH_POP(node, hit.t, any)
-            }
-        }
-        if (node == kBvhTraversalDone) break;
-        if (fg_skin_leaf(wr, fg_leaf_first(node), fg_leaf_count(node), any, hit, point)) return hit;
-        FG_BVH_POP(node, hit.t, any)
-        if (node == kBvhTraversalDone) break;
-    }
+#define FG_BVH_NODES fg_skin_nodes
+#define FG_BVH_LEAF(first, count) fg_skin_leaf(wr, first, count, any, hit, point)
+#include "lib/bvh_traverse_loop.glsl"
     return hit;
 }
 

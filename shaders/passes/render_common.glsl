@@ -101,6 +101,13 @@ uint sample_index(uvec2 pixel, uint k) {
     return (pixel.y * frame.resolution.x + pixel.x) * frame.spp + k;
 }
 
+// The inverse of sample_index: the pixel and the sample number k of camera sample `index`.
+void sample_of(uint index, out uvec2 pixel, out uint k) {
+    k = index % frame.spp;
+    uint pixel_index = index / frame.spp;
+    pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+}
+
 // ---- visibility records --------------------------------------------------------------------
 
 uint64_t make_record(float depth, uint primitive) {
@@ -108,6 +115,8 @@ uint64_t make_record(float depth, uint primitive) {
 }
 float record_depth(uvec2 r) { return uintBitsToFloat(r.y); } // r = (low, high) words
 uint record_primitive(uvec2 r) { return r.x; }
+bool primitive_is_hair(uint p) { return p != kPrimitiveNone && (p & kPrimitiveSkinBit) == 0u; }
+bool primitive_is_skin(uint p) { return p != kPrimitiveNone && (p & kPrimitiveSkinBit) != 0u; }
 
 // ---- hair ---------------------------------------------------------------------------------
 
@@ -173,6 +182,15 @@ vec4 segment_sample(ScreenSegment seg, vec2 sample_px) {
     return vec4(mix(seg.t0, seg.t1, tw), d2, radius_px, max(surface, frame.near_depth));
 }
 
+// Where the hair sample at sample_px, whose record holds segment i (its first point), meets
+// that segment: segment_sample's (t, d^2, radius, depth), the same value the raster kept.
+// False (and zero) when the segment lies wholly behind the near plane.
+bool hair_sample_hit(uint i, vec2 sample_px, out vec4 hit) {
+    ScreenSegment seg;
+    bool visible = screen_segment(i, seg);
+    hit = visible ? segment_sample(seg, sample_px) : vec4(0.0);
+    return visible;
+}
 
 // Normalized arc length of a point on segment (i, i + 1) at parameter t.
 float hair_s(uint i, float t) {

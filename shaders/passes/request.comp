@@ -24,13 +24,12 @@ void main() {
     if (index >= push.item_count) return;
     uvec2 record = texelFetch(sample_records, int(index)).xy;
     uint primitive = record_primitive(record);
-    if (primitive == kPrimitiveNone || (primitive & kPrimitiveSkinBit) != 0u) return;
-    uint k = index % frame.spp;
-    uint pixel_index = index / frame.spp;
-    uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
-    ScreenSegment seg;
-    if (!screen_segment(primitive, seg)) return;
-    vec4 hit = segment_sample(seg, sample_position(pixel, k));
+    if (!primitive_is_hair(primitive)) return;
+    uvec2 pixel;
+    uint k;
+    sample_of(index, pixel, k);
+    vec4 hit;
+    if (!hair_sample_hit(primitive, sample_position(pixel, k), hit)) return;
     float s = hair_s(primitive, hit.x);
     StrandCache c = strand_cache_of(texelFetch(point_strand, int(primitive)).x);
     if (c.diffuse_tile == kNoTile) return; // cannot happen for a visible strand; stay safe

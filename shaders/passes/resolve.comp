@@ -65,8 +65,8 @@ void main() {
             continue;
         }
         ++on_hair;
-        ScreenSegment seg;
-        vec4 hit = screen_segment(primitive, seg) ? segment_sample(seg, sp) : vec4(0.0);
+        vec4 hit;
+        hair_sample_hit(primitive, sp, hit);
         uint strand = texelFetch(point_strand, int(primitive)).x;
         StrandCache c = strand_cache_of(strand);
         if (k == centre) {

@@ -27,13 +27,13 @@ void main() {
     uint index = push.first_item + item;
     uvec2 record = texelFetch(sample_records, int(index)).xy;
     uint primitive = record_primitive(record);
-    bool on_skin = primitive != kPrimitiveNone && (primitive & kPrimitiveSkinBit) != 0u;
+    bool on_skin = primitive_is_skin(primitive);
     uint64_t rays = 0ul;
     uint first_ray = push.pass_arg1;
     if (on_skin) {
-        uint k = index % frame.spp;
-        uint pixel_index = index / frame.spp;
-        uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+        uvec2 pixel;
+        uint k;
+        sample_of(index, pixel, k);
         vec3 dir = camera_ray(sample_position(pixel, k));
         vec3 sum = first_ray == 0u ? vec3(0.0) : skin_values[index].rgb;
         shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, first_ray,

@@ -14,9 +14,9 @@ layout(push_constant, scalar) uniform Push { PassPush push; };
 void main() {
     uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
-    uint k = index % frame.spp;
-    uint pixel_index = index / frame.spp;
-    uvec2 pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+    uvec2 pixel;
+    uint k;
+    sample_of(index, pixel, k);
     vec3 dir = camera_ray(sample_position(pixel, k));
     SkinHit hit = skin_closest_hit(frame.eye, dir, kRayInfinity);
     float depth = hit.t * dot(dir, frame.forward);
