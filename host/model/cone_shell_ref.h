@@ -1,5 +1,5 @@
 #pragma once
-// Double-precision reference of the cone-shell lobes (DESIGN.md 1.2, 1.3), written from the
+// Double-precision reference of the cone-shell lobes (docs/model.md 1.2, 1.3), written from the
 // design's formulas; shaders/lib/cone_shell.glsl is the float version the passes run and the
 // tests hold the two together. Canonical hair frame: z = unit tangent T. Conventions (clamping,
 // thin shells as deltas, the two estimators) are those documented in cone_shell.glsl.

@@ -1,5 +1,5 @@
 #pragma once
-// Rotation-minimizing frames along a strand polyline, in double (DESIGN.md 1.1): double
+// Rotation-minimizing frames along a strand polyline, in double (docs/model.md 1.1): double
 // reflection (Wang, Juettler, Zheng, Liu 2008) carried from the root, the first x being the
 // skin's surface tangent projected orthogonal to T. Never cross(T, up) with a fixed up.
 // shaders/lib/frame.glsl is the same algorithm in float.

@@ -1,5 +1,5 @@
 #pragma once
-// Double-precision reference of the Kajiya-Kay lobes (DESIGN.md 1.4), hair frame z = tangent:
+// Double-precision reference of the Kajiya-Kay lobes (docs/model.md 1.4), hair frame z = tangent:
 // diffuse sin theta, specular max(0, cos(theta - (pi - theta(V))))^n, uniform sphere sampling.
 // GLSL: shaders/lib/kajiya_kay.glsl.
 #include <glm/glm.hpp>

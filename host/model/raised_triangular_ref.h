@@ -1,5 +1,5 @@
 #pragma once
-// Double-precision reference of the raised-triangular xi1 distribution (DESIGN.md 1.4):
+// Double-precision reference of the raised-triangular xi1 distribution (docs/model.md 1.4):
 // p(x) = 4/9 (5/2 - |x - 1/2|) on [0, 1], sampled by the sketch's inverse CDF. GLSL:
 // shaders/lib/raised_triangular.glsl.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The per-strand canonical sample sets of shaders/lib/strand_samples.glsl (DESIGN.md 1.6), in
+// The per-strand canonical sample sets of shaders/lib/strand_samples.glsl (docs/model.md 1.6), in
 // C++: the same 32-bit integer arithmetic, so the two produce the same bits (tested). The set
 // is a randomized correlated multi-jittered set: n-rooks in xi1 and xi2 for every n, one sample
 // per cell of an m x k grid (m the largest divisor of n not above sqrt(n)); see the GLSL file.

@@ -1,5 +1,5 @@
 #pragma once
-// Double-precision reference of shaders/lib/volumetric_occlusion.glsl (DESIGN.md 1.5).
+// Double-precision reference of shaders/lib/volumetric_occlusion.glsl (docs/model.md 1.5).
 namespace fg::model {
 
 // Transmittance of the fur layer for a ray leaving normalized height h (clamped to [0, 1]) with

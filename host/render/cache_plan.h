@@ -1,5 +1,5 @@
 #pragma once
-// The per-strand shading cache's shape for one frame (DESIGN.md 1.6): from each strand's
+// The per-strand shading cache's shape for one frame (docs/model.md 1.6): from each strand's
 // screen-space length, its power-of-two levels N (diffuse and specular separately), the blend
 // fraction f between levels N/2 and N, and its tiles of N + 1 entries in one pool. Strands that
 // fall outside the frame get no tile, so no cache point of theirs can ever be gathered.

@@ -1,6 +1,7 @@
 #pragma once
 // The pinhole camera of a frame: the same projection on the host (cache planning, culling) and
-// in the passes (shaders/passes/camera.glsl); FrameUniforms carries it to the GPU.
+// in the passes (camera_ray and project in shaders/passes/render_common.glsl); FrameUniforms
+// carries it to the GPU.
 #include <glm/glm.hpp>
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Where the fur layer lies over the skin. DESIGN.md 1.5 models the fur as a homogeneous layer
+// Where the fur layer lies over the skin. docs/model.md 1.5 models the fur as a homogeneous layer
 // over the skin and leaves open where that layer ends; our reading is that it lies only where
 // strands grow. Skin with no strand rooted near it (the bear's bald muzzle, the mohawk's body)
 // is then not dimmed by fur it does not have.

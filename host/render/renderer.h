@@ -1,6 +1,7 @@
 #pragma once
-// The renderer: uploads a RenderScene once, then renders frames through the six passes of
-// render_layout.h in one command batch each, and reports what every pass cost.
+// The renderer: uploads a RenderScene once, then renders frames through the passes of
+// render_layout.h (nine shaders, over a few command batches: docs/renderer.md), and reports
+// what every pass cost.
 #include "render/passes.h"
 #include "render/render_input.h"
 #include "render_layout.h"

@@ -119,7 +119,7 @@ struct RenderSettings {
     uint32_t specular_rays = 30;
     float diffuse_density = 2;  // pixels of screen length per diffuse cache point
     float specular_density = 2; // ... per specular cache point
-    uint32_t min_points = 2;    // cache points per strand, clamp of n (DESIGN.md 1.6)
+    uint32_t min_points = 2;    // cache points per strand, clamp of n (docs/model.md 1.6)
     uint32_t max_points = 64;
     bool cache = true;
 };

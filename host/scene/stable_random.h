@@ -23,7 +23,7 @@ constexpr uint64_t hash3(uint64_t a, uint64_t b, uint64_t c) {
 // Uniform in [0, 1).
 constexpr double unit_double(uint64_t h) { return static_cast<double>(h >> 11) * 0x1.0p-53; }
 
-// The per-strand seed the renderer's sample sequences start from (DESIGN.md 1.6).
+// The per-strand seed the renderer's sample sequences start from (docs/model.md 1.6).
 constexpr uint32_t strand_seed(uint64_t groom_seed, uint64_t strand) {
     return static_cast<uint32_t>(hash3(groom_seed, strand, 0x5eedu) >> 32);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Per-strand data the renderer derives from the loaded grooms (DESIGN.md 1.1, 1.5, 1.6):
+// Per-strand data the renderer derives from the loaded grooms (docs/model.md 1.1, 1.5, 1.6):
 // - control points, refined where sparse: a strand with fewer than PrepOptions::min_points
 //   points has each segment split into ceil((min_points - 1) / (n - 1)) pieces on a centripetal
 //   Catmull-Rom spline through its points (the originals are kept, so ends stay exact);

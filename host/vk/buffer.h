@@ -60,7 +60,7 @@ private:
 };
 
 // A uniform texel buffer view: texelFetch on a (u|i)samplerBuffer, which lavapipe reads about 7x
-// faster than a storage buffer (DESIGN.md section 3). The whole view must fit
+// faster than a storage buffer (docs/model.md section 3). The whole view must fit
 // maxTexelBufferElements.
 class TexelView {
 public:

@@ -1,4 +1,4 @@
-// The cone-shell lobes (DESIGN.md 1.2, 1.3): direction sampling in the canonical hair frame
+// The cone-shell lobes (docs/model.md 1.2, 1.3): direction sampling in the canonical hair frame
 // (z = unit hair tangent T, root to tip), the shell's solid angle, the diffuse and specular
 // weights, their analytic means, and the specular shell on the view's mirror cone.
 //
@@ -12,7 +12,7 @@
 // - Bounds and weights use the device-independent sin/cos/atan below, accurate to a few ulps
 //   (GLSL's builtins only promise 2^-11 absolute for sin/cos, useless for a 1e-6 rad shell).
 //
-// Estimators (DESIGN.md 1.3: L_lobe = Int w L V dw / Int w dw over the shell). Draw u in [0,1)
+// Estimators (docs/model.md 1.3: L_lobe = Int w L V dw / Int w dw over the shell). Draw u in [0,1)
 // with density p(u) (1 for uniform, raised_triangular.glsl for importance sampling), take
 // w_i = cone_shell_direction(s, u, xi2) and the sample weight
 //     q_i = cone_shell_sample_weight(s, lobe, w_i, p(u)) = w(w_i) / (mean(w) p(u)),
@@ -146,7 +146,7 @@ ConeShell cone_shell_make(float th_min, float th_max) {
 // The angle of w from the tangent (z), in [0, pi], for any non-zero w.
 float cone_shell_theta(vec3 w) { return lobe_atan2_upper(length(w.xy), w.z); }
 
-// The specular shell of DESIGN.md 1.3: centred on the view's mirror cone th = pi - theta(V),
+// The specular shell of docs/model.md 1.3: centred on the view's mirror cone th = pi - theta(V),
 // plus `shift` (radians, the longitudinal shift), half-width `half_width`, clamped to [0, pi]
 // (a clamped shell is narrower and its th_mid moves with the clamp). view_local: the direction
 // to the viewer in the hair frame (any length).

@@ -1,4 +1,4 @@
-// Rotation-minimizing frames along a strand polyline (DESIGN.md 1.1): double reflection (Wang,
+// Rotation-minimizing frames along a strand polyline (docs/model.md 1.1): double reflection (Wang,
 // Juettler, Zheng, Liu 2008), carried from the root, whose first x is the skin's surface tangent
 // projected orthogonal to T. Never cross(T, up) with a fixed up. The host reference is
 // host/model/frame_ref.h (rotation_minimizing_frames), which the renderer uses to build the

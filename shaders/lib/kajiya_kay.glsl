@@ -1,4 +1,4 @@
-// Kajiya-Kay reference lobes (DESIGN.md 1.4), for side-by-side comparison with the cone shell,
+// Kajiya-Kay reference lobes (docs/model.md 1.4), for side-by-side comparison with the cone shell,
 // in the canonical hair frame (z = tangent):
 //   diffuse   sin theta(w) over the full sphere                     (mean over the sphere pi/4)
 //   specular  max(0, cos(theta(w) - th_r))^n, th_r = pi - theta(V)  (the mirror cone of V)

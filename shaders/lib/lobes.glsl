@@ -26,7 +26,7 @@
 struct ConeShellLobe {
     ConeShell shell;
     uint lobe;       // kLobeDiffuse or kLobeSpecular
-    bool importance; // raised-triangular xi1 (DESIGN.md 1.4: on for diffuse, optional specular)
+    bool importance; // raised-triangular xi1 (docs/model.md 1.4: on for diffuse, optional specular)
     float inv_mean;  // 1 / cone_shell_mean_weight
 };
 

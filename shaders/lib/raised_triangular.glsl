@@ -1,4 +1,4 @@
-// Raised-triangular importance sampling of xi1 (DESIGN.md 1.4): density on [0, 1]
+// Raised-triangular importance sampling of xi1 (docs/model.md 1.4): density on [0, 1]
 //     p(x) = 4/9 (5/2 - |x - 1/2|)          (8/9 at the ends, 10/9 in the middle)
 // drawn by the sketch's inverse CDF
 //     x = sqrt((8 + 9 xi) / 2) - 2   for xi <= 1/2,     x = 3 - sqrt((17 - 9 xi) / 2)   above.

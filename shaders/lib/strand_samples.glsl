@@ -1,4 +1,4 @@
-// Per-strand canonical sample sets (DESIGN.md 1.6): every shading point of a strand, in every
+// Per-strand canonical sample sets (docs/model.md 1.6): every shading point of a strand, in every
 // frame, uses the same (xi1, xi2) set, seeded by the strand id and a stream (lobe), rotated into
 // its own frame by the caller. Integer arithmetic only (32-bit, umulExtended for one 24x24-bit
 // product), so every device computes the same bits; host/model/strand_samples_ref.h is the same

@@ -1,4 +1,4 @@
-// Volumetric hair occlusion (DESIGN.md 1.5, after Neulander 2004 with the 2007 projection
+// Volumetric hair occlusion (docs/model.md 1.5, after Neulander 2004 with the 2007 projection
 // refinement): the fur is a homogeneous layer over the skin, from normalized height 0 (skin) to
 // 1 (the layer's top). A ray leaving normalized height h along a direction whose cosine with
 // the occlusion normal N_O is mu crosses the layer above it (mu > 0: a path of (1 - h) / mu

@@ -1,4 +1,4 @@
-// The cone-shell gathers of one hair shading point (DESIGN.md 1.2-1.5): the strand's canonical
+// The cone-shell gathers of one hair shading point (docs/model.md 1.2-1.5): the strand's canonical
 // samples rotated into the point's frame, each ray weighted by its lobe, attenuated by the
 // volumetric hair transmittance, tested against the skin BVH (and the hair BVH in ray-traced
 // mode), and lit by the environment. Self-normalized estimator sum q L V T / sum q: exact in a

@@ -217,7 +217,7 @@ StrandCache strand_cache_of(uint strand) {
 }
 
 // The two entries (level N indices) that bracket s at level N and at level N/2, and the
-// weights: value = (1 - f) * lerp at N/2 + f * lerp at N (DESIGN.md 1.6).
+// weights: value = (1 - f) * lerp at N/2 + f * lerp at N (docs/model.md 1.6).
 struct CacheTaps {
     uint k[4];  // level N (k0, k0 + 1), level N/2 as level-N indices (2 j0, 2 j0 + 2)
     float w[4];

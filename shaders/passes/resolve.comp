@@ -1,6 +1,6 @@
 #version 460
 // Pass 6: resolve. Per pixel, each sample becomes radiance: background from the environment,
-// skin from skin_shade's gathers, hair from the shading cache (two levels blended, DESIGN.md
+// skin from skin_shade's gathers, hair from the shading cache (two levels blended, docs/model.md
 // 1.6) or, in reference mode, from gathers at the sample itself. No ray is traced here. A box
 // filter over the pixel's samples, summed in a fixed order: the image is the same bit for bit
 // on any thread count.

@@ -1,7 +1,7 @@
 // GPU layout of the skin and hair BVHs, byte by byte, for the host packer (host/bvh/bvh_pack.h)
 // and the GLSL traversals (shaders/lib/bvh_skin.glsl, bvh_hair.glsl). Everything is read-only
 // and lives in uniform texel buffers of 16-byte texels (texelFetch), which lavapipe reads about
-// 7x faster than storage buffers (DESIGN.md section 3); integers travel in the float channels
+// 7x faster than storage buffers (docs/model.md section 3); integers travel in the float channels
 // as raw bits (floatBitsToUint). Word counts per traversal step, the cost that bounds lavapipe:
 // a node step fetches 4 texels and tests two boxes, a triangle 3 texels, a segment 2 texels.
 //

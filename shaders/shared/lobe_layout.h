@@ -1,6 +1,6 @@
 // Constants of the hair lobe library (shaders/lib/cone_shell.glsl, raised_triangular.glsl,
 // kajiya_kay.glsl, frame.glsl, strand_samples.glsl) that the host's double-precision reference
-// (host/model/*_ref.h) must share with the GLSL bit for bit. DESIGN.md 1.1-1.4 and 1.6.
+// (host/model/*_ref.h) must share with the GLSL bit for bit. docs/model.md 1.1-1.4 and 1.6.
 #ifndef FG_LOBE_LAYOUT_H
 #define FG_LOBE_LAYOUT_H
 #include "host_device.h"
@@ -19,7 +19,7 @@ FG_CONST uint kLobeSpecular = 1; // w_s = cos(phi) * max(0, 1 - |phi| / h)
 // limit h -> 0 of the normalized lobe integral (see cone_shell.glsl).
 FG_CONST float kConeShellThinHalfWidth = 2.384185791015625e-7f; // 2^-22
 
-// Canonical per-strand sample streams (DESIGN.md 1.6): one set per lobe, so the diffuse and
+// Canonical per-strand sample streams (docs/model.md 1.6): one set per lobe, so the diffuse and
 // specular gathers of a strand are not correlated with each other.
 FG_CONST uint kStrandStreamDiffuse = 0;
 FG_CONST uint kStrandStreamSpecular = 1;

@@ -1,5 +1,7 @@
 // The render pipeline's data layout, shared by the host (host/render/) and the passes
-// (shaders/passes/). Pipeline overview, one dispatch per pass, all in one command batch:
+// (shaders/passes/). Pipeline overview (the nine shaders in order; a pass may take several
+// dispatches, split by rays or by items, and a frame several command batches: the host reads
+// the gather list's length and the pieces list back between them, docs/renderer.md):
 //
 //   host      strand prep (frames, N_O, h_O), per-strand cache levels and tiles (cache_plan)
 //   1 visibility_skin   camera rays vs the skin BVH, closest hit   -> samples (u64 per sample)
@@ -100,7 +102,7 @@ struct FrameUniforms {
     vec3 skin_albedo;
     uint diffuse_entries;      // entries below this are diffuse, the rest specular
     EnvironmentParams environment;
-    // 0: every shading point of a strand uses the strand's canonical samples (DESIGN.md 1.6).
+    // 0: every shading point of a strand uses the strand's canonical samples (docs/model.md 1.6).
     // Otherwise each point draws its own samples, salted per frame: the noisy variant the
     // frame-coherence test and benchmark compare against.
     uint sample_salt;

@@ -1,4 +1,4 @@
-// Cone-shell sampling and weights (DESIGN.md 1.2-1.4): the GLSL (shaders/lib/cone_shell.glsl,
+// Cone-shell sampling and weights (docs/model.md 1.2-1.4): the GLSL (shaders/lib/cone_shell.glsl,
 // run through shaders/tests/lobe_eval.comp on the test device) against the double reference
 // (host/model/cone_shell_ref.h), edge cases, and chi-square tests of the sampled directions.
 #include "lobe_eval_runner.h"

@@ -1,4 +1,4 @@
-// Rotation-minimizing frames (DESIGN.md 1.1): host/model/frame_ref.h in double and
+// Rotation-minimizing frames (docs/model.md 1.1): host/model/frame_ref.h in double and
 // shaders/lib/frame.glsl in float (shaders/tests/frame_eval.comp), on random and adversarial
 // strands: straight along N_O and along each world axis (where cross(T, up) would fail), kinks of
 // 90 and 179 degrees, a hairpin, repeated points, a helix with a known analytic RMF.

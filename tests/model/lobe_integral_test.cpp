@@ -1,4 +1,4 @@
-// Lobe integrals (DESIGN.md 1.3, 1.4): the normalized lobe integral
+// Lobe integrals (docs/model.md 1.3, 1.4): the normalized lobe integral
 //     L_lobe = Int w L dw / Int w dw
 // estimated from GLSL samples (shaders/tests/lobe_eval.comp on the test device), by the unbiased
 // estimator mean(q L) and the self-normalized sum(q L) / sum(q) of cone_shell.glsl, against a

@@ -1,4 +1,4 @@
-// Raised-triangular importance sampling (DESIGN.md 1.4) in C++ double and in GLSL, plus the
+// Raised-triangular importance sampling (docs/model.md 1.4) in C++ double and in GLSL, plus the
 // library's device-independent trig (shaders/lib/cone_shell.glsl) that every bound and weight
 // goes through.
 #include "lobe_test_layout.h"

@@ -1,4 +1,4 @@
-// Per-strand canonical sample sets (DESIGN.md 1.6): shaders/lib/strand_samples.glsl on the test
+// Per-strand canonical sample sets (docs/model.md 1.6): shaders/lib/strand_samples.glsl on the test
 // device against host/model/strand_samples_ref.h bit for bit; the same set for every shading
 // point of a strand, different sets for different strands and streams; the stratification the
 // header promises (n-rooks in xi1 and xi2, one sample per cell of the m x k grid).

@@ -1,4 +1,4 @@
-// The renderer on scenes with a known answer (DESIGN.md 1.3, 1.5): a furnace, the volumetric
+// The renderer on scenes with a known answer (docs/model.md 1.3, 1.5): a furnace, the volumetric
 // slab, and a skin wall hiding half of the environment. Every check reads fully covered hair
 // pixels of a real render through all six passes.
 #include "image/environment.h"

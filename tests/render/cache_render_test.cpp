@@ -1,4 +1,4 @@
-// The per-strand shading cache (DESIGN.md 1.6) through real renders: continuity as the density
+// The per-strand shading cache (docs/model.md 1.6) through real renders: continuity as the density
 // crosses a power of two, population on demand only, and skipping the work a scene lacks.
 #include "image/environment.h"
 #include "render/render_fixture.h"

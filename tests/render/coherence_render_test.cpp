@@ -1,4 +1,4 @@
-// Frame-to-frame coherence (DESIGN.md 1.6): every shading point of a strand uses the strand's
+// Frame-to-frame coherence (docs/model.md 1.6): every shading point of a strand uses the strand's
 // canonical samples, so a static strand's shading barely moves between frames of a slowly
 // moving camera; per-point random rays would flicker at the Monte Carlo noise level.
 #include "image/environment.h"
