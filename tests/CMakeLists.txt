@@ -128,3 +128,19 @@ furgather_embed_shaders(furgather_stress_tests TEST)
 # the first variable and drop TIMEOUT and LABELS.
 add_test(NAME stress COMMAND furgather_stress_tests)
 set_tests_properties(stress PROPERTIES ENVIRONMENT "${FURGATHER_TEST_ENV}" TIMEOUT 600 LABELS stress)
+
+# The host's layers (host/CMakeLists.txt, furgather_layer): every #include within the links its
+# layer declares, no cycle. The fixtures show the check fails on an upward include and a cycle.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(FURGATHER_CHECK_LAYERS "${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py")
+add_test(NAME layers COMMAND Python3::Interpreter "${FURGATHER_CHECK_LAYERS}"
+         "${PROJECT_SOURCE_DIR}/host" "${PROJECT_BINARY_DIR}/host_layers.txt")
+set(expect_upward "low/low.h:3: layer low includes high/.*include graph has a cycle: high -> low -> high")
+set(expect_cycle "the layers' links form a cycle: a -> b -> a")
+foreach(fixture upward cycle)
+    set(dir "${CMAKE_CURRENT_SOURCE_DIR}/layers/fixtures/${fixture}")
+    add_test(NAME layers_fixture_${fixture} COMMAND Python3::Interpreter "${FURGATHER_CHECK_LAYERS}"
+             "${dir}/host" "${dir}/layers.txt")
+    set_tests_properties(layers_fixture_${fixture} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "${expect_${fixture}}")
+endforeach()

@@ -6,7 +6,7 @@
 #include "bvh/triangle_bvh.h"
 #include "scene/default_scene.h"
 #include "scene/scene_json.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,6 +1,6 @@
 #include "cli/render_command.h"
 
-#include "cli/render_flow.h"
+#include "session/render_flow.h"
 #include "cli/render_stats.h"
 #include "core/error.h"
 #include "image/atomic_file.h"
@@ -21,6 +21,12 @@
 #include <unistd.h>
 
 namespace fg::cli {
+
+using session::ModeOptions;
+using session::parse_count;
+using session::prepare_render;
+using session::scene_with_overrides;
+using session::write_frame_files;
 
 const char* const kRenderUsage =
     "usage: furgather render [SCENE.json] [-o OUT.exr] [--preview OUT.png] [options]\n"

@@ -5,7 +5,7 @@
 #include "render/render_input.h"
 #include "scene/mesh.h"
 #include "scene/scene.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <memory>
 

@@ -1,6 +1,6 @@
 #include "viewer/view_command.h"
 
-#include "cli/render_flow.h"
+#include "session/render_flow.h"
 #include "core/error.h"
 #include "scene/overrides.h"
 
@@ -63,16 +63,16 @@ int view_command(const std::vector<std::string>& args, std::FILE* out, std::FILE
         const std::string& a = args[i];
         if (a == "--validation") o.validation = true;
         else if (a == "--reference") o.mode.reference = true;
-        else if (a == "--reference-rays") o.mode.reference_rays = cli::parse_count(a, value(i), 1, 65536);
-        else if (a == "--skin-rays") o.mode.skin_rays = cli::parse_count(a, value(i), 0, 65536);
+        else if (a == "--reference-rays") o.mode.reference_rays = session::parse_count(a, value(i), 1, 65536);
+        else if (a == "--skin-rays") o.mode.skin_rays = session::parse_count(a, value(i), 0, 65536);
         else if (a == "--screenshot") o.screenshot = value(i);
         else if (a == "--script") o.script = value(i);
         else if (a == "--size") {
             const std::string& v = value(i);
             const auto x = v.find('x');
             if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
-            o.width = cli::parse_count("--size", v.substr(0, x), 1, 8192);
-            o.height = cli::parse_count("--size", v.substr(x + 1), 1, 8192);
+            o.width = session::parse_count("--size", v.substr(0, x), 1, 8192);
+            o.height = session::parse_count("--size", v.substr(x + 1), 1, 8192);
         } else if (a.starts_with("--")) {
             const std::string key = a.substr(2);
             bool known = false;

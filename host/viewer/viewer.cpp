@@ -96,7 +96,7 @@ private:
 
 Viewer::Viewer(const ViewOptions& options, std::FILE* out, std::FILE* err)
     : options_(options), out_(out), err_(err),
-      scene_(cli::scene_with_overrides(options.scene, options.overrides)),
+      scene_(session::scene_with_overrides(options.scene, options.overrides)),
       camera_(render::camera_for_frame(scene_, scene_.camera.first_frame)) {
     if (options.script) script_ = load_script(*options.script);
     uint32_t width = options.width, height = options.height;
@@ -109,7 +109,7 @@ Viewer::Viewer(const ViewOptions& options, std::FILE* out, std::FILE* err)
     // The display first: without one the viewer fails in milliseconds, before loading assets.
     window_ = std::make_unique<GlfwWindow>(width, height, "furgather view");
     std::fprintf(err_, "furgather: loading and preparing the scene\n");
-    setup_ = cli::prepare_render(scene_, options.mode, err_);
+    setup_ = session::prepare_render(scene_, options.mode, err_);
 
     vk::ContextOptions co;
     co.validation = options.validation;
@@ -186,7 +186,7 @@ void Viewer::take_screenshot() {
     ++screenshots_;
     const std::string base = options_.screenshot.string() + "-" + std::to_string(screenshots_);
     const std::filesystem::path exr = base + ".exr", png = base + ".png";
-    cli::write_frame_files(shown_, exr, png, scene_, setup_->quality, options_.mode, *ctx_,
+    session::write_frame_files(shown_, exr, png, scene_, setup_->quality, options_.mode, *ctx_,
                            scene_.camera.first_frame, err_);
     std::fprintf(err_, "furgather: wrote %s and %s; the scene JSON of this view follows on stdout\n",
                  exr.c_str(), png.c_str());
@@ -264,7 +264,7 @@ void Viewer::run() {
         if (pending & kHelp) std::fputs(kViewKeys, err_);
         if (pending & kResetCamera) camera_.reset();
         if (pending & kSettings) {
-            cli::apply_settings(scene_, options_.mode, *setup_);
+            session::apply_settings(scene_, options_.mode, *setup_);
             FG_VK_CHECK(vkDeviceWaitIdle(ctx_->device()));
             renderers_.clear();
             levels_ = levels_of(setup_->quality);

@@ -4,7 +4,7 @@
 // view_controls.h. Each camera or setting change restarts at a cheap level (spp 1, at most 4
 // rays a lobe, half resolution shown enlarged), then spp 1 at the full ray counts, then the
 // settings themselves; one renderer per level is kept until a setting changes.
-#include "cli/render_flow.h"
+#include "session/render_flow.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -19,7 +19,7 @@ namespace fg::viewer {
 struct ViewOptions {
     std::optional<std::filesystem::path> scene; // nullopt: the built-in furball
     std::vector<std::pair<std::string, std::string>> overrides;
-    cli::ModeOptions mode;
+    session::ModeOptions mode;
     bool validation = false;
     uint32_t width = 0, height = 0; // 0: the scene's resolution scaled to fit 640 x 480
     std::filesystem::path screenshot = "furgather-view"; // BASE-N.exr and BASE-N.png

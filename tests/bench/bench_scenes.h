@@ -3,7 +3,7 @@
 // with Embree), generated the same way from fixed seeds so the two see identical work.
 #include "scene/groom.h"
 #include "scene/mesh.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <glm/glm.hpp>
 

@@ -1,7 +1,7 @@
 #include "render/render_fixture.h"
 
 #include "bvh/triangle_bvh.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 #include "scene/procedural_groom.h"
 #include "scene/procedural_skin.h"
 #include "scene/stable_random.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "render/scene_to_render.h"
 #include "scene/groom_builder.h"
 #include "scene/procedural_skin.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
-// furgather: the command-line entry point. Each subcommand lives in its own file under cli/;
-// this file only routes and turns exceptions into exit codes (core/error.h).
+// furgather: the command-line entry point (the app layer, the only one above cli/ and viewer/).
+// Each subcommand lives in its own file under cli/ (view: viewer/); this file only routes and
+// turns exceptions into exit codes (core/error.h).
 #include "cli/devices_command.h"
 #include "cli/diff_command.h"
 #include "cli/inspect_command.h"

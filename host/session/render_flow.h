@@ -1,7 +1,8 @@
 #pragma once
 // The steps `furgather render` and `furgather view` share, so that the viewer shows what a batch
 // render of the same settings writes: the scene with its command-line overrides, the render
-// setup with the mode options, and the files of one rendered frame.
+// setup with the mode options, and the files of one rendered frame. The session layer: cli/ and
+// viewer/ both use it, neither uses the other.
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
 #include "scene/scene.h"
@@ -19,7 +20,7 @@ namespace fg::vk {
 class Context;
 }
 
-namespace fg::cli {
+namespace fg::session {
 
 // The integer value of option `flag`, in [lo, hi]; a UsageError naming the flag otherwise.
 uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi);
@@ -51,4 +52,4 @@ void write_frame_files(const render::Frame& frame, const std::filesystem::path& 
                        const render::Quality& quality, const ModeOptions& mode,
                        const vk::Context& ctx, int frame_number, std::FILE* err);
 
-} // namespace fg::cli
+} // namespace fg::session

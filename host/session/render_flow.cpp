@@ -1,4 +1,4 @@
-#include "cli/render_flow.h"
+#include "session/render_flow.h"
 
 #include "core/error.h"
 #include "image/exr_writer.h"
@@ -12,7 +12,7 @@
 
 #include <charconv>
 
-namespace fg::cli {
+namespace fg::session {
 namespace {
 
 image::ExrAttributes attributes_of(const scene::Scene& sc, const render::Quality& q,
@@ -92,4 +92,4 @@ void write_frame_files(const render::Frame& frame, const std::filesystem::path& 
     if (png) image::write_png(*png, img);
 }
 
-} // namespace fg::cli
+} // namespace fg::session

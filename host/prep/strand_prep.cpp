@@ -1,4 +1,4 @@
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include "bvh/closest_point.h"
 #include "bvh/triangle_bvh.h"

@@ -10,6 +10,8 @@
 // - h_O = dot(P - P_root, N_O) / layer thickness per point; the thickness is the scene's, or the
 //   95th percentile over strands of the greatest height a strand reaches along N_O;
 // - the strand's length and its sample seed (strand_seed(groom seed, strand index)).
+// Its own layer (prep/, above scene and bvh: it needs the skin BVH's closest points and the
+// model's frames); its types stay in namespace scene, being the scene's strands made ready.
 #include "scene/groom.h"
 #include "scene/mesh.h"
 #include "scene/scene.h"
