@@ -1,5 +1,6 @@
 #include "bvh/gpu_bvh.h"
 
+#include "bindings.h"
 #include "bvh/bvh_pack.h"
 
 #include <span>
@@ -20,18 +21,20 @@ void make_texels(vk::Context& ctx, const std::vector<T>& data, VkFormat format, 
 
 GpuBvh upload_skin_bvh(vk::Context& ctx, const Bvh& bvh, const scene::Mesh& mesh, const std::string& name) {
     GpuBvh g;
-    make_texels(ctx, pack_nodes(bvh), VK_FORMAT_R32G32B32A32_SFLOAT, name + " nodes", g.node_buffer, g.nodes);
-    make_texels(ctx, pack_triangles(bvh, mesh), VK_FORMAT_R32G32B32A32_SFLOAT, name + " triangles",
+    make_texels(ctx, pack_nodes(bvh), gpu::texel_format(gpu::kBindingSkinNodes), name + " nodes",
+                g.node_buffer, g.nodes);
+    make_texels(ctx, pack_triangles(bvh, mesh), gpu::texel_format(gpu::kBindingSkinTriangles), name + " triangles",
                 g.prim_buffer, g.prims);
     return g;
 }
 
 GpuBvh upload_hair_bvh(vk::Context& ctx, const Bvh& bvh, const scene::Groom& groom, const std::string& name) {
     GpuBvh g;
-    make_texels(ctx, pack_nodes(bvh), VK_FORMAT_R32G32B32A32_SFLOAT, name + " nodes", g.node_buffer, g.nodes);
-    make_texels(ctx, pack_segments(bvh, groom), VK_FORMAT_R32G32B32A32_SFLOAT, name + " segments",
+    make_texels(ctx, pack_nodes(bvh), gpu::texel_format(gpu::kBindingHairNodes), name + " nodes",
+                g.node_buffer, g.nodes);
+    make_texels(ctx, pack_segments(bvh, groom), gpu::texel_format(gpu::kBindingHairSegments), name + " segments",
                 g.prim_buffer, g.prims);
-    make_texels(ctx, pack_segment_ids(bvh, groom), VK_FORMAT_R32G32_UINT, name + " segment ids",
+    make_texels(ctx, pack_segment_ids(bvh, groom), gpu::texel_format(gpu::kBindingHairSegmentIds), name + " segment ids",
                 g.id_buffer, g.ids);
     return g;
 }

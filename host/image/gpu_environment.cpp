@@ -1,5 +1,6 @@
 #include "image/gpu_environment.h"
 
+#include "bindings.h"
 #include "vk/context.h"
 
 #include <cmath>
@@ -37,7 +38,8 @@ GpuEnvironment::GpuEnvironment(vk::Context& ctx, const Environment& env)
     buffer_ = vk::Buffer(ctx, texels * sizeof(glm::vec4), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                          vk::MemoryUse::Device, "environment map " + env.source);
     buffer_.upload(map ? env.texels.data() : &dummy, texels * sizeof(glm::vec4));
-    view_ = vk::TexelView(ctx, buffer_, VK_FORMAT_R32G32B32A32_SFLOAT, "environment map view");
+    view_ = vk::TexelView(ctx, buffer_, gpu::texel_format(gpu::kBindingEnvironmentMap),
+                          "environment map view");
 }
 
 } // namespace fg::image

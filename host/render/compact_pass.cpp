@@ -6,7 +6,7 @@ namespace fg::render {
 
 CompactPass::CompactPass(vk::Context& ctx)
     : compact_(ctx, "compact", "compact",
-               {storage(gpu::kBindingRequests), storage(gpu::kBindingGatherList)}, {},
+               {binding(gpu::kBindingRequests), binding(gpu::kBindingGatherList)}, {},
                uint32_t(sizeof(gpu::PassPush))) {}
 
 void CompactPass::bind(const ResourceTable& table) { compact_.bind(table); }

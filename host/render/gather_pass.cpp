@@ -8,10 +8,10 @@ GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "gather", "gather",
             [&] {
                 auto b = gathering_bindings();
-                b.push_back(texel(gpu::kBindingEntryOwner));
-                b.push_back(storage(gpu::kBindingGatherList));
-                b.push_back(storage(gpu::kBindingCacheValues));
-                b.push_back(storage(gpu::kBindingCounters));
+                b.push_back(binding(gpu::kBindingEntryOwner));
+                b.push_back(binding(gpu::kBindingGatherList));
+                b.push_back(binding(gpu::kBindingCacheValues));
+                b.push_back(binding(gpu::kBindingCounters));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

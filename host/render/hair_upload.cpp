@@ -1,5 +1,6 @@
 // upload_hair (scene_upload.h): HairArrays -> the per-point and per-strand texel buffers.
 #include "render/scene_upload.h"
+#include "bindings.h"
 #include "render_layout.h"
 #include "scene/groom.h"
 #include "scene/mesh.h"
@@ -8,17 +9,17 @@ namespace fg::render {
 
 std::vector<BoundTexels> upload_hair(vk::Context& ctx, const HairArrays& h) {
     std::vector<BoundTexels> out;
-    auto add = [&](uint32_t binding, const auto& v, VkFormat format, const char* name) {
+    auto add = [&](uint32_t binding, const auto& v, const char* name) {
         using T = typename std::decay_t<decltype(v)>::value_type;
-        out.push_back({binding, vk::TexelBuffer::create(ctx, std::span<const T>(v), format, name)});
+        out.push_back({binding, vk::TexelBuffer::create(ctx, std::span<const T>(v),
+                                                        gpu::texel_format(binding), name)});
     };
-    add(gpu::kBindingHairPoints, h.points, VK_FORMAT_R32G32B32A32_SFLOAT, "hair points");
-    add(gpu::kBindingHairFrames, h.frames, VK_FORMAT_R32G32B32A32_SFLOAT, "hair frames");
-    add(gpu::kBindingHairTangents, h.tangents, VK_FORMAT_R32G32B32A32_SFLOAT, "hair tangents");
-    add(gpu::kBindingPointStrand, h.point_strand, VK_FORMAT_R32_UINT, "point strand");
-    add(gpu::kBindingStrands, h.strands, VK_FORMAT_R32G32B32A32_UINT, "strands");
-    add(gpu::kBindingStrandNormals, h.strand_normals, VK_FORMAT_R32G32B32A32_SFLOAT,
-        "strand normals");
+    add(gpu::kBindingHairPoints, h.points, "hair points");
+    add(gpu::kBindingHairFrames, h.frames, "hair frames");
+    add(gpu::kBindingHairTangents, h.tangents, "hair tangents");
+    add(gpu::kBindingPointStrand, h.point_strand, "point strand");
+    add(gpu::kBindingStrands, h.strands, "strands");
+    add(gpu::kBindingStrandNormals, h.strand_normals, "strand normals");
     return out;
 }
 
@@ -43,7 +44,7 @@ vk::TexelBuffer upload_skin_normals(vk::Context& ctx, const scene::Mesh& skin,
         texels.emplace_back(ng, 0.0f);
     }
     return vk::TexelBuffer::create(ctx, std::span<const glm::vec4>(texels),
-                                   VK_FORMAT_R32G32B32A32_SFLOAT, "skin normals");
+                                   gpu::texel_format(gpu::kBindingSkinNormals), "skin normals");
 }
 
 scene::Groom groom_of(const HairArrays& hair) {

@@ -1,6 +1,7 @@
 #pragma once
 // A render pass on the host: its compute pipeline (specialized for the scene) and its
 // descriptor set, rebound from the ResourceTable whenever the frame's buffers change.
+#include "bindings.h"
 #include "render/resource_table.h"
 #include "render_layout.h"
 #include "vk/pipeline.h"
@@ -37,10 +38,8 @@ private:
     std::unique_ptr<vk::DescriptorSet> set_;
 };
 
-// Shorthands for binding lists.
-inline vk::Binding texel(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}; }
-inline vk::Binding storage(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}; }
-inline vk::Binding uniform(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}; }
+// A pass's binding `index` (gpu::kBinding*), its descriptor type from the list in bindings.h.
+inline vk::Binding binding(uint32_t index) { return {index, gpu::descriptor_type(index)}; }
 
 // A multiplier coprime with `groups` near groups * 0.618, for interleaved_group() in the
 // passes: consecutive workgroups (one lavapipe thread's share) land far apart in the data.

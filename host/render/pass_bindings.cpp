@@ -1,28 +1,27 @@
 // Binding lists shared by several passes (passes.h).
 #include "bindings.h"
-#include "environment_bindings.h"
 #include "render/passes.h"
 
 namespace fg::render {
 
 std::vector<vk::Binding> hair_bindings() {
-    return {uniform(gpu::kBindingFrame),          texel(gpu::kBindingHairPoints),
-            texel(gpu::kBindingHairFrames),       texel(gpu::kBindingHairTangents),
-            texel(gpu::kBindingPointStrand),      texel(gpu::kBindingStrands),
-            texel(gpu::kBindingStrandNormals),    texel(gpu::kBindingStrandCache)};
+    return {binding(gpu::kBindingFrame),          binding(gpu::kBindingHairPoints),
+            binding(gpu::kBindingHairFrames),       binding(gpu::kBindingHairTangents),
+            binding(gpu::kBindingPointStrand),      binding(gpu::kBindingStrands),
+            binding(gpu::kBindingStrandNormals),    binding(gpu::kBindingStrandCache)};
 }
 
 std::vector<vk::Binding> skin_bindings() {
-    return {texel(gpu::kBindingSkinNodes), texel(gpu::kBindingSkinTriangles),
-            texel(gpu::kBindingSkinNormals)};
+    return {binding(gpu::kBindingSkinNodes), binding(gpu::kBindingSkinTriangles),
+            binding(gpu::kBindingSkinNormals)};
 }
 
 std::vector<vk::Binding> hair_bvh_bindings() {
-    return {texel(gpu::kBindingHairNodes), texel(gpu::kBindingHairSegments),
-            texel(gpu::kBindingHairSegmentIds)};
+    return {binding(gpu::kBindingHairNodes), binding(gpu::kBindingHairSegments),
+            binding(gpu::kBindingHairSegmentIds)};
 }
 
-std::vector<vk::Binding> environment_bindings() { return {texel(gpu::kBindingEnvironmentMap)}; }
+std::vector<vk::Binding> environment_bindings() { return {binding(gpu::kBindingEnvironmentMap)}; }
 
 std::vector<vk::Binding> gathering_bindings() {
     auto b = hair_bindings();

@@ -8,9 +8,9 @@ ReferencePass::ReferencePass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "reference gather", "reference_gather",
             [] {
                 auto b = gathering_bindings();
-                b.push_back(texel(gpu::kBindingSamplesTexel));
-                b.push_back(storage(gpu::kBindingReferenceValues));
-                b.push_back(storage(gpu::kBindingCounters));
+                b.push_back(binding(gpu::kBindingSamplesTexel));
+                b.push_back(binding(gpu::kBindingReferenceValues));
+                b.push_back(binding(gpu::kBindingCounters));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

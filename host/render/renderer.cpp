@@ -5,7 +5,6 @@
 #include "bvh/gpu_bvh.h"
 #include "bvh/segment_bvh.h"
 #include "bvh/triangle_bvh.h"
-#include "environment_bindings.h"
 #include "image/gpu_environment.h"
 #include "render/fur_coverage.h"
 #include "render/scene_upload.h"
@@ -86,8 +85,8 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     st.hair = upload_hair(ctx, *scene_.hair);
     for (const BoundTexels& t : st.hair) table_.set(t.binding, t.texels.view);
     // Every pass that can trace declares both BVHs; a scene without one binds a dummy texel.
-    st.dummy_rgba = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32B32A32_SFLOAT, "no BVH");
-    st.dummy_rg = vk::TexelBuffer::create(ctx, nullptr, 0, VK_FORMAT_R32G32_UINT, "no BVH ids");
+    st.dummy_rgba = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingSkinNodes), "no BVH");
+    st.dummy_rg = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingHairSegmentIds), "no BVH ids");
     for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
                        gpu::kBindingHairNodes, gpu::kBindingHairSegments})
         table_.set(b, st.dummy_rgba.view);
@@ -190,7 +189,8 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                                 vk::MemoryUse::Device, "frame uniforms");
     if (samples > f.samples) {
         f.samples_buffer = {};
-        f.samples_buffer = vk::TexelBuffer::allocate(ctx_, uint64_t(samples) * 8, VK_FORMAT_R32G32_UINT,
+        f.samples_buffer = vk::TexelBuffer::allocate(ctx_, uint64_t(samples) * 8,
+                                                     gpu::texel_format(gpu::kBindingSamplesTexel),
                                                      "visibility samples", storage);
         f.samples = samples;
     }
@@ -211,7 +211,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                                    vk::MemoryUse::Device, "gather list");
         f.cache_values = {};
         f.cache_values = vk::TexelBuffer::allocate(ctx_, uint64_t(entries) * 16,
-                                                   VK_FORMAT_R32G32B32A32_SFLOAT, "cache values", storage);
+                                                   gpu::texel_format(gpu::kBindingCacheTexel), "cache values", storage);
         f.entries = entries;
     }
     // Reference mode's per-sample values; a one-texel stand-in otherwise (the resolve binds it).
@@ -219,7 +219,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
     if (ref_samples > f.reference_samples) {
         f.reference_values = {};
         f.reference_values = vk::TexelBuffer::allocate(ctx_, uint64_t(ref_samples) * 32,
-                                                       VK_FORMAT_R32G32B32A32_SFLOAT,
+                                                       gpu::texel_format(gpu::kBindingReferenceTexel),
                                                        "reference values", storage);
         f.reference_samples = ref_samples;
     }
@@ -228,7 +228,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
     if (skin_samples > f.skin_samples) {
         f.skin_values = {};
         f.skin_values = vk::TexelBuffer::allocate(ctx_, uint64_t(skin_samples) * 16,
-                                                  VK_FORMAT_R32G32B32A32_SFLOAT, "skin values",
+                                                  gpu::texel_format(gpu::kBindingSkinTexel), "skin values",
                                                   storage);
         f.skin_samples = skin_samples;
     }
@@ -310,9 +310,9 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     if (quality_.random_rays_per_frame && u.sample_salt == 0u) u.sample_salt = 1u;
     f.uniforms.upload(&u, sizeof(u));
     f.strand_cache = vk::TexelBuffer::create(ctx_, std::span<const gpu::StrandCacheTexel>(plan.strands),
-                                             VK_FORMAT_R32G32B32A32_UINT, "strand cache");
+                                             gpu::texel_format(gpu::kBindingStrandCache), "strand cache");
     f.entry_owner = vk::TexelBuffer::create(ctx_, std::span<const uint32_t>(plan.entry_owner),
-                                            VK_FORMAT_R32_UINT, "cache entry owner");
+                                            gpu::texel_format(gpu::kBindingEntryOwner), "cache entry owner");
 
     table_.set(gpu::kBindingFrame, f.uniforms);
     table_.set(gpu::kBindingStrandCache, f.strand_cache.view);

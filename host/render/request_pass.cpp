@@ -8,8 +8,8 @@ RequestPass::RequestPass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "request", "request",
             [] {
                 auto b = hair_bindings();
-                b.push_back(texel(gpu::kBindingSamplesTexel));
-                b.push_back(storage(gpu::kBindingRequests));
+                b.push_back(binding(gpu::kBindingSamplesTexel));
+                b.push_back(binding(gpu::kBindingRequests));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

@@ -10,12 +10,12 @@ ResolvePass::ResolvePass(vk::Context& ctx, const Specialization& spec)
                 // Traces nothing: hair and the environment, no BVH.
                 auto b = hair_bindings();
                 for (auto e : environment_bindings()) b.push_back(e);
-                b.push_back(texel(gpu::kBindingSamplesTexel));
-                b.push_back(texel(gpu::kBindingCacheTexel));
-                b.push_back(texel(gpu::kBindingReferenceTexel));
-                b.push_back(texel(gpu::kBindingSkinTexel));
-                b.push_back(storage(gpu::kBindingPixels));
-                b.push_back(storage(gpu::kBindingCounters));
+                b.push_back(binding(gpu::kBindingSamplesTexel));
+                b.push_back(binding(gpu::kBindingCacheTexel));
+                b.push_back(binding(gpu::kBindingReferenceTexel));
+                b.push_back(binding(gpu::kBindingSkinTexel));
+                b.push_back(binding(gpu::kBindingPixels));
+                b.push_back(binding(gpu::kBindingCounters));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

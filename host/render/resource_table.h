@@ -1,7 +1,7 @@
 #pragma once
 // Binding index -> the buffer or texel view bound there, for every render pass. Passes list the
 // bindings they declare; the table fills their descriptor sets, so a binding number is written
-// once (render_layout.h / bindings.h) and resolved in one place.
+// once (bindings.h) and resolved in one place.
 #include "vk/buffer.h"
 #include "vk/pipeline.h"
 
@@ -12,8 +12,11 @@ namespace fg::render {
 
 class ResourceTable {
 public:
-    void set(uint32_t binding, const vk::Buffer& buffer) { table_[binding] = &buffer; }
-    void set(uint32_t binding, const vk::TexelView& view) { table_[binding] = &view; }
+    // Each checks the resource against the binding's entry in bindings.h (a buffer for a
+    // storage or uniform binding, a texel view of the listed format for a texel one) and
+    // throws std::logic_error naming the binding otherwise.
+    void set(uint32_t binding, const vk::Buffer& buffer);
+    void set(uint32_t binding, const vk::TexelView& view);
     // Writes every binding of the set's pipeline; throws naming a missing one.
     void bind_all(vk::DescriptorSet& set) const;
 

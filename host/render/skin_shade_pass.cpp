@@ -8,9 +8,9 @@ SkinShadePass::SkinShadePass(vk::Context& ctx, const Specialization& spec)
     : pass_(ctx, "skin shade", "skin_shade",
             [] {
                 auto b = gathering_bindings();
-                b.push_back(texel(gpu::kBindingSamplesTexel));
-                b.push_back(storage(gpu::kBindingSkinValues));
-                b.push_back(storage(gpu::kBindingCounters));
+                b.push_back(binding(gpu::kBindingSamplesTexel));
+                b.push_back(binding(gpu::kBindingSkinValues));
+                b.push_back(binding(gpu::kBindingCounters));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

@@ -17,21 +17,21 @@ VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, boo
     if (has_skin) {
         auto b = hair_bindings();
         for (auto x : skin_bindings()) b.push_back(x);
-        b.push_back(storage(gpu::kBindingSamples));
+        b.push_back(binding(gpu::kBindingSamples));
         skin_ = std::make_unique<Pass>(ctx, "visibility (skin)", "visibility_skin", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
         auto tb = hair_bindings();
-        tb.push_back(texel(gpu::kBindingSamplesTexel));
-        tb.push_back(storage(gpu::kBindingSkinTiles));
+        tb.push_back(binding(gpu::kBindingSamplesTexel));
+        tb.push_back(binding(gpu::kBindingSkinTiles));
         tiles_ = std::make_unique<Pass>(ctx, "skin tiles", "skin_tiles", tb, spec,
                                         uint32_t(sizeof(gpu::PassPush)));
     }
     if (has_hair) {
         auto b = hair_bindings();
-        b.push_back(storage(gpu::kBindingSamples));
-        b.push_back(storage(gpu::kBindingSkinTiles));
-        b.push_back(storage(gpu::kBindingCounters));
-        b.push_back(storage(gpu::kBindingBigSegments));
+        b.push_back(binding(gpu::kBindingSamples));
+        b.push_back(binding(gpu::kBindingSkinTiles));
+        b.push_back(binding(gpu::kBindingCounters));
+        b.push_back(binding(gpu::kBindingBigSegments));
         hair_ = std::make_unique<Pass>(ctx, "visibility (hair)", "visibility_hair", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
     }

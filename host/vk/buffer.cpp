@@ -155,7 +155,7 @@ uint32_t texel_size(VkFormat format) {
 }
 
 TexelView::TexelView(Context& ctx, const Buffer& buffer, VkFormat format, const std::string& name)
-    : ctx_(&ctx) {
+    : ctx_(&ctx), format_(format) {
     const uint64_t texels = buffer.size() / texel_size(format);
     if (texels > ctx.info().limits.maxTexelBufferElements)
         throw DeviceError("texel buffer '" + name + "' holds " + std::to_string(texels) +
@@ -175,13 +175,15 @@ TexelView::~TexelView() {
 }
 
 TexelView::TexelView(TexelView&& o) noexcept
-    : ctx_(std::exchange(o.ctx_, nullptr)), view_(std::exchange(o.view_, VK_NULL_HANDLE)) {}
+    : ctx_(std::exchange(o.ctx_, nullptr)), view_(std::exchange(o.view_, VK_NULL_HANDLE)),
+      format_(std::exchange(o.format_, VK_FORMAT_UNDEFINED)) {}
 
 TexelView& TexelView::operator=(TexelView&& o) noexcept {
     if (this == &o) return *this;
     if (ctx_ && view_) vkDestroyBufferView(ctx_->device(), view_, nullptr);
     ctx_ = std::exchange(o.ctx_, nullptr);
     view_ = std::exchange(o.view_, VK_NULL_HANDLE);
+    format_ = std::exchange(o.format_, VK_FORMAT_UNDEFINED);
     return *this;
 }
 

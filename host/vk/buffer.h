@@ -72,10 +72,12 @@ public:
     TexelView(const TexelView&) = delete;
     TexelView& operator=(const TexelView&) = delete;
     VkBufferView handle() const { return view_; }
+    VkFormat format() const { return format_; }
 
 private:
     Context* ctx_ = nullptr;
     VkBufferView view_ = VK_NULL_HANDLE;
+    VkFormat format_ = VK_FORMAT_UNDEFINED;
 };
 
 // A read-mostly array behind a uniform texel buffer view: the common case for scene data.

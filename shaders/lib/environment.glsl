@@ -10,7 +10,7 @@
 //                          a scene does not use compile away
 #ifndef FG_ENVIRONMENT_GLSL
 #define FG_ENVIRONMENT_GLSL
-#include "environment_bindings.h"
+#include "bindings.h"
 #include "environment_layout.h"
 
 layout(set = 0, binding = kBindingEnvironmentMap) uniform samplerBuffer fg_environment_map;

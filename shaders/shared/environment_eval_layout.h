@@ -2,7 +2,7 @@
 // list of directions, compared on the host with its C++ reference.
 #ifndef FG_ENVIRONMENT_EVAL_LAYOUT_H
 #define FG_ENVIRONMENT_EVAL_LAYOUT_H
-#include "environment_bindings.h"
+#include "bindings.h"
 #include "environment_layout.h"
 
 FG_BEGIN_NAMESPACE

@@ -1,7 +1,7 @@
 // The lighting environment as the passes see it (shaders/lib/environment.glsl), built on the
 // host by fg::image::environment_params (host/image/gpu_environment.h). The lat-long map itself
 // is a uniform texel buffer of RGBA32F texels, row-major, row 0 at the zenith, bound at
-// kBindingEnvironmentMap (environment_bindings.h); a 1x1 dummy when there is no map.
+// kBindingEnvironmentMap (bindings.h); a 1x1 dummy when there is no map.
 //
 // Direction convention (y up): for a unit direction d, rotated into the map's frame first,
 //   u = 0.5 + atan(d.x, -d.z) / (2 pi)      (u = 0.5 looks along -z, u grows toward +x)

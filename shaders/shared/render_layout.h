@@ -19,6 +19,7 @@
 // ties by primitive id: the result does not depend on the order threads run in.
 #ifndef FG_RENDER_LAYOUT_H
 #define FG_RENDER_LAYOUT_H
+#include "bindings.h"
 #include "environment_layout.h"
 #include "host_device.h"
 
@@ -33,25 +34,7 @@ FG_CONST uint kPrimitiveNone = 0xffffffffu;    // with depth bits 0xffffffff: no
 // Cache entries of a culled strand (off screen, or no sample needs it).
 FG_CONST uint kNoTile = 0xffffffffu;
 
-// Bindings of the render passes (set 0). One table for every pass; a pass declares the subset
-// it uses. The BVH and environment bindings live in bindings.h beside this file.
-FG_CONST uint kBindingFrame = 16;          // uniform FrameUniforms
-FG_CONST uint kBindingHairPoints = 17;     // texel RGBA32F per point: P.xyz, radius
-FG_CONST uint kBindingHairFrames = 18;     // texel RGBA32F per point: frame x.xyz, s
-FG_CONST uint kBindingHairTangents = 19;   // texel RGBA32F per point: tangent.xyz, h_O
-FG_CONST uint kBindingPointStrand = 20;    // texel R32UI per point: its strand
-FG_CONST uint kBindingStrands = 21;        // texel RGBA32UI per strand: first point, count, seed, 0
-FG_CONST uint kBindingStrandNormals = 22;  // texel RGBA32F per strand: N_O.xyz, length
-FG_CONST uint kBindingStrandCache = 23;    // texel RGBA32UI per strand: StrandCacheTexel
-FG_CONST uint kBindingEntryOwner = 24;     // texel R32UI per cache entry: its strand
-FG_CONST uint kBindingSamples = 25;        // storage uint64 per sample: visibility record
-FG_CONST uint kBindingSamplesTexel = 26;   // the same buffer as texel RG32UI (fast reads)
-FG_CONST uint kBindingRequests = 27;       // storage uint per cache entry: 1 = requested
-FG_CONST uint kBindingGatherList = 28;     // storage GatherListHeader + entry indices
-FG_CONST uint kBindingCacheValues = 29;    // storage vec4 per cache entry (gather writes)
-FG_CONST uint kBindingCacheTexel = 30;     // the same buffer as texel RGBA32F (resolve reads)
-FG_CONST uint kBindingPixels = 31;         // storage PixelOut per pixel
-FG_CONST uint kBindingSkinNormals = 32;    // texel RGBA32F, 3 per skin triangle: vertex normals
+// Descriptor bindings: bindings.h (one list for the BVHs, the environment and these passes).
 
 // Lobe model and occlusion mode, specialization constants of the gather and resolve passes.
 FG_CONST uint kLobeConeShell = 0;
@@ -174,13 +157,6 @@ FG_CONST uint kGatherRaysPerDispatch = 64;
 // samples, were spp larger), one invocation each, so a strand at the lens at 256 spp stays
 // inside the budget (one sample is one loop iteration).
 FG_CONST uint kVisibilityPieceSamples = 16384;
-FG_CONST uint kBindingCounters = 33; // storage RenderCounters
-FG_CONST uint kBindingSkinTiles = 34; // storage float per tile: farthest skin depth in it
-FG_CONST uint kBindingReferenceValues = 35; // storage vec4 per sample and lobe (reference mode)
-FG_CONST uint kBindingReferenceTexel = 36;  // the same buffer as texel RGBA32F (resolve reads)
-FG_CONST uint kBindingSkinValues = 37;      // storage vec4 per sample: skin radiance (skin_shade)
-FG_CONST uint kBindingSkinTexel = 38;       // the same buffer as texel RGBA32F (resolve reads)
-FG_CONST uint kBindingBigSegments = 39;     // storage BigSegmentHeader + uvec2 per segment
 
 // Hair visibility's segments drawn in pieces: its first dispatch appends (segment's first
 // point, pieces) for each; the host rewrites each .y to the segment's first piece (an exclusive
