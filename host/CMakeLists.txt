@@ -124,6 +124,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/cache_plan.cpp
     render/resource_table.cpp
     render/pass.cpp
+    render/pipeline_library.cpp
     render/pass_bindings.cpp
     render/hair_upload.cpp
     render/fur_coverage.cpp
@@ -134,6 +135,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/reference_pass.cpp
     render/skin_shade_pass.cpp
     render/resolve_pass.cpp
+    render/gpu_scene.cpp
     render/renderer.cpp
     render/frame_image.cpp
     render/scene_to_render.cpp

@@ -27,6 +27,7 @@ struct CacheSettings {
     float min_points = 1.0f;          // clamp of n (not N)
     float max_points = 64.0f;
     bool specular = true;             // no specular tiles at all when false
+    bool operator==(const CacheSettings&) const = default;
 };
 
 struct StrandGeometryView {

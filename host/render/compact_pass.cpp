@@ -4,8 +4,8 @@
 
 namespace fg::render {
 
-CompactPass::CompactPass(vk::Context& ctx)
-    : compact_(ctx, "compact", "compact",
+CompactPass::CompactPass(PipelineLibrary& pipelines)
+    : compact_(pipelines, "compact", "compact",
                {binding(gpu::kBindingRequests), binding(gpu::kBindingGatherList)}, {},
                uint32_t(sizeof(gpu::PassPush))) {}
 

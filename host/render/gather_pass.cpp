@@ -4,8 +4,8 @@
 
 namespace fg::render {
 
-GatherPass::GatherPass(vk::Context& ctx, const Specialization& spec)
-    : pass_(ctx, "gather", "gather",
+GatherPass::GatherPass(PipelineLibrary& pipelines, const Specialization& spec)
+    : pass_(pipelines, "gather", "gather",
             [&] {
                 auto b = gathering_bindings();
                 b.push_back(binding(gpu::kBindingEntryOwner));

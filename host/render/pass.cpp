@@ -9,14 +9,14 @@
 
 namespace fg::render {
 
-Pass::Pass(vk::Context& ctx, const std::string& name, const std::string& program,
+Pass::Pass(PipelineLibrary& pipelines, const std::string& name, const std::string& program,
            std::vector<vk::Binding> bindings, std::vector<uint32_t> specialization,
            uint32_t push_bytes)
-    : name_(name), max_groups_x_(ctx.info().limits.maxComputeWorkGroupCount[0]) {
+    : name_(name), max_groups_x_(pipelines.context().info().limits.maxComputeWorkGroupCount[0]) {
     vk::PipelineDesc desc{name, spirv::find(program), std::move(bindings), std::move(specialization),
                           push_bytes};
-    pipeline_ = std::make_unique<vk::ComputePipeline>(ctx, desc);
-    set_ = std::make_unique<vk::DescriptorSet>(ctx, *pipeline_);
+    pipeline_ = pipelines.get(program, desc);
+    set_ = std::make_unique<vk::DescriptorSet>(pipelines.context(), *pipeline_);
 }
 
 void Pass::dispatch(vk::CommandBatch& batch, uint32_t items, gpu::PassPush push, bool interleave,

@@ -1,7 +1,9 @@
 #pragma once
-// A render pass on the host: its compute pipeline (specialized for the scene) and its
-// descriptor set, rebound from the ResourceTable whenever the frame's buffers change.
+// A render pass on the host: its compute pipeline (specialized for the scene, from the scene's
+// PipelineLibrary) and its descriptor set, rebound from the ResourceTable whenever the frame's
+// buffers change.
 #include "bindings.h"
+#include "render/pipeline_library.h"
 #include "render/resource_table.h"
 #include "render_layout.h"
 #include "vk/pipeline.h"
@@ -19,7 +21,9 @@ namespace fg::render {
 
 class Pass {
 public:
-    Pass(vk::Context& ctx, const std::string& name, const std::string& program,
+    // The pipeline comes from `pipelines` (shared with other renderers of the scene); the
+    // descriptor set is this pass's own.
+    Pass(PipelineLibrary& pipelines, const std::string& name, const std::string& program,
          std::vector<vk::Binding> bindings, std::vector<uint32_t> specialization,
          uint32_t push_bytes);
     void bind(const ResourceTable& table) { table.bind_all(*set_); }
@@ -34,7 +38,7 @@ public:
 private:
     std::string name_;
     uint32_t max_groups_x_ = 0;
-    std::unique_ptr<vk::ComputePipeline> pipeline_;
+    std::shared_ptr<const vk::ComputePipeline> pipeline_;
     std::unique_ptr<vk::DescriptorSet> set_;
 };
 

@@ -44,7 +44,7 @@ inline uint64_t big_segment_list_bytes(std::size_t points) {
 // Pass 1 and 2: skin camera rays (closest hit), then hair segments rasterized over them.
 class VisibilityPass {
 public:
-    VisibilityPass(vk::Context& ctx, const Specialization& spec, bool has_skin, bool has_hair);
+    VisibilityPass(PipelineLibrary& pipelines, const Specialization& spec, bool has_skin, bool has_hair);
     void bind(const ResourceTable& table);
     // Skin, then every hair segment small enough for one invocation; the others are listed in
     // `big_segments` (render_layout.h, BigSegmentHeader) for record_pieces.
@@ -64,7 +64,7 @@ private:
 // Pass 3: hair samples mark the cache entries they read.
 class RequestPass {
 public:
-    RequestPass(vk::Context& ctx, const Specialization& spec);
+    RequestPass(PipelineLibrary& pipelines, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
     void record(vk::CommandBatch& batch, const FrameShape& shape) const;
 
@@ -75,7 +75,7 @@ private:
 // Pass 4: requested entries -> gather list.
 class CompactPass {
 public:
-    CompactPass(vk::Context& ctx);
+    CompactPass(PipelineLibrary& pipelines);
     void bind(const ResourceTable& table);
     void record(vk::CommandBatch& batch, const FrameShape& shape) const;
 
@@ -86,7 +86,7 @@ private:
 // Pass 5: cone-shell gathers for every listed cache entry.
 class GatherPass {
 public:
-    GatherPass(vk::Context& ctx, const Specialization& spec);
+    GatherPass(PipelineLibrary& pipelines, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
     // Gathers list slots [first, first + count), rays [first_ray, first_ray + rays) of each lobe
     // (at most kGatherRaysPerDispatch; the first dispatch, first_ray 0, starts the sums).
@@ -100,7 +100,7 @@ private:
 // Reference mode, instead of passes 3-5: gathers per hair sample and lobe.
 class ReferencePass {
 public:
-    ReferencePass(vk::Context& ctx, const Specialization& spec);
+    ReferencePass(PipelineLibrary& pipelines, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
     // Items [first, first + count) of the 2 * samples (sample, lobe) pairs, rays as GatherPass.
     void record(vk::CommandBatch& batch, uint32_t first, uint32_t count, uint32_t first_ray,
@@ -113,7 +113,7 @@ private:
 // Skin samples gather their own rays (pass 5b, only when the scene has skin).
 class SkinShadePass {
 public:
-    SkinShadePass(vk::Context& ctx, const Specialization& spec);
+    SkinShadePass(PipelineLibrary& pipelines, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
     // Samples [first, first + count), their rays [first_ray, first_ray + kGatherRaysPerDispatch)
     // (the first dispatch, first_ray 0, starts the sums).
@@ -126,7 +126,7 @@ private:
 // Pass 6: samples -> pixels (cache interpolation or reference gathers, skin values, filter).
 class ResolvePass {
 public:
-    ResolvePass(vk::Context& ctx, const Specialization& spec);
+    ResolvePass(PipelineLibrary& pipelines, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
     void record(vk::CommandBatch& batch, const FrameShape& shape) const;
 

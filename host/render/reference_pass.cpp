@@ -4,8 +4,8 @@
 
 namespace fg::render {
 
-ReferencePass::ReferencePass(vk::Context& ctx, const Specialization& spec)
-    : pass_(ctx, "reference gather", "reference_gather",
+ReferencePass::ReferencePass(PipelineLibrary& pipelines, const Specialization& spec)
+    : pass_(pipelines, "reference gather", "reference_gather",
             [] {
                 auto b = gathering_bindings();
                 b.push_back(binding(gpu::kBindingSamplesTexel));

@@ -59,6 +59,7 @@ struct Quality {
     // segments go in pieces. Only tests change it, to compare splits and to show the unsplit
     // strand refused.
     uint32_t visibility_piece_samples = 16384;
+    bool operator==(const Quality&) const = default;
 };
 
 // Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").

@@ -1,31 +1,16 @@
 #include "render/renderer.h"
 
-#include "core/error.h"
 #include "bindings.h"
-#include "bvh/gpu_bvh.h"
-#include "bvh/segment_bvh.h"
-#include "bvh/triangle_bvh.h"
+#include "core/error.h"
 #include "image/gpu_environment.h"
-#include "render/fur_coverage.h"
-#include "render/scene_upload.h"
-#include "scene/mesh.h"
 #include "vk/context.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 namespace fg::render {
-
-struct Renderer::Static {
-    std::vector<BoundTexels> hair;  // the per-point and per-strand arrays
-    std::optional<bvh::GpuBvh> skin_bvh, hair_bvh;
-    vk::TexelBuffer skin_normals;
-    vk::TexelBuffer dummy_rgba, dummy_rg; // for the BVH bindings a scene lacks
-    std::optional<image::GpuEnvironment> environment;
-};
 
 struct Renderer::PerFrame {
     uint32_t samples = 0, pixels = 0, entries = 0; // capacities
@@ -52,25 +37,27 @@ uint32_t checked_u32(uint64_t v, const char* what) {
 } // namespace
 
 Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& quality)
-    : ctx_(ctx), scene_(scene), quality_(quality), static_(std::make_unique<Static>()),
+    : Renderer(ctx, std::make_shared<GpuScene>(ctx, scene), scene, quality) {}
+
+Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
+                   const RenderScene& settings, const Quality& quality)
+    : ctx_(ctx), gpu_(std::move(gpu_scene)), material_(settings.hair_material),
+      occlusion_(settings.occlusion), skin_albedo_(settings.skin_albedo), quality_(quality),
       frame_(std::make_unique<PerFrame>()) {
-    if (!scene.environment) throw InputError("render: the scene has no environment");
-    if (!scene.hair) throw InputError("render: the scene has no hair arrays");
-    relocate_to_scene_origin();
     const uint32_t side = static_cast<uint32_t>(std::lround(std::sqrt(double(quality.spp))));
     if (quality.spp == 0 || side * side != quality.spp || quality.spp > 256)
         throw InputError("render: samples per pixel must be a square number in [1, 256], got " +
                          std::to_string(quality.spp));
-    has_skin_ = scene_.skin && !scene_.skin->triangles.empty();
-    has_hair_ = scene_.hair->strand_count() > 0;
-    raytraced_ = scene.occlusion.mode == OcclusionMode::Raytraced && has_hair_;
-    const HairMaterial& m = scene.hair_material;
+    has_skin_ = gpu_->has_skin();
+    has_hair_ = gpu_->has_hair();
+    raytraced_ = occlusion_.mode == OcclusionMode::Raytraced && has_hair_;
+    const HairMaterial& m = material_;
     const bool specular = quality.specular_rays > 0 && glm::length(m.ks) > 0.0f;
 
     spec_.assign(gpu::kSpecCount, 0u);
     spec_[gpu::kSpecHasSkin] = as_bool(has_skin_);
     spec_[gpu::kSpecOcclusionMode] =
-        scene.occlusion.mode == OcclusionMode::None || scene.occlusion.density <= 0.0f
+        occlusion_.mode == OcclusionMode::None || occlusion_.density <= 0.0f
             ? gpu::kOcclusionNone
             : (raytraced_ ? gpu::kOcclusionRaytraced : gpu::kOcclusionVolumetric);
     spec_[gpu::kSpecLobeModel] =
@@ -78,82 +65,25 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     spec_[gpu::kSpecDiffuseIS] = as_bool(m.diffuse_importance);
     spec_[gpu::kSpecSpecularIS] = as_bool(m.specular_importance);
     spec_[gpu::kSpecHasSpecular] = as_bool(specular);
-    spec_[gpu::kSpecSkinOcclusion] = as_bool(has_skin_ && scene.occlusion.skin);
+    spec_[gpu::kSpecSkinOcclusion] = as_bool(has_skin_ && occlusion_.skin);
     spec_[gpu::kSpecReference] = as_bool(!quality.use_cache);
+    spec_[gpu::kSpecEnvironmentKind] = gpu_->environment().params().kind;
 
-    Static& st = *static_;
-    st.hair = upload_hair(ctx, *scene_.hair);
-    for (const BoundTexels& t : st.hair) table_.set(t.binding, t.texels.view);
-    // Every pass that can trace declares both BVHs; a scene without one binds a dummy texel.
-    st.dummy_rgba = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingSkinNodes), "no BVH");
-    st.dummy_rg = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingHairSegmentIds), "no BVH ids");
-    for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
-                       gpu::kBindingHairNodes, gpu::kBindingHairSegments})
-        table_.set(b, st.dummy_rgba.view);
-    table_.set(gpu::kBindingHairSegmentIds, st.dummy_rg.view);
-    if (has_skin_) {
-        st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene_.skin), *scene_.skin,
-                                           "skin BVH");
-        // Skin under no strand is bare: the volumetric layer dims skin by its coverage.
-        std::vector<glm::vec3> roots;
-        roots.reserve(scene_.hair->strand_count());
-        for (const glm::uvec4& s : scene_.hair->strands) roots.emplace_back(scene_.hair->points[s.x]);
-        const FurCoverage coverage = fur_coverage(*scene_.skin, roots);
-        st.skin_normals = upload_skin_normals(ctx, *scene_.skin, coverage.vertex);
-        table_.set(gpu::kBindingSkinNodes, st.skin_bvh->nodes);
-        table_.set(gpu::kBindingSkinTriangles, st.skin_bvh->prims);
-        table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);
-    }
-    if (raytraced_) {
-        const scene::Groom groom = groom_of(*scene_.hair);
-        st.hair_bvh = bvh::upload_hair_bvh(ctx, bvh::build_segment_bvh(groom), groom, "hair BVH");
-        table_.set(gpu::kBindingHairNodes, st.hair_bvh->nodes);
-        table_.set(gpu::kBindingHairSegments, st.hair_bvh->prims);
-        table_.set(gpu::kBindingHairSegmentIds, st.hair_bvh->ids);
-    }
-    st.environment.emplace(ctx, *scene.environment);
-    spec_[gpu::kSpecEnvironmentKind] = st.environment->params().kind;
-    table_.set(gpu::kBindingEnvironmentMap, st.environment->map());
+    if (raytraced_) gpu_->ensure_hair_bvh();
+    gpu_->bind(table_, raytraced_);
 
-    visibility_ = std::make_unique<VisibilityPass>(ctx, spec_, has_skin_, has_hair_);
+    visibility_ = std::make_unique<VisibilityPass>(gpu_->pipelines(), spec_, has_skin_, has_hair_);
     if (has_hair_ && quality.use_cache) {
-        request_ = std::make_unique<RequestPass>(ctx, spec_);
-        compact_ = std::make_unique<CompactPass>(ctx);
-        gather_ = std::make_unique<GatherPass>(ctx, spec_);
+        request_ = std::make_unique<RequestPass>(gpu_->pipelines(), spec_);
+        compact_ = std::make_unique<CompactPass>(gpu_->pipelines());
+        gather_ = std::make_unique<GatherPass>(gpu_->pipelines(), spec_);
     }
-    if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(ctx, spec_);
-    if (has_skin_) skin_shade_ = std::make_unique<SkinShadePass>(ctx, spec_);
-    resolve_ = std::make_unique<ResolvePass>(ctx, spec_);
+    if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(gpu_->pipelines(), spec_);
+    if (has_skin_) skin_shade_ = std::make_unique<SkinShadePass>(gpu_->pipelines(), spec_);
+    resolve_ = std::make_unique<ResolvePass>(gpu_->pipelines(), spec_);
 }
 
 Renderer::~Renderer() = default;
-
-// Float positions far from the origin carry absolute errors of their own magnitude's ulps, and
-// offset_ray_origin moves rays 256 of those ulps off the skin: at 1e5 that is 2 units, more than
-// a furball's fur. Rendering relative to the centre of the scene's bounds keeps every position
-// as precise as the scene's size allows, wherever it sits in the world; the camera moves with it.
-void Renderer::relocate_to_scene_origin() {
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    auto grow = [&](glm::vec3 p) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-        lo = glm::min(lo, glm::dvec3(p));
-        hi = glm::max(hi, glm::dvec3(p));
-    };
-    for (const glm::vec4& p : scene_.hair->points) grow(glm::vec3(p));
-    if (scene_.skin)
-        for (const glm::vec3& p : scene_.skin->positions) grow(p);
-    if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return; // nothing to place
-    origin_ = glm::vec3(0.5 * (lo + hi));
-    if (origin_ == glm::vec3(0.0f)) return;
-    local_hair_ = std::make_unique<HairArrays>(*scene_.hair);
-    for (glm::vec4& p : local_hair_->points) p -= glm::vec4(origin_, 0.0f);
-    scene_.hair = local_hair_.get();
-    if (scene_.skin) {
-        local_skin_ = std::make_unique<scene::Mesh>(*scene_.skin);
-        for (glm::vec3& p : local_skin_->positions) p -= origin_;
-        scene_.skin = local_skin_.get();
-    }
-}
 
 void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t entries) {
     PerFrame& f = *frame_;
@@ -171,7 +101,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                   quality_.use_cache ? 0 : uint64_t(samples) * 32},
                  {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0},
                  {"list of hair segments drawn in pieces (8 bytes per hair point)",
-                  big_segment_list_bytes(scene_.hair->points.size())}};
+                  big_segment_list_bytes(gpu_->hair().points.size())}};
     for (const auto& n : needs)
         if (n.bytes > limit)
             throw DeviceError("render: the " + std::string(n.what) + " need " +
@@ -236,13 +166,13 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.counters = vk::Buffer(ctx_, sizeof(gpu::RenderCounters), storage, vk::MemoryUse::Device,
                                 "render counters");
     if (!f.big_segments.valid()) // the hair points never change: one entry per point suffices
-        f.big_segments = vk::Buffer(ctx_, big_segment_list_bytes(scene_.hair->points.size()), storage,
+        f.big_segments = vk::Buffer(ctx_, big_segment_list_bytes(gpu_->hair().points.size()), storage,
                                     vk::MemoryUse::Device, "hair segments in pieces");
 }
 
 gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_entries,
                                            uint32_t entries) const {
-    const HairMaterial& m = scene_.hair_material;
+    const HairMaterial& m = material_;
     gpu::FrameUniforms u{};
     u.eye = c.eye;
     u.tan_half_fov = c.tan_half_fov;
@@ -252,8 +182,8 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     u.up = c.up;
     u.spp = quality_.spp;
     u.resolution = {c.width, c.height};
-    u.strand_count = checked_u32(scene_.hair->strand_count(), "strand count");
-    u.point_count = checked_u32(scene_.hair->points.size(), "point count");
+    u.strand_count = checked_u32(gpu_->hair().strand_count(), "strand count");
+    u.point_count = checked_u32(gpu_->hair().points.size(), "point count");
     u.kd = m.kd;
     u.ks = m.ks;
     u.diffuse_th_min = m.diffuse_th_min;
@@ -264,11 +194,11 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     u.diffuse_rays = quality_.diffuse_rays;
     u.specular_rays = spec_[gpu::kSpecHasSpecular] ? quality_.specular_rays : 0u;
     u.skin_rays = quality_.skin_rays;
-    u.density = scene_.occlusion.density;
+    u.density = occlusion_.density;
     u.cache_entries = entries;
-    u.skin_albedo = scene_.skin_albedo;
+    u.skin_albedo = skin_albedo_;
     u.diffuse_entries = diffuse_entries;
-    u.environment = static_->environment->params();
+    u.environment = gpu_->environment().params();
     u.visibility_piece_samples = std::max(1u, quality_.visibility_piece_samples);
     return u;
 }
@@ -277,13 +207,13 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     using clock = std::chrono::steady_clock;
     const auto t0 = clock::now();
     CameraDesc local = desc; // relative to the scene origin, as the geometry is
-    local.eye -= origin_;
-    local.target -= origin_;
+    local.eye -= gpu_->origin();
+    local.target -= gpu_->origin();
     const Camera camera = Camera::from(local);
     // Near plane: a millionth of the distance to the target keeps it scale-invariant.
     const float near_depth = 1e-6f * glm::length(desc.target - desc.eye);
 
-    const HairArrays& hair = *scene_.hair;
+    const HairArrays& hair = gpu_->hair();
     CachePlan plan;
     if (has_hair_ && quality_.use_cache) {
         CacheSettings cs = quality_.cache;
@@ -392,7 +322,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     }
     // Hair segments too large for one invocation, which the visibility pass listed.
     VisibilityPieces pieces;
-    if (has_hair_) pieces = VisibilityPass::plan_pieces(f.big_segments, scene_.hair->points.size());
+    if (has_hair_) pieces = VisibilityPass::plan_pieces(f.big_segments, hair.points.size());
     if (pieces.pieces > 0) {
         vk::CommandBatch batch(ctx_, "visibility pieces");
         visibility_->record_pieces(batch, pieces.pieces);

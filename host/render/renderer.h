@@ -1,7 +1,8 @@
 #pragma once
-// The renderer: uploads a RenderScene once, then renders frames through the passes of
+// The renderer: renders frames of a scene on the device (GpuScene) through the passes of
 // render_layout.h (nine shaders, over a few command batches: docs/renderer.md), and reports
 // what every pass cost.
+#include "render/gpu_scene.h"
 #include "render/passes.h"
 #include "render/render_input.h"
 #include "render_layout.h"
@@ -39,10 +40,18 @@ struct Frame {
     FrameStats stats;
 };
 
+// A Renderer holds what lives as long as one quality and one set of materials: the passes'
+// pipelines (specialized to them) and the per-frame buffers, grown as frames need. The scene's
+// device data is a GpuScene, shared: renderers for other settings of the same scene reuse it.
 class Renderer {
 public:
-    // Uploads hair, skin BVH, environment; builds the pipelines for this scene and quality.
+    // Uploads the scene (a GpuScene of its own), then as below.
     Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& quality);
+    // Renders `gpu_scene` with the materials and occlusion of `settings` (its hair, skin and
+    // environment are gpu_scene's; settings' pointers are not read) at `quality`. Builds the
+    // hair BVH into gpu_scene when the occlusion mode is ray-traced.
+    Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene, const RenderScene& settings,
+             const Quality& quality);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -56,24 +65,19 @@ public:
     bool reference() const { return !quality_.use_cache; }
 
 private:
-    struct Static;
     struct PerFrame;
     void ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t entries);
     gpu::FrameUniforms make_uniforms(const Camera& camera, uint32_t diffuse_entries,
                                      uint32_t entries) const;
-    void relocate_to_scene_origin();
 
     vk::Context& ctx_;
-    RenderScene scene_;
-    // The centre of the scene's bounds; the GPU sees every position and the camera relative to
-    // it. local_hair_ / local_skin_ hold the moved copies (null when the centre is the origin).
-    glm::vec3 origin_{0.0f};
-    std::unique_ptr<HairArrays> local_hair_;
-    std::unique_ptr<scene::Mesh> local_skin_;
+    std::shared_ptr<GpuScene> gpu_;
+    HairMaterial material_;
+    OcclusionSettings occlusion_;
+    glm::vec3 skin_albedo_{0.0f};
     Quality quality_;
     Specialization spec_;
     bool has_skin_ = false, has_hair_ = false, raytraced_ = false;
-    std::unique_ptr<Static> static_;
     std::unique_ptr<PerFrame> frame_;
     ResourceTable table_;
     std::unique_ptr<VisibilityPass> visibility_;

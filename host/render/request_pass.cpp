@@ -4,8 +4,8 @@
 
 namespace fg::render {
 
-RequestPass::RequestPass(vk::Context& ctx, const Specialization& spec)
-    : pass_(ctx, "request", "request",
+RequestPass::RequestPass(PipelineLibrary& pipelines, const Specialization& spec)
+    : pass_(pipelines, "request", "request",
             [] {
                 auto b = hair_bindings();
                 b.push_back(binding(gpu::kBindingSamplesTexel));

@@ -4,8 +4,8 @@
 
 namespace fg::render {
 
-ResolvePass::ResolvePass(vk::Context& ctx, const Specialization& spec)
-    : pass_(ctx, "resolve", "resolve",
+ResolvePass::ResolvePass(PipelineLibrary& pipelines, const Specialization& spec)
+    : pass_(pipelines, "resolve", "resolve",
             [&] {
                 // Traces nothing: hair and the environment, no BVH.
                 auto b = hair_bindings();

@@ -4,8 +4,8 @@
 
 namespace fg::render {
 
-SkinShadePass::SkinShadePass(vk::Context& ctx, const Specialization& spec)
-    : pass_(ctx, "skin shade", "skin_shade",
+SkinShadePass::SkinShadePass(PipelineLibrary& pipelines, const Specialization& spec)
+    : pass_(pipelines, "skin shade", "skin_shade",
             [] {
                 auto b = gathering_bindings();
                 b.push_back(binding(gpu::kBindingSamplesTexel));

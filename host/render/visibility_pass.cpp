@@ -12,18 +12,18 @@
 
 namespace fg::render {
 
-VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, bool has_skin,
+VisibilityPass::VisibilityPass(PipelineLibrary& pipelines, const Specialization& spec, bool has_skin,
                                bool has_hair) {
     if (has_skin) {
         auto b = hair_bindings();
         for (auto x : skin_bindings()) b.push_back(x);
         b.push_back(binding(gpu::kBindingSamples));
-        skin_ = std::make_unique<Pass>(ctx, "visibility (skin)", "visibility_skin", b, spec,
+        skin_ = std::make_unique<Pass>(pipelines, "visibility (skin)", "visibility_skin", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
         auto tb = hair_bindings();
         tb.push_back(binding(gpu::kBindingSamplesTexel));
         tb.push_back(binding(gpu::kBindingSkinTiles));
-        tiles_ = std::make_unique<Pass>(ctx, "skin tiles", "skin_tiles", tb, spec,
+        tiles_ = std::make_unique<Pass>(pipelines, "skin tiles", "skin_tiles", tb, spec,
                                         uint32_t(sizeof(gpu::PassPush)));
     }
     if (has_hair) {
@@ -32,7 +32,7 @@ VisibilityPass::VisibilityPass(vk::Context& ctx, const Specialization& spec, boo
         b.push_back(binding(gpu::kBindingSkinTiles));
         b.push_back(binding(gpu::kBindingCounters));
         b.push_back(binding(gpu::kBindingBigSegments));
-        hair_ = std::make_unique<Pass>(ctx, "visibility (hair)", "visibility_hair", b, spec,
+        hair_ = std::make_unique<Pass>(pipelines, "visibility (hair)", "visibility_hair", b, spec,
                                        uint32_t(sizeof(gpu::PassPush)));
     }
 }

@@ -72,6 +72,7 @@ std::vector<ScriptAction> load_script(const std::filesystem::path& file) {
         else if (op == "restore") a.op = ScriptOp::Restore;
         else if (op == "refined") a.op = ScriptOp::Refined;
         else if (op == "close") a.op = ScriptOp::Close;
+        else if (op == "timing") a.op = ScriptOp::Timing;
         else throw fail("unknown action '" + op + "'");
         std::string extra;
         if (words >> extra) throw fail("unexpected '" + extra + "' after " + op);

@@ -11,12 +11,14 @@
 //   refined              wait until the view is rendered at the full settings and shown
 //   frames N             let N loop iterations pass
 //   close                as if the window's close button was pressed
+//   timing               from here on, print the time from each key to the first image shown
+//                        after it on stderr (a benchmark of the settings keys, docs/viewer.md)
 #include <filesystem>
 #include <vector>
 
 namespace fg::viewer {
 
-enum class ScriptOp { Key, Drag, Scroll, Resize, Iconify, Restore, Refined, Frames, Close };
+enum class ScriptOp { Key, Drag, Scroll, Resize, Iconify, Restore, Refined, Frames, Close, Timing };
 
 struct ScriptAction {
     ScriptOp op = ScriptOp::Frames;

@@ -15,7 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
+#include <optional>
 
 namespace fg::viewer {
 namespace {
@@ -30,11 +32,6 @@ struct Level {
     render::Quality quality;
     bool half = false; // rendered at half resolution, shown enlarged
 };
-
-bool same(const render::Quality& a, const render::Quality& b) {
-    return a.spp == b.spp && a.diffuse_rays == b.diffuse_rays &&
-           a.specular_rays == b.specular_rays && a.skin_rays == b.skin_rays;
-}
 
 std::vector<Level> levels_of(const render::Quality& q) {
     render::Quality cheap = q;
@@ -76,7 +73,11 @@ private:
     std::unique_ptr<vk::Context> ctx_;
     std::unique_ptr<Swapchain> swapchain_;
     std::unique_ptr<Presenter> presenter_;
+    std::shared_ptr<render::GpuScene> gpu_scene_; // before renderers_: they share it
     std::vector<std::pair<render::Quality, std::unique_ptr<render::Renderer>>> renderers_;
+    // The script's `timing`: when the last key was pressed, until its first image is shown.
+    bool timing_ = false;
+    std::optional<std::chrono::steady_clock::time_point> key_time_;
 
     OrbitCamera camera_;
     ViewControls controls_;
@@ -149,6 +150,7 @@ Viewer::Viewer(const ViewOptions& options, std::FILE* out, std::FILE* err)
 void Viewer::key(int k, int mods) {
     std::string note;
     pending_ |= handle_key(k, mods, scene_, controls_, note);
+    if (timing_) key_time_ = std::chrono::steady_clock::now();
     if (!note.empty()) std::fprintf(err_, "furgather: %s\n", note.c_str());
 }
 
@@ -160,8 +162,11 @@ void Viewer::drag(double dx, double dy, bool pan) {
 
 render::Renderer& Viewer::renderer_for(const render::Quality& q) {
     for (auto& [quality, r] : renderers_)
-        if (same(quality, q)) return *r;
-    renderers_.emplace_back(q, std::make_unique<render::Renderer>(*ctx_, setup_->scene, q));
+        if (quality == q) return *r;
+    // The scene's device data is built once (the first level) and kept across every settings
+    // change; a renderer only adds pipelines and frame buffers for its quality and materials.
+    if (!gpu_scene_) gpu_scene_ = std::make_shared<render::GpuScene>(*ctx_, setup_->scene);
+    renderers_.emplace_back(q, std::make_unique<render::Renderer>(*ctx_, gpu_scene_, setup_->scene, q));
     return *renderers_.back().second;
 }
 
@@ -243,6 +248,7 @@ void Viewer::step_script() {
         break;
     case ScriptOp::Frames: done = waited_ >= int(a.a); break;
     case ScriptOp::Close: glfwSetWindowShouldClose(win, GLFW_TRUE); break;
+    case ScriptOp::Timing: timing_ = true; break;
     }
     if (done) {
         ++script_at_;
@@ -300,8 +306,16 @@ void Viewer::run() {
         if (needs_present_ && has_frame_) {
             const VkExtent2D e = swapchain_->extent();
             if (presenter_->present(display_pixels(shown_, controls_.shown, e.width, e.height,
-                                                   swapchain_->bgra())))
+                                                   swapchain_->bgra()))) {
                 needs_present_ = false;
+                if (key_time_) {
+                    const auto ms = std::chrono::duration<double, std::milli>(
+                        std::chrono::steady_clock::now() - *key_time_);
+                    std::fprintf(err_, "furgather: script: first image %.1f ms after the key\n",
+                                 ms.count());
+                    key_time_.reset();
+                }
+            }
             else
                 swapchain_stale_ = true; // recreate and show it again
         } else if (script_at_ >= script_.size()) {
