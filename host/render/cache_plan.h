@@ -5,6 +5,7 @@
 // fall outside the frame get no tile, so no cache point of theirs can ever be gathered.
 #include "render/camera.h"
 #include "render_layout.h"
+#include "scene/scene.h"
 
 #include <cstdint>
 #include <span>
@@ -22,10 +23,11 @@ struct CacheLevel {
 CacheLevel cache_level(float screen_length_px, float density_px, float n_min, float n_max);
 
 struct CacheSettings {
-    float diffuse_density_px = 8.0f;  // pixels per diffuse shading point
-    float specular_density_px = 8.0f; // pixels per specular shading point
-    float min_points = 1.0f;          // clamp of n (not N)
-    float max_points = 64.0f;
+    // The scene format's defaults (scene/scene.h), as set_render_settings converts them.
+    float diffuse_density_px = scene::RenderSettings{}.diffuse_density; // pixels per diffuse point
+    float specular_density_px = scene::RenderSettings{}.specular_density;
+    float min_points = float(scene::RenderSettings{}.min_points); // clamp of n (not N)
+    float max_points = float(scene::RenderSettings{}.max_points);
     bool specular = true;             // no specular tiles at all when false
     bool operator==(const CacheSettings&) const = default;
 };

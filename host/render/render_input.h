@@ -4,16 +4,15 @@
 // scene file (scene_to_render.h); tests build it directly.
 #include "render/cache_plan.h"
 #include "render/camera.h"
+#include "scene/scene.h"
 
 #include <glm/glm.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <cstdint>
 #include <numbers>
 #include <vector>
 
-namespace fg::scene {
-struct Mesh;
-}
 namespace fg::image {
 struct Environment;
 }
@@ -23,29 +22,32 @@ namespace fg::render {
 enum class LobeModel { ConeShell, KajiyaKay };
 enum class OcclusionMode { None, Volumetric, Raytraced };
 
+// The defaults are the scene format's (scene/scene.h), converted as set_render_settings
+// (scene_to_render.h) converts a scene's values, so a RenderScene built in code renders what
+// `furgather render` renders for a scene that leaves them out: one set of defaults.
 struct HairMaterial {
-    glm::vec3 kd{0.50f, 0.36f, 0.24f};
-    glm::vec3 ks{0.20f, 0.20f, 0.20f};
-    float diffuse_th_min = 0.0f;                       // radians
-    float diffuse_th_max = std::numbers::pi_v<float>;  // radians
-    float specular_half_width = 0.26f;                 // radians (15 degrees)
-    float specular_shift = 0.0f;                       // radians
-    bool diffuse_importance = true;
-    bool specular_importance = false;
+    glm::vec3 kd = scene::HairMaterial{}.kd;
+    glm::vec3 ks = scene::HairMaterial{}.ks;
+    float diffuse_th_min = glm::radians(scene::HairMaterial{}.diffuse_theta_min);
+    float diffuse_th_max = glm::radians(scene::HairMaterial{}.diffuse_theta_max);
+    float specular_half_width = glm::radians(scene::HairMaterial{}.specular_half_width);
+    float specular_shift = glm::radians(scene::HairMaterial{}.specular_shift);
+    bool diffuse_importance = scene::HairMaterial{}.diffuse_importance;
+    bool specular_importance = scene::HairMaterial{}.specular_importance;
     LobeModel model = LobeModel::ConeShell;
-    float kk_exponent = 40.0f;
+    float kk_exponent = scene::HairMaterial{}.kajiya_kay_exponent;
 };
 
 struct OcclusionSettings {
     OcclusionMode mode = OcclusionMode::Volumetric;
-    float density = 4.0f; // optical depth of the whole layer at normal incidence
-    bool skin = true;     // gather rays test the skin BVH
+    float density = scene::Occlusion{}.density; // optical depth of the whole layer at normal incidence
+    bool skin = scene::Occlusion{}.skin;        // gather rays test the skin BVH
 };
 
 struct Quality {
-    uint32_t spp = 4; // a square number
-    uint32_t diffuse_rays = 50;
-    uint32_t specular_rays = 30;
+    uint32_t spp = scene::RenderSettings{}.spp; // a square number
+    uint32_t diffuse_rays = scene::RenderSettings{}.diffuse_rays;
+    uint32_t specular_rays = scene::RenderSettings{}.specular_rays;
     uint32_t skin_rays = 16; // per pixel, shared by its skin samples
     CacheSettings cache;
     bool use_cache = true; // false or reference: every hair sample gathers itself
@@ -78,7 +80,7 @@ struct RenderScene {
     const HairArrays* hair = nullptr;       // may be empty (no strands)
     const scene::Mesh* skin = nullptr;      // null or empty: no skin (its passes are skipped)
     const image::Environment* environment = nullptr; // required
-    glm::vec3 skin_albedo{0.35f, 0.25f, 0.2f};
+    glm::vec3 skin_albedo = scene::SkinMaterial{}.albedo;
     HairMaterial hair_material;
     OcclusionSettings occlusion;
 };
