@@ -4,9 +4,10 @@
 #include "bvh/bvh_stats.h"
 #include "bvh/segment_bvh.h"
 #include "bvh/triangle_bvh.h"
+#include "prep/child_strands.h"
 #include "scene/default_scene.h"
 #include "scene/scene_json.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -68,7 +69,11 @@ struct BufferLine {
 int inspect_command(const std::optional<std::filesystem::path>& scene_path, std::FILE* out,
                     std::FILE* err) {
     auto t = Clock::now();
-    const scene::Scene s = scene_path ? scene::load_scene(*scene_path) : scene::default_scene();
+    const scene::Scene s = [&] {
+        scene::Scene loaded = scene_path ? scene::load_scene(*scene_path) : scene::default_scene();
+        scene::add_children(loaded); // generated at load, as a render does
+        return loaded;
+    }();
     const double load_s = seconds_since(t);
     for (const std::string& w : s.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
 

@@ -4,9 +4,9 @@
 
 namespace fg::render {
 
-CompactPass::CompactPass(vk::Context& ctx)
-    : compact_(ctx, "compact", "compact",
-               {storage(gpu::kBindingRequests), storage(gpu::kBindingGatherList)}, {},
+CompactPass::CompactPass(PipelineLibrary& pipelines)
+    : compact_(pipelines, "compact", "compact",
+               {binding(gpu::kBindingRequests), binding(gpu::kBindingGatherList)}, {},
                uint32_t(sizeof(gpu::PassPush))) {}
 
 void CompactPass::bind(const ResourceTable& table) { compact_.bind(table); }

@@ -1,5 +1,5 @@
 #pragma once
-// The auto layer calibrated against the strands themselves, once at load (DESIGN.md 1.5b, "what
+// The auto layer calibrated against the strands themselves, once at load (docs/model.md 1.5b, "what
 // is left after the mean"). The mean-field depth of occlusion_density.h is right for strands
 // placed independently; real grooms are clumped (children around their guides, locks), and
 // clumped strands shadow less than their projected area says: attenuation slower than

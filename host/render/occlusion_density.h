@@ -1,5 +1,5 @@
 #pragma once
-// The volumetric layer's density from the groom (density "auto", DESIGN.md 1.5b): per strand
+// The volumetric layer's density from the groom (density "auto", docs/model.md 1.5b): per strand
 // and per height, and per skin triangle corner, the projected area of the fur above, as the
 // quadratic form that shaders/lib/layer_density.glsl reads (render_layout.h, kLayerHeights).
 //

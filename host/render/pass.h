@@ -1,6 +1,9 @@
 #pragma once
-// A render pass on the host: its compute pipeline (specialized for the scene) and its
-// descriptor set, rebound from the ResourceTable whenever the frame's buffers change.
+// A render pass on the host: its compute pipeline (specialized for the scene, from the scene's
+// PipelineLibrary) and its descriptor set, rebound from the ResourceTable whenever the frame's
+// buffers change.
+#include "bindings.h"
+#include "render/pipeline_library.h"
 #include "render/resource_table.h"
 #include "render_layout.h"
 #include "vk/pipeline.h"
@@ -18,7 +21,9 @@ namespace fg::render {
 
 class Pass {
 public:
-    Pass(vk::Context& ctx, const std::string& name, const std::string& program,
+    // The pipeline comes from `pipelines` (shared with other renderers of the scene); the
+    // descriptor set is this pass's own.
+    Pass(PipelineLibrary& pipelines, const std::string& name, const std::string& program,
          std::vector<vk::Binding> bindings, std::vector<uint32_t> specialization,
          uint32_t push_bytes);
     void bind(const ResourceTable& table) { table.bind_all(*set_); }
@@ -33,14 +38,12 @@ public:
 private:
     std::string name_;
     uint32_t max_groups_x_ = 0;
-    std::unique_ptr<vk::ComputePipeline> pipeline_;
+    std::shared_ptr<const vk::ComputePipeline> pipeline_;
     std::unique_ptr<vk::DescriptorSet> set_;
 };
 
-// Shorthands for binding lists.
-inline vk::Binding texel(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}; }
-inline vk::Binding storage(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}; }
-inline vk::Binding uniform(uint32_t index) { return {index, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}; }
+// A pass's binding `index` (gpu::kBinding*), its descriptor type from the list in bindings.h.
+inline vk::Binding binding(uint32_t index) { return {index, gpu::descriptor_type(index)}; }
 
 // A multiplier coprime with `groups` near groups * 0.618, for interleaved_group() in the
 // passes: consecutive workgroups (one lavapipe thread's share) land far apart in the data.

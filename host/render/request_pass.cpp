@@ -4,12 +4,12 @@
 
 namespace fg::render {
 
-RequestPass::RequestPass(vk::Context& ctx, const Specialization& spec)
-    : pass_(ctx, "request", "request",
+RequestPass::RequestPass(PipelineLibrary& pipelines, const Specialization& spec)
+    : pass_(pipelines, "request", "request",
             [] {
                 auto b = hair_bindings();
-                b.push_back(texel(gpu::kBindingSamplesTexel));
-                b.push_back(storage(gpu::kBindingRequests));
+                b.push_back(binding(gpu::kBindingSamplesTexel));
+                b.push_back(binding(gpu::kBindingRequests));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

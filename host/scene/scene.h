@@ -2,7 +2,7 @@
 // Everything the renderer consumes, as described by a scene file (docs/scene-format.md) and,
 // after load_scene_assets, with its meshes and grooms loaded, transformed and checked.
 // Angles are stored in degrees as written; lengths in scene units.
-#include "scene/child_strands.h"
+#include "scene/child_params.h"
 #include "scene/groom.h"
 #include "scene/groom_builder.h"
 #include "scene/mesh.h"
@@ -127,7 +127,7 @@ struct RenderSettings {
     uint32_t specular_rays = 30;
     float diffuse_density = 2;  // pixels of screen length per diffuse cache point
     float specular_density = 2; // ... per specular cache point
-    uint32_t min_points = 2;    // cache points per strand, clamp of n (DESIGN.md 1.6)
+    uint32_t min_points = 2;    // cache points per strand, clamp of n (docs/model.md 1.6)
     uint32_t max_points = 64;
     bool cache = true;
 };

@@ -1,4 +1,4 @@
-// The volumetric layer with its density from the groom (density "auto", DESIGN.md 1.5b). A
+// The volumetric layer with its density from the groom (density "auto", docs/model.md 1.5b). A
 // segment of length l, diameter d and tangent t hides l d sqrt(1 - (w.t)^2) of the view along
 // w. Summed over the fur above normalized height h per unit skin area, that is the column's
 // projected area C(h, w), and the slab's optical depth along w is C / |mu| (mu = w.N_O):

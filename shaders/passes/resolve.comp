@@ -1,6 +1,6 @@
 #version 460
 // Pass 6: resolve. Per pixel, each sample becomes radiance: background from the environment,
-// skin from skin_shade's gathers, hair from the shading cache (two levels blended, DESIGN.md
+// skin from skin_shade's gathers, hair from the shading cache (two levels blended, docs/model.md
 // 1.6) or, in reference mode, from gathers at the sample itself. No ray is traced here. A box
 // filter over the pixel's samples, summed in a fixed order: the image is the same bit for bit
 // on any thread count.
@@ -65,8 +65,8 @@ void main() {
             continue;
         }
         ++on_hair;
-        ScreenSegment seg;
-        vec4 hit = screen_segment(primitive, seg) ? segment_sample(seg, sp) : vec4(0.0);
+        vec4 hit;
+        hair_sample_hit(primitive, sp, hit);
         uint strand = texelFetch(point_strand, int(primitive)).x;
         StrandCache c = strand_cache_of(strand);
         if (k == centre) {

@@ -4,13 +4,13 @@
 #include "../cli_run.h"
 #include "bvh/closest_point.h"
 #include "bvh/triangle_bvh.h"
-#include "scene/child_strands.h"
+#include "prep/child_strands.h"
 #include "scene/overrides.h"
 #include "scene/procedural_groom.h"
 #include "scene/procedural_skin.h"
 #include "scene/scene_assets.h"
 #include "scene/scene_json.h"
-#include "scene/strand_prep.h"
+#include "prep/strand_prep.h"
 #include "scene_test_util.h"
 
 #include <gtest/gtest.h>
@@ -248,6 +248,7 @@ TEST(ChildrenJson, BadFieldsNameFileFieldAndProblem) {
 TEST(ChildrenJson, LoadedScenesPrepareGuidesAndChildrenApart) {
     Scene s = parse_scene_description(scene_with_children(R"({"count": 3, "radius": 0.05})"), "/s", "s.json");
     load_scene_assets(s);
+    add_children(s);
     ASSERT_EQ(s.child_data.size(), 1u);
     EXPECT_EQ(s.child_data[0].strand_count(), 150u);
     const PreparedHair h = prepare_hair(s);
@@ -261,10 +262,12 @@ TEST(ChildrenJson, LoadedScenesPrepareGuidesAndChildrenApart) {
     // --children overrides the count; keep_guides false renders the children only.
     apply_override(s, "children", "0");
     load_scene_assets(s);
+    add_children(s);
     EXPECT_EQ(prepare_hair(s).stats.strands, 50u);
     s.grooms[0].children.keep_guides = false;
     apply_override(s, "children", "2");
     load_scene_assets(s);
+    add_children(s);
     const PreparedHair c = prepare_hair(s);
     EXPECT_EQ(c.stats.guide_strands, 0u);
     EXPECT_EQ(c.stats.child_strands, 100u);
@@ -284,7 +287,7 @@ TEST(ChildrenBudget, TooManyChildrenRefusedBeforeGenerating) {
     // points hold the guides and 42 children per guide, not 43.
     Scene s = load_scene_description(source_dir() / "scenes/bear.json");
     apply_override(s, "children", "43");
-    EXPECT_TRUE(throws_input_error([&] { load_scene_assets(s); },
+    EXPECT_TRUE(throws_input_error([&] { load_scene_assets(s), add_children(s); },
                                    {"bear.json", "grooms[0].children.count", "43 children per guide",
                                     "16,777,216 points", "at most 42 children per guide fit"}));
     EXPECT_TRUE(s.child_data.empty() || s.child_data[0].strand_count() == 0);

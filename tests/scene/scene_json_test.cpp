@@ -1,5 +1,6 @@
 // The scene file: every documented field is read, defaults apply, and mistakes give errors
 // naming the file and the JSON path.
+#include "prep/child_strands.h"
 #include "scene/default_scene.h"
 #include "scene/hair_writer.h"
 #include "scene/scene_json.h"
@@ -397,7 +398,8 @@ TEST(SceneFiles, TheShippedScenesLoadWithTheirAssets) {
         std::size_t triangles_at_least;
     } cases[] = {{"bear.json", 48113, 40000}, {"mohawk.json", 2228, 25000}, {"sintel.json", 228, 5000}};
     for (const Case& c : cases) {
-        const Scene s = load_scene(source_dir() / "scenes" / c.file);
+        Scene s = load_scene(source_dir() / "scenes" / c.file);
+        add_children(s);
         ASSERT_EQ(s.groom_data.size(), 1u) << c.file;
         EXPECT_EQ(s.groom_data[0].strand_count(), c.strands) << c.file;
         // Each renders children by default (a full pelt or head of hair), the guides unchanged.

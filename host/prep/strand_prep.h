@@ -1,5 +1,5 @@
 #pragma once
-// Per-strand data the renderer derives from the loaded grooms (DESIGN.md 1.1, 1.5, 1.6):
+// Per-strand data the renderer derives from the loaded grooms (docs/model.md 1.1, 1.5, 1.6):
 // - control points, refined where sparse: a strand with fewer than PrepOptions::min_points
 //   points has each segment split into ceil((min_points - 1) / (n - 1)) pieces on a centripetal
 //   Catmull-Rom spline through its points (the originals are kept, so ends stay exact);
@@ -10,6 +10,8 @@
 // - h_O = dot(P - P_root, N_O) / layer thickness per point; the thickness is the scene's, or the
 //   95th percentile over strands of the greatest height a strand reaches along N_O;
 // - the strand's length and its sample seed (strand_seed(groom seed, strand index)).
+// Its own layer (prep/, above scene and bvh: it needs the skin BVH's closest points and the
+// model's frames); its types stay in namespace scene, being the scene's strands made ready.
 #include "scene/groom.h"
 #include "scene/mesh.h"
 #include "scene/scene.h"

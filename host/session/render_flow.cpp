@@ -1,8 +1,9 @@
-#include "cli/render_flow.h"
+#include "session/render_flow.h"
 
 #include "core/error.h"
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
+#include "prep/child_strands.h"
 #include "render/frame_image.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
@@ -12,7 +13,7 @@
 
 #include <charconv>
 
-namespace fg::cli {
+namespace fg::session {
 namespace {
 
 image::ExrAttributes attributes_of(const scene::Scene& sc, const render::Quality& q,
@@ -73,6 +74,7 @@ void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::Ren
 std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const ModeOptions& mode,
                                                     std::FILE* err) {
     scene::load_scene_assets(sc);
+    scene::add_children(sc);
     for (const std::string& w : sc.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
     scene::check_cache_budget(sc, !mode.reference && sc.render.cache,
                               sc.render.specular_rays > 0 && glm::length(sc.hair.ks) > 0.0f);
@@ -94,4 +96,4 @@ void write_frame_files(const render::Frame& frame, const std::filesystem::path& 
     if (png) image::write_png(*png, img);
 }
 
-} // namespace fg::cli
+} // namespace fg::session

@@ -18,8 +18,10 @@
 // Child k of guide g has index g * count + k; everything random about it comes from
 // hash3(seed, index, stream) (stable_random.h), so a child depends only on its guides, its index
 // and the seed: the same bits on any thread count.
+#include "scene/child_params.h"
 #include "scene/groom.h"
 #include "scene/mesh.h"
+#include "scene/scene.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -31,43 +33,9 @@ struct Bvh;
 
 namespace fg::scene {
 
-enum class ChildMode { Simple, Interpolated };
-
-// Defaults and bounds in one place (children_json.cpp and docs/scene-format.md follow them).
-inline constexpr uint32_t kMaxChildrenPerGuide = 1000;
-inline constexpr uint32_t kDefaultChildPoints = 8;
-inline constexpr uint32_t kMaxChildPoints = 256;
-inline constexpr uint32_t kDefaultChildGuides = 4;
-inline constexpr uint32_t kMaxChildGuides = 16;
-
-struct ChildParams {
-    uint32_t count = 0;              // children per guide; 0: the guides only
-    ChildMode mode = ChildMode::Simple;
-    float radius = 0;                // root offsets: a disk of this radius, scene units
-    float tip_spread = 0;            // simple: the offset grows to (1 + tip_spread) at the tip
-    uint32_t guides = kDefaultChildGuides; // interpolated: guides blended per child
-    float clump = 0;                 // [0, 1]: pull toward the own guide at the tip
-    float clump_shape = 1;           // clump(s) = clump * s^clump_shape
-    float length_variation = 0;      // [0, 1): length fraction uniform in [1 - v, 1]
-    float thickness = 0.5f;          // (0, 1]: child radius / guide radius at the same s
-    float thickness_variation = 0;   // [0, 1): thickness scaled by uniform [1 - v, 1]
-    uint32_t points = 0;             // per child; 0: max(guide points, kDefaultChildPoints)
-    uint64_t seed = 1;
-    bool keep_guides = true;         // the guides render too
-};
-
 // Points every child of `guides` gets (the budget check needs it before generating).
 uint64_t child_point_count(const Groom& guides, const ChildParams& p);
 
-struct ChildStats {
-    std::size_t children = 0;
-    std::size_t dropped = 0;  // children left with fewer than two distinct points
-    double seconds = 0;      // wall
-    double cpu_seconds = 0;  // the process's CPU time over the generation, all threads
-    unsigned threads = 0;
-};
-
-inline constexpr uint32_t kNoGuide = 0xffffffffu;
 
 // The children of `guides` (which must have a skin and its BVH in interpolated mode; without a
 // skin, simple children keep their offset roots). `threads` 0: the hardware's.
@@ -76,5 +44,11 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
                         std::vector<uint32_t>* guides_of_child = nullptr);
 // guides_of_child (tests, inspection): p.guides entries per child index (g * count + k, a
 // dropped child's included), the guides it follows (its own in simple mode), kNoGuide unused.
+
+// The children of every groom with a children block, into scene.child_data / child_stats, after
+// load_scene_assets (scene_assets.h): first the hair budget (render_limits.h) is checked, so a
+// count too large is refused (InputError naming the block and the largest count that fits)
+// before any child is generated. Lives above the scene layer: it needs the skin's BVH.
+void add_children(Scene& scene);
 
 } // namespace fg::scene

@@ -1,0 +1,139 @@
+#include "render/gpu_scene.h"
+
+#include "bindings.h"
+#include "bvh/gpu_bvh.h"
+#include "bvh/segment_bvh.h"
+#include "bvh/triangle_bvh.h"
+#include "core/error.h"
+#include "image/gpu_environment.h"
+#include "render/fur_coverage.h"
+#include "render/layer_calibration.h"
+#include "render/occlusion_density.h"
+#include "render_layout.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace fg::render {
+
+GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene) : ctx_(ctx), pipelines_(ctx) {
+    if (!scene.environment) throw InputError("render: the scene has no environment");
+    if (!scene.hair) throw InputError("render: the scene has no hair arrays");
+    hair_ = scene.hair;
+    skin_ = scene.skin;
+    // Float positions far from the origin carry absolute errors of their own magnitude's ulps,
+    // and offset_ray_origin moves rays 256 of those ulps off the skin: at 1e5 that is 2 units,
+    // more than a furball's fur. Rendering relative to the centre of the scene's bounds keeps
+    // every position as precise as the scene's size allows, wherever it sits in the world; the
+    // camera moves with it (Renderer::render).
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    auto grow = [&](glm::vec3 p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    };
+    for (const glm::vec4& p : hair_->points) grow(glm::vec3(p));
+    if (skin_)
+        for (const glm::vec3& p : skin_->positions) grow(p);
+    if (lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z) origin_ = glm::vec3(0.5 * (lo + hi));
+    if (origin_ != glm::vec3(0.0f)) {
+        local_hair_ = std::make_unique<HairArrays>(*hair_);
+        for (glm::vec4& p : local_hair_->points) p -= glm::vec4(origin_, 0.0f);
+        hair_ = local_hair_.get();
+        if (skin_) {
+            local_skin_ = std::make_unique<scene::Mesh>(*skin_);
+            for (glm::vec3& p : local_skin_->positions) p -= origin_;
+            skin_ = local_skin_.get();
+        }
+    }
+    has_skin_ = skin_ && !skin_->triangles.empty();
+    has_hair_ = hair_->strand_count() > 0;
+
+    hair_texels_ = upload_hair(ctx, *hair_);
+    // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.
+    dummy_rgba_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingSkinNodes),
+                                          "no BVH");
+    dummy_rg_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingHairSegmentIds),
+                                        "no BVH ids");
+    dummy_rg32f_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingLayerCalibration),
+                                           "no layer calibration");
+    if (has_skin_) {
+        skin_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_triangle_bvh(*skin_));
+        skin_bvh_ = std::make_unique<bvh::GpuBvh>(
+            bvh::upload_skin_bvh(ctx, *skin_host_bvh_, *skin_, "skin BVH"));
+        // Skin under no strand is bare: the volumetric layer dims skin by its coverage.
+        std::vector<glm::vec3> roots;
+        roots.reserve(hair_->strand_count());
+        for (const glm::uvec4& s : hair_->strands) roots.emplace_back(hair_->points[s.x]);
+        const FurCoverage coverage = fur_coverage(*skin_, roots);
+        skin_normals_ = upload_skin_normals(ctx, *skin_, coverage.vertex);
+    }
+    environment_ = std::make_unique<image::GpuEnvironment>(ctx, *scene.environment);
+}
+
+GpuScene::~GpuScene() = default;
+
+void GpuScene::ensure_hair_bvh() {
+    if (hair_bvh_ || !has_hair_) return;
+    const scene::Groom groom = groom_of(*hair_);
+    hair_bvh_ = std::make_unique<bvh::GpuBvh>(
+        bvh::upload_hair_bvh(ctx_, bvh::build_segment_bvh(groom), groom, "hair BVH"));
+}
+
+void GpuScene::ensure_auto_layer() {
+    if (has_auto_layer_) return;
+    const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
+    const OcclusionDensity d = bake_occlusion_density(*hair_, skin);
+    strand_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.strand_texels),
+                                            gpu::texel_format(gpu::kBindingStrandLayer), "strand layer");
+    if (skin)
+        skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
+                                              gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
+    const LayerCalibration cal = calibrate_layer(*hair_, d, skin, skin ? skin_host_bvh_.get() : nullptr);
+    const std::vector<glm::vec2> cal_texels = cal.texels();
+    layer_calibration_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
+                                                 gpu::texel_format(gpu::kBindingLayerCalibration),
+                                                 "layer calibration");
+    has_auto_layer_ = true;
+    if (std::getenv("FURGATHER_LAYER_DEBUG")) {
+        std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
+                             "calibration %llu rays, %.2f s; Omega (rows: height, columns: mu -1..1):\n",
+                     d.radius, d.median_depth, d.seconds, (unsigned long long)cal.traced, cal.seconds);
+        for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
+            for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j)
+                std::fprintf(stderr, " %5.2f(%u)", cal.omega[k * gpu::kCalibrationCosines + j],
+                             cal.rays[k * gpu::kCalibrationCosines + j]);
+            std::fprintf(stderr, "\n");
+        }
+    }
+}
+
+void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer) const {
+    for (const BoundTexels& t : hair_texels_) table.set(t.binding, t.texels.view);
+    for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
+                       gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
+                       gpu::kBindingSkinLayer})
+        table.set(b, dummy_rgba_.view);
+    table.set(gpu::kBindingHairSegmentIds, dummy_rg_.view);
+    table.set(gpu::kBindingLayerCalibration, dummy_rg32f_.view);
+    if (auto_layer && has_auto_layer_) {
+        table.set(gpu::kBindingStrandLayer, strand_layer_.view);
+        if (skin_layer_.view.handle() != VK_NULL_HANDLE) table.set(gpu::kBindingSkinLayer, skin_layer_.view);
+        table.set(gpu::kBindingLayerCalibration, layer_calibration_.view);
+    }
+    if (skin_bvh_) {
+        table.set(gpu::kBindingSkinNodes, skin_bvh_->nodes);
+        table.set(gpu::kBindingSkinTriangles, skin_bvh_->prims);
+        table.set(gpu::kBindingSkinNormals, skin_normals_.view);
+    }
+    if (raytraced && hair_bvh_) {
+        table.set(gpu::kBindingHairNodes, hair_bvh_->nodes);
+        table.set(gpu::kBindingHairSegments, hair_bvh_->prims);
+        table.set(gpu::kBindingHairSegmentIds, hair_bvh_->ids);
+    }
+    table.set(gpu::kBindingEnvironmentMap, environment_->map());
+}
+
+} // namespace fg::render
