@@ -17,6 +17,7 @@ add_library(furgather_parsers STATIC
     ${src}/scene/closest_name.cpp
     ${src}/scene/json_fields.cpp
     ${src}/scene/scene_json.cpp
+    ${src}/scene/children_json.cpp
     ${src}/scene/scene_assets.cpp
 )
 set(FURGATHER_FUZZ_SANITIZERS address,undefined)
