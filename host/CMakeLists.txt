@@ -27,6 +27,7 @@ add_library(furgather_core STATIC
     bvh/bvh_stats.cpp
     bvh/bvh_pack.cpp
     bvh/gpu_bvh.cpp
+    bvh/direction_mask.cpp
     cli/inspect_command.cpp
     cli/render_stats.cpp
     cli/render_command.cpp
@@ -71,6 +72,7 @@ add_library(furgather_core STATIC
     render/pass.cpp
     render/pass_bindings.cpp
     render/hair_upload.cpp
+    render/ray_cull.cpp
     render/fur_coverage.cpp
     render/visibility_pass.cpp
     render/request_pass.cpp
@@ -87,6 +89,9 @@ target_include_directories(furgather_core PUBLIC
     "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/shaders/shared")
 target_link_libraries(furgather_core PUBLIC Vulkan::Vulkan glm::glm PRIVATE furgather_warnings)
 target_link_libraries(furgather_core PRIVATE OpenEXR::OpenEXR PNG::PNG)
+# The skin culling masks are built on host threads (render/ray_cull.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(furgather_core PRIVATE Threads::Threads)
 target_compile_definitions(furgather_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE
     FURGATHER_VERSION="${PROJECT_VERSION}")
 furgather_embed_shaders(furgather_core PRODUCT)

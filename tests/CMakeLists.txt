@@ -22,6 +22,7 @@ add_executable(furgather_tests
     render/skin_shading_test.cpp
     render/fur_coverage_test.cpp
     render/loop_budget_test.cpp
+    render/ray_cull_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp

@@ -202,10 +202,11 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
         std::fprintf(err, "  %-18s %9.2f ms\n", p.label.c_str(), p.milliseconds);
     std::fprintf(err, "  %-18s %9.2f ms\n", "all passes", gpu_total);
     const auto& c = s.counters;
-    std::fprintf(err, "  rays traced        %llu gather, %llu skin shading, %llu skipped "
-                      "(transmittance < 1e-4)\n",
+    std::fprintf(err, "  rays traced        %llu gather, %llu skin shading; gather rays not "
+                      "traced: %llu skipped (transmittance < 1e-4), %llu skin tests culled "
+                      "(proved to miss)\n",
                  (unsigned long long)c.gather_rays, (unsigned long long)c.skin_shading_rays,
-                 (unsigned long long)c.skipped_rays);
+                 (unsigned long long)c.skipped_rays, (unsigned long long)c.culled_rays);
     std::fprintf(err, "  samples            %llu on hair, %llu on skin\n",
                  (unsigned long long)c.hair_samples, (unsigned long long)c.skin_samples);
     std::fprintf(err, "  cache points       %u allocated (%u diffuse, %u specular), %u requested, "
@@ -221,6 +222,7 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
     if (!s.gather_pass) skipped += "cache passes (reference mode or no hair); ";
     if (s.culled_strands) skipped += "cache points of strands outside the frame; ";
     if (s.counters.skipped_rays) skipped += "rays through nearly opaque fur; ";
+    if (s.counters.culled_rays) skipped += "skin tests of rays that cannot hit it; ";
     std::fprintf(err, "  skipped work       %s\n",
                  skipped.empty() ? "none: the scene uses every pass" : skipped.c_str());
     std::fprintf(err, "  peak device memory %.1f MiB on %s\n",
@@ -246,6 +248,8 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     say("loading and preparing the scene");
     const ModeOptions mode{args.reference, args.reference_rays, args.skin_rays};
     std::unique_ptr<render::RenderSetup> setup = prepare_render(sc, mode, err);
+    SetupTimes times;
+    times.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     if (args.random_rays) setup->quality.random_rays_per_frame = true;
     std::vector<FrameRecord> records;
@@ -253,8 +257,18 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     vk::ContextOptions options;
     options.validation = args.validation;
     options.print_device = !args.quiet;
+    const auto t_device = std::chrono::steady_clock::now();
     vk::Context ctx(options);
+    times.device_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_device).count();
     render::Renderer renderer(ctx, setup->scene, setup->quality);
+    times.renderer = renderer.setup_stats();
+    if (!args.quiet) {
+        const render::SetupStats& r = times.renderer;
+        std::fprintf(err, "furgather: set up in %.0f ms: scene %.0f, device %.0f, skin BVH %.0f, "
+                          "culling masks %.0f, hair BVH %.0f, pipelines %.0f\n",
+                     times.load_ms + times.device_ms + r.total_ms, times.load_ms, times.device_ms,
+                     r.skin_ms, r.cull_masks_ms, r.hair_bvh_ms, r.pipelines_ms);
+    }
 
     const int frames = last - first + 1;
     for (int f = first; f <= last; ++f) {
@@ -283,7 +297,7 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     }
     if (args.stats)
         write_render_stats(*args.stats, sc, setup->quality,
-                           {ctx.info().name, args.reference, args.random_rays, args.skin_rays},
+                           {ctx.info().name, times, args.reference, args.random_rays, args.skin_rays},
                            records);
     if (!args.quiet)
         std::fprintf(err, "furgather: wrote %s%s%s in %.2f s\n",

@@ -36,6 +36,7 @@ nlohmann::json frame_json(const FrameRecord& f) {
             {"gather_rays", c.gather_rays},
             {"skin_shading_rays", c.skin_shading_rays},
             {"skipped_rays", c.skipped_rays},
+            {"culled_rays", c.culled_rays},
             {"hair_samples", c.hair_samples},
             {"skin_samples", c.skin_samples},
             {"diffuse_gathered", c.diffuse_gathered},
@@ -76,7 +77,16 @@ void write_render_stats(const std::filesystem::path& path, const scene::Scene& s
         {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},
         {"diffuse_importance", sc.hair.diffuse_importance},
         {"specular_importance", sc.hair.specular_importance}};
+    const render::SetupStats& r = run.setup.renderer;
+    const nlohmann::json setup = {{"load_ms", run.setup.load_ms},
+                                  {"device_ms", run.setup.device_ms},
+                                  {"renderer_ms", r.total_ms},
+                                  {"skin_ms", r.skin_ms},
+                                  {"cull_masks_ms", r.cull_masks_ms},
+                                  {"hair_bvh_ms", r.hair_bvh_ms},
+                                  {"pipelines_ms", r.pipelines_ms}};
     nlohmann::json doc = {{"furgather_stats", 1}, {"device", run.device}, {"settings", settings},
+                          {"setup", setup},
                           {"frames", nlohmann::json::array()}};
     for (const FrameRecord& f : frames) doc["frames"].push_back(frame_json(f));
 

@@ -10,8 +10,16 @@
 
 namespace fg::cli {
 
+// Host wall times before the first frame (ms).
+struct SetupTimes {
+    double load_ms = 0.0;   // scene files, groom growth and prep
+    double device_ms = 0.0; // the Vulkan instance and device
+    render::SetupStats renderer;
+};
+
 struct StatsRun {
     std::string device;
+    SetupTimes setup;
     bool reference = false;
     bool random_rays = false;
     uint32_t skin_rays = 0;

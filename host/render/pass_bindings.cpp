@@ -28,6 +28,7 @@ std::vector<vk::Binding> gathering_bindings() {
     auto b = hair_bindings();
     for (auto list : {skin_bindings(), hair_bvh_bindings(), environment_bindings()})
         b.insert(b.end(), list.begin(), list.end());
+    b.push_back(texel(gpu::kBindingRayCull)); // lib/ray_cull.glsl, in hair_gather.glsl
     return b;
 }
 

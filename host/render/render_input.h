@@ -59,6 +59,9 @@ struct Quality {
     // segments go in pieces. Only tests change it, to compare splits and to show the unsplit
     // strand refused.
     uint32_t visibility_piece_samples = 16384;
+    // Gather rays whose skin test the culling masks prove a miss are not traced
+    // (ray_cull_layout.h); the image is the same either way. Only tests turn it off, to show so.
+    bool cull_rays = true;
 };
 
 // Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").

@@ -8,6 +8,7 @@
 #include "environment_bindings.h"
 #include "image/gpu_environment.h"
 #include "render/fur_coverage.h"
+#include "render/ray_cull.h"
 #include "render/scene_upload.h"
 #include "scene/mesh.h"
 #include "vk/context.h"
@@ -24,6 +25,7 @@ struct Renderer::Static {
     std::vector<BoundTexels> hair;  // the per-point and per-strand arrays
     std::optional<bvh::GpuBvh> skin_bvh, hair_bvh;
     vk::TexelBuffer skin_normals;
+    vk::TexelBuffer ray_cull; // skin culling masks of the gather rays (ray_cull.h)
     vk::TexelBuffer dummy_rgba, dummy_rg; // for the BVH bindings a scene lacks
     std::optional<image::GpuEnvironment> environment;
 };
@@ -45,6 +47,18 @@ namespace {
 
 uint32_t as_bool(bool b) { return b ? 1u : 0u; }
 
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// f(), its wall time added to `ms`.
+template <class F> auto timed(double& ms, F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = f();
+    ms += ms_since(t0);
+    return r;
+}
+
 uint32_t checked_u32(uint64_t v, const char* what) {
     if (v > 0xffffffffull) throw InputError(std::string(what) + " exceeds 2^32");
     return static_cast<uint32_t>(v);
@@ -55,6 +69,7 @@ uint32_t checked_u32(uint64_t v, const char* what) {
 Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& quality)
     : ctx_(ctx), scene_(scene), quality_(quality), static_(std::make_unique<Static>()),
       frame_(std::make_unique<PerFrame>()) {
+    const auto t_start = std::chrono::steady_clock::now();
     if (!scene.environment) throw InputError("render: the scene has no environment");
     if (!scene.hair) throw InputError("render: the scene has no hair arrays");
     relocate_to_scene_origin();
@@ -92,9 +107,13 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
                        gpu::kBindingHairNodes, gpu::kBindingHairSegments})
         table_.set(b, st.dummy_rgba.view);
     table_.set(gpu::kBindingHairSegmentIds, st.dummy_rg.view);
+    std::vector<glm::uvec4> cull_masks;
+    const auto t_skin = std::chrono::steady_clock::now();
     if (has_skin_) {
-        st.skin_bvh = bvh::upload_skin_bvh(ctx, bvh::build_triangle_bvh(*scene_.skin), *scene_.skin,
-                                           "skin BVH");
+        const bvh::Bvh skin_tree = bvh::build_triangle_bvh(*scene_.skin);
+        st.skin_bvh = bvh::upload_skin_bvh(ctx, skin_tree, *scene_.skin, "skin BVH");
+        if (quality.cull_rays && scene.occlusion.skin && has_hair_)
+            cull_masks = timed(setup_.cull_masks_ms, [&] { return skin_cull_masks(*scene_.hair, *scene_.skin); });
         // Skin under no strand is bare: the volumetric layer dims skin by its coverage.
         std::vector<glm::vec3> roots;
         roots.reserve(scene_.hair->strand_count());
@@ -105,6 +124,11 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         table_.set(gpu::kBindingSkinTriangles, st.skin_bvh->prims);
         table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);
     }
+    setup_.skin_ms = ms_since(t_skin) - setup_.cull_masks_ms;
+    if (cull_masks.empty()) cull_masks = full_cull_masks(scene_.hair->strand_count());
+    st.ray_cull = upload_ray_cull(ctx, cull_masks);
+    table_.set(gpu::kBindingRayCull, st.ray_cull.view);
+    const auto t_hair_bvh = std::chrono::steady_clock::now();
     if (raytraced_) {
         const scene::Groom groom = groom_of(*scene_.hair);
         st.hair_bvh = bvh::upload_hair_bvh(ctx, bvh::build_segment_bvh(groom), groom, "hair BVH");
@@ -112,10 +136,12 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         table_.set(gpu::kBindingHairSegments, st.hair_bvh->prims);
         table_.set(gpu::kBindingHairSegmentIds, st.hair_bvh->ids);
     }
+    setup_.hair_bvh_ms = ms_since(t_hair_bvh);
     st.environment.emplace(ctx, *scene.environment);
     spec_[gpu::kSpecEnvironmentKind] = st.environment->params().kind;
     table_.set(gpu::kBindingEnvironmentMap, st.environment->map());
 
+    const auto t_pipelines = std::chrono::steady_clock::now();
     visibility_ = std::make_unique<VisibilityPass>(ctx, spec_, has_skin_, has_hair_);
     if (has_hair_ && quality.use_cache) {
         request_ = std::make_unique<RequestPass>(ctx, spec_);
@@ -125,6 +151,8 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
     if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(ctx, spec_);
     if (has_skin_) skin_shade_ = std::make_unique<SkinShadePass>(ctx, spec_);
     resolve_ = std::make_unique<ResolvePass>(ctx, spec_);
+    setup_.pipelines_ms = ms_since(t_pipelines);
+    setup_.total_ms = ms_since(t_start);
 }
 
 Renderer::~Renderer() = default;

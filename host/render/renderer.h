@@ -32,6 +32,15 @@ struct FrameStats {
     bool skin_pass = false, gather_pass = false, specular = false;
 };
 
+// What the renderer's construction cost (host wall time, ms): the time outside the frames.
+struct SetupStats {
+    double skin_ms = 0.0;       // skin BVH build and upload, fur coverage, shading normals
+    double cull_masks_ms = 0.0; // the gather rays' skin culling masks (ray_cull.h)
+    double hair_bvh_ms = 0.0;   // ray-traced occlusion only
+    double pipelines_ms = 0.0;  // the passes' pipelines (shader compiles on lavapipe)
+    double total_ms = 0.0;      // the whole constructor
+};
+
 struct Frame {
     uint32_t width = 0, height = 0;
     std::vector<gpu::PixelOut> pixels; // row-major, row 0 at the top
@@ -53,6 +62,7 @@ public:
 
     // Reference mode: no cache, every hair sample gathers with these ray counts.
     bool reference() const { return !quality_.use_cache; }
+    const SetupStats& setup_stats() const { return setup_; }
 
 private:
     struct Static;
@@ -70,6 +80,7 @@ private:
     std::unique_ptr<HairArrays> local_hair_;
     std::unique_ptr<scene::Mesh> local_skin_;
     Quality quality_;
+    SetupStats setup_;
     Specialization spec_;
     bool has_skin_ = false, has_hair_ = false, raytraced_ = false;
     std::unique_ptr<Static> static_;

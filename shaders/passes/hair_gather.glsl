@@ -11,14 +11,17 @@
 #include "lib/volumetric_occlusion.glsl"
 #include "lib/bvh_skin.glsl"
 #include "lib/bvh_hair.glsl"
+#include "lib/ray_cull.glsl"
 
 // Below this volumetric transmittance a ray's contribution (at most T times the brightest
 // radiance) is negligible: it is not traced and counts as blocked. Bias < 1e-4 of the lobe.
 const float kSkipTransmittance = 1e-4;
 
 // Radiance reaching a hair point from world direction w, with every occluder the scene asks
-// for. `traced` counts rays that went through a BVH, `skipped` those the layer made pointless.
-vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, inout uint traced, inout uint skipped) {
+// for. `traced` counts rays that went through a BVH, `skipped` those the layer made pointless,
+// `culled` the skin tests the point's mask `cull` proved to miss (lib/ray_cull.glsl).
+vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, RayCullMask cull, inout uint traced,
+                   inout uint skipped, inout uint culled) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
         transmittance = volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density * hp.layer);
@@ -27,8 +30,10 @@ vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, inout uint traced, inout u
             return vec3(0.0);
         }
     }
-    if (SKIN_OCCLUSION || OCCLUSION_MODE == kOcclusionRaytraced) ++traced;
-    if (SKIN_OCCLUSION && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
+    bool skin = SKIN_OCCLUSION && ray_cull_may_hit(cull, w);
+    if (SKIN_OCCLUSION && !skin) ++culled;
+    if (skin || OCCLUSION_MODE == kOcclusionRaytraced) ++traced;
+    if (skin && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
     if (OCCLUSION_MODE == kOcclusionRaytraced && hair_any_hit(origin, w, kRayInfinity, hp.strand))
         return vec3(0.0);
     return transmittance * environment_radiance(w);
@@ -46,10 +51,11 @@ HairFrame hair_frame(HairPoint hp) {
 // sums acc = (sum q L V T, sum q): a gather split over dispatches (kGatherRaysPerDispatch) adds
 // in the order one loop would, so the result is the same to the bit. Value: acc.rgb / acc.a.
 void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first, uint count,
-                 inout vec4 acc, inout uint traced, inout uint skipped) {
+                 inout vec4 acc, inout uint traced, inout uint skipped, inout uint culled) {
     uint end = min(rays, first + count);
     if (first >= end) return;
     HairFrame f = hair_frame(hp);
+    RayCullMask cull = ray_cull_mask(hp.strand, hp.s);
     // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
     // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
     vec3 origin = offset_ray_origin(hp.p, hp.n_o);
@@ -68,7 +74,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             float q = lobe == kLobeDiffuse ? kajiya_kay_diffuse_weight(d)
                                            : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
             sum_q += q;
-            if (q > 0.0) sum += q * hair_incident(hp, origin, frame_to_world(f, d), traced, skipped);
+            if (q > 0.0) sum += q * hair_incident(hp, origin, frame_to_world(f, d), cull, traced, skipped, culled);
             ++i;
         }
     } else {
@@ -81,7 +87,8 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
             sum_q += ls.weight;
             if (ls.weight > 0.0)
-                sum += ls.weight * hair_incident(hp, origin, frame_to_world(f, ls.dir), traced, skipped);
+                sum += ls.weight * hair_incident(hp, origin, frame_to_world(f, ls.dir), cull, traced,
+                                                 skipped, culled);
             ++i;
         }
     }
@@ -89,15 +96,16 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
 }
 
 void gather_diffuse(HairPoint hp, uint rays, uint first, uint count, inout vec4 acc,
-                    inout uint traced, inout uint skipped) {
-    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, traced, skipped);
+                    inout uint traced, inout uint skipped, inout uint culled) {
+    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, traced, skipped,
+                culled);
 }
 
 // to_eye: unit direction from the point to the camera (world).
 void gather_specular(HairPoint hp, vec3 to_eye, uint rays, uint first, uint count, inout vec4 acc,
-                     inout uint traced, inout uint skipped) {
+                     inout uint traced, inout uint skipped, inout uint culled) {
     gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, first, count, acc,
-                traced, skipped);
+                traced, skipped, culled);
 }
 
 #endif

@@ -11,6 +11,7 @@ struct HairPoint {
     vec3 y;
     vec3 n_o;   // occlusion normal
     float h;    // normalized occlusion height
+    float s;    // normalized arc length
     float layer; // fraction of the fur layer's density present here: 1 on a strand, the skin's
                  // fur coverage under it (render/fur_coverage.h)
     uint strand;
@@ -51,6 +52,7 @@ HairPoint hair_point_at(uint strand, uint i, float t) {
     hp.x = x / xl;
     hp.y = cross(hp.t, hp.x);
     hp.h = mix(ta.w, tb.w, t);
+    hp.s = mix(xa.w, xb.w, t);
     hp.layer = 1.0;
     hp.n_o = texelFetch(strand_normals, int(strand)).xyz;
     hp.strand = strand;

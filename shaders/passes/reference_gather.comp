@@ -36,16 +36,17 @@ void main() {
     if (!screen_segment(primitive, seg)) return;
     vec4 hit = segment_sample(seg, sample_position(pixel, k));
     HairPoint hp = hair_point_at(texelFetch(point_strand, int(primitive)).x, primitive, hit.x);
-    uint traced = 0u, skipped = 0u;
+    uint traced = 0u, skipped = 0u, culled = 0u;
     uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
     vec4 acc = first_ray == 0u ? vec4(0.0) : reference_values[pair];
     if (!specular)
-        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped);
+        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped, culled);
     else if (HAS_SPECULAR)
         gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
-                        acc, traced, skipped);
+                        acc, traced, skipped, culled);
     reference_values[pair] = acc;
     FG_COUNT(counters.gather_rays, traced);
     FG_COUNT(counters.skipped_rays, skipped);
+    FG_COUNT(counters.culled_rays, culled);
     FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

@@ -51,7 +51,8 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     root.strand = kBvhNoHit;
     uint count = skin_rays_per_sample();
     uint end = min(count, first + kGatherRaysPerDispatch);
-    uint traced = 0u, skipped = 0u;
+    uint traced = 0u, skipped = 0u, culled = 0u;
+    RayCullMask no_cull = RayCullMask(uvec4(0xffffffffu), uvec4(0xffffffffu)); // no masks for skin points
     uint j = first;
     while (j < end) {
         uint hsh = hash_u32(hash_u32(pixel.x + (pixel.y << 16)) ^ (k * 0x9e3779b9u) ^ (j << 24));
@@ -61,7 +62,7 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
         float r = sqrt(u1), phi = 2.0 * kPi * u2;
         vec3 w = r * cos(phi) * b1 + r * sin(phi) * b2 + sqrt(max(0.0, 1.0 - u1)) * n;
         if (dot(w, ng) > 0.0) // below the true surface the skin itself blocks it
-            sum += hair_incident(root, origin, w, traced, skipped);
+            sum += hair_incident(root, origin, w, no_cull, traced, skipped, culled);
         ++j;
     }
     rays += uint64_t(traced);

@@ -15,6 +15,8 @@ FG_CONST uint kBindingSkinTriangles = 1;  // samplerBuffer RGBA32F, kSkinTriangl
 FG_CONST uint kBindingHairNodes = 2;      // samplerBuffer RGBA32F, kBvhNodeTexels per node
 FG_CONST uint kBindingHairSegments = 3;   // samplerBuffer RGBA32F, kHairSegmentTexels per segment
 FG_CONST uint kBindingHairSegmentIds = 4; // usamplerBuffer RG32UI, one per segment: id, strand
+// Skin culling masks of the gather rays (ray_cull_layout.h; GLSL: shaders/lib/ray_cull.glsl)
+FG_CONST uint kBindingRayCull = 5;        // usamplerBuffer RGBA32UI, kRayCullTexels per strand
 
 FG_END_NAMESPACE
 #endif

@@ -153,8 +153,10 @@ struct RenderCounters {
     uint64_t specular_gathered;
     uint64_t resolved_samples;  // samples the resolve finished: must equal the frame's samples
     uint64_t truncated_invocations;  // invocations whose loops the device cut short: must be 0
+    uint64_t culled_rays;       // gather rays whose skin test the culling masks proved a miss
+                                // (ray_cull_layout.h): not traced through the skin BVH
 };
-FG_CHECK_SIZE(RenderCounters, 72);
+FG_CHECK_SIZE(RenderCounters, 80);
 
 // Rays per lobe that one gather invocation traces in one dispatch; more rays take more
 // dispatches, each adding its share to the entry's running sums. Why: lavapipe (gallivm) has a
