@@ -41,6 +41,8 @@ const char* const kRenderUsage =
     "  --random-rays         each shading point draws its own rays, salted by the frame number,\n"
     "                        instead of its strand's canonical set: an independent estimate\n"
     "                        (two references differing only in this measure their noise)\n"
+    "  --cull-rays           skip the skin traversal of gather rays proved to miss the skin\n"
+    "                        (masks built once per scene; the image is the same to the bit)\n"
     "  render settings, as in the scene file: --spp N (a square: 1, 4, 9, .., 256),\n"
     "  --diffuse-rays N, --specular-rays N,\n"
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
@@ -64,6 +66,7 @@ struct RenderArgs {
     bool quiet = false;
     std::optional<std::filesystem::path> stats;
     bool random_rays = false;
+    bool cull_rays = false;
     std::vector<std::pair<std::string, std::string>> overrides;
 };
 
@@ -80,9 +83,9 @@ std::filesystem::path frame_path(const std::filesystem::path& base, int frame, b
 constexpr int kMaxFrame = 1'000'000;
 
 // The render command's own flags; with the override keys, what "did you mean" chooses from.
-constexpr std::array<std::string_view, 11> kFlags = {
+constexpr std::array<std::string_view, 12> kFlags = {
     "output", "preview", "frames", "reference", "reference-rays", "skin-rays", "validation",
-    "quiet", "help", "stats", "random-rays"};
+    "quiet", "help", "stats", "random-rays", "cull-rays"};
 
 [[noreturn]] void unknown_option(const std::string& arg) {
     std::vector<std::string_view> known(kFlags.begin(), kFlags.end());
@@ -143,6 +146,7 @@ RenderArgs parse(const std::vector<std::string>& args) {
         else if (a == "--quiet") r.quiet = true;
         else if (a == "--stats") r.stats = value(i);
         else if (a == "--random-rays") r.random_rays = true;
+        else if (a == "--cull-rays") r.cull_rays = true;
         else if (a == "--validation") r.validation = true;
         else if (a == "--reference") r.reference = true;
         else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
@@ -252,6 +256,7 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     times.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     if (args.random_rays) setup->quality.random_rays_per_frame = true;
+    setup->quality.cull_rays = args.cull_rays;
     std::vector<FrameRecord> records;
 
     vk::ContextOptions options;

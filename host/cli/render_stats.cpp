@@ -72,6 +72,7 @@ void write_render_stats(const std::filesystem::path& path, const scene::Scene& s
         {"max_points", q.cache.max_points},
         {"cache", q.use_cache},
         {"random_rays", run.random_rays},
+        {"cull_rays", q.cull_rays},
         {"occlusion", occlusion_name(sc.occlusion.mode)},
         {"skin_occlusion", sc.occlusion.skin},
         {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},

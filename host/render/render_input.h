@@ -60,8 +60,9 @@ struct Quality {
     // strand refused.
     uint32_t visibility_piece_samples = 16384;
     // Gather rays whose skin test the culling masks prove a miss are not traced
-    // (ray_cull_layout.h); the image is the same either way. Only tests turn it off, to show so.
-    bool cull_rays = true;
+    // (ray_cull_layout.h); the image is the same either way. Off by default: on lavapipe it
+    // measured no gain while its masks took 1-3 s to build (docs/benchmarks.md); --cull-rays.
+    bool cull_rays = false;
 };
 
 // Hair in the layout the passes read (render_layout.h, "Per point" and "Per strand").

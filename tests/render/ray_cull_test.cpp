@@ -251,6 +251,7 @@ TEST_F(RayCullRender, ImagesAreTheSameToTheBitWithAndWithoutCulling) {
         q.use_cache = c.cache;
         if (!c.cache) q.diffuse_rays = q.specular_rays = 16;
         render::Frame with, without;
+        q.cull_rays = true;
         {
             render::Renderer r(ctx(), scene, q);
             with = r.render(cam);
