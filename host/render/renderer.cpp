@@ -125,6 +125,7 @@ Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& qu
         table_.set(gpu::kBindingSkinNormals, st.skin_normals.view);
     }
     setup_.skin_ms = ms_since(t_skin) - setup_.cull_masks_ms;
+    spec_[gpu::kSpecRayCull] = as_bool(!cull_masks.empty());
     if (cull_masks.empty()) cull_masks = full_cull_masks(scene_.hair->strand_count());
     st.ray_cull = upload_ray_cull(ctx, cull_masks);
     table_.set(gpu::kBindingRayCull, st.ray_cull.view);

@@ -30,7 +30,7 @@ vec3 hair_incident(HairPoint hp, vec3 origin, vec3 w, RayCullMask cull, inout ui
             return vec3(0.0);
         }
     }
-    bool skin = SKIN_OCCLUSION && ray_cull_may_hit(cull, w);
+    bool skin = SKIN_OCCLUSION && (!RAY_CULL || ray_cull_may_hit(cull, w));
     if (SKIN_OCCLUSION && !skin) ++culled;
     if (skin || OCCLUSION_MODE == kOcclusionRaytraced) ++traced;
     if (skin && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
@@ -55,7 +55,8 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
     uint end = min(rays, first + count);
     if (first >= end) return;
     HairFrame f = hair_frame(hp);
-    RayCullMask cull = ray_cull_mask(hp.strand, hp.s);
+    RayCullMask cull = RAY_CULL ? ray_cull_mask(hp.strand, hp.s)
+                                : RayCullMask(uvec4(0xffffffffu), uvec4(0xffffffffu));
     // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
     // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
     vec3 origin = offset_ray_origin(hp.p, hp.n_o);

@@ -15,6 +15,7 @@ layout(constant_id = kSpecSpecularIS) const bool SPECULAR_IS = false;
 layout(constant_id = kSpecHasSpecular) const bool HAS_SPECULAR = true;
 layout(constant_id = kSpecSkinOcclusion) const bool SKIN_OCCLUSION = true;
 layout(constant_id = kSpecReference) const bool REFERENCE = false;
+layout(constant_id = kSpecRayCull) const bool RAY_CULL = false;
 
 layout(scalar, set = 0, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
 layout(set = 0, binding = kBindingHairPoints) uniform samplerBuffer hair_points;

@@ -68,7 +68,8 @@ FG_CONST uint kSpecHasSpecular = 5;      // bool: specular rays > 0 and Ks != 0
 FG_CONST uint kSpecSkinOcclusion = 6;    // bool: gather rays test the skin BVH
 FG_CONST uint kSpecEnvironmentKind = 7;  // environment kind (environment_layout.h)
 FG_CONST uint kSpecReference = 8;        // bool: no cache, every sample gathers
-FG_CONST uint kSpecCount = 9;
+FG_CONST uint kSpecRayCull = 9;          // bool: gathers test the skin culling masks (ray_cull_layout.h)
+FG_CONST uint kSpecCount = 10;
 
 // Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
 // scalar layout; vec3 + scalar pairs keep it naturally packed.
