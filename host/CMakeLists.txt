@@ -97,6 +97,7 @@ furgather_layer(bvh LINKS core scene vk SOURCES
     bvh/bvh_stats.cpp
     bvh/bvh_pack.cpp
     bvh/gpu_bvh.cpp
+    bvh/direction_mask.cpp
 )
 
 furgather_layer(image LINKS core vk SOURCES
@@ -132,6 +133,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/pipeline_library.cpp
     render/pass_bindings.cpp
     render/hair_upload.cpp
+    render/ray_cull.cpp
     render/fur_coverage.cpp
     render/occlusion_density.cpp
     render/layer_calibration.cpp
@@ -147,6 +149,9 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/frame_image.cpp
     render/scene_to_render.cpp
 )
+# The skin culling masks are built on host threads (render/ray_cull.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(fg_render PRIVATE Threads::Threads)
 
 furgather_layer(session LINKS core vk scene image prep render SOURCES
     session/render_flow.cpp

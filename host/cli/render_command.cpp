@@ -47,6 +47,8 @@ const char* const kRenderUsage =
     "  --random-rays         each shading point draws its own rays, salted by the frame number,\n"
     "                        instead of its strand's canonical set: an independent estimate\n"
     "                        (two references differing only in this measure their noise)\n"
+    "  --cull-rays           skip the skin traversal of gather rays proved to miss the skin\n"
+    "                        (masks built once per scene; the image is the same to the bit)\n"
     "  render settings, as in the scene file: --spp N (a square: 1, 4, 9, .., 256),\n"
     "  --diffuse-rays N, --specular-rays N,\n"
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
@@ -71,6 +73,7 @@ struct RenderArgs {
     bool quiet = false;
     std::optional<std::filesystem::path> stats;
     bool random_rays = false;
+    bool cull_rays = false;
     std::vector<std::pair<std::string, std::string>> overrides;
 };
 
@@ -87,9 +90,9 @@ std::filesystem::path frame_path(const std::filesystem::path& base, int frame, b
 constexpr int kMaxFrame = 1'000'000;
 
 // The render command's own flags; with the override keys, what "did you mean" chooses from.
-constexpr std::array<std::string_view, 11> kFlags = {
+constexpr std::array<std::string_view, 12> kFlags = {
     "output", "preview", "frames", "reference", "reference-rays", "skin-rays", "validation",
-    "quiet", "help", "stats", "random-rays"};
+    "quiet", "help", "stats", "random-rays", "cull-rays"};
 
 [[noreturn]] void unknown_option(const std::string& arg) {
     std::vector<std::string_view> known(kFlags.begin(), kFlags.end());
@@ -150,6 +153,7 @@ RenderArgs parse(const std::vector<std::string>& args) {
         else if (a == "--quiet") r.quiet = true;
         else if (a == "--stats") r.stats = value(i);
         else if (a == "--random-rays") r.random_rays = true;
+        else if (a == "--cull-rays") r.cull_rays = true;
         else if (a == "--validation") r.validation = true;
         else if (a == "--reference") r.reference = true;
         else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
@@ -210,10 +214,11 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
         std::fprintf(err, "  %-18s %9.2f ms\n", p.label.c_str(), p.milliseconds);
     std::fprintf(err, "  %-18s %9.2f ms\n", "all passes", gpu_total);
     const auto& c = s.counters;
-    std::fprintf(err, "  rays traced        %llu gather, %llu skin shading, %llu skipped "
-                      "(transmittance < 1e-4)\n",
+    std::fprintf(err, "  rays traced        %llu gather, %llu skin shading; gather rays not "
+                      "traced: %llu skipped (transmittance < 1e-4), %llu skin tests culled "
+                      "(proved to miss)\n",
                  (unsigned long long)c.gather_rays, (unsigned long long)c.skin_shading_rays,
-                 (unsigned long long)c.skipped_rays);
+                 (unsigned long long)c.skipped_rays, (unsigned long long)c.culled_rays);
     std::fprintf(err, "  samples            %llu on hair, %llu on skin\n",
                  (unsigned long long)c.hair_samples, (unsigned long long)c.skin_samples);
     std::fprintf(err, "  cache points       %u allocated (%u diffuse, %u specular), %u requested, "
@@ -229,6 +234,7 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
     if (!s.gather_pass) skipped += "cache passes (reference mode or no hair); ";
     if (s.culled_strands) skipped += "cache points of strands outside the frame; ";
     if (s.counters.skipped_rays) skipped += "rays through nearly opaque fur; ";
+    if (s.counters.culled_rays) skipped += "skin tests of rays that cannot hit it; ";
     std::fprintf(err, "  skipped work       %s\n",
                  skipped.empty() ? "none: the scene uses every pass" : skipped.c_str());
     std::fprintf(err, "  peak device memory %.1f MiB on %s\n",
@@ -255,23 +261,37 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     const ModeOptions mode{args.reference, args.reference_rays, args.skin_rays};
     const auto load_start = std::chrono::steady_clock::now();
     std::unique_ptr<render::RenderSetup> setup = prepare_render(sc, mode, err);
-    StatsRun run{{}, args.reference, args.random_rays, args.skin_rays};
+    StatsRun run{{}, {}, args.reference, args.random_rays, args.skin_rays};
     run.load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     run.guide_strands = setup->prep.guide_strands;
     run.child_strands = setup->prep.child_strands;
     run.hair_points = setup->prep.points_out;
     for (const scene::ChildStats& c : sc.child_stats) run.children_seconds += c.seconds;
+    run.setup.load_ms = run.load_seconds * 1000.0;
 
     if (args.random_rays) setup->quality.random_rays_per_frame = true;
+    setup->quality.cull_rays = args.cull_rays;
     std::vector<FrameRecord> records;
 
     vk::ContextOptions options;
     options.validation = args.validation;
     options.print_device = !args.quiet;
+    const auto t_device = std::chrono::steady_clock::now();
     vk::Context ctx(options);
     run.device = ctx.info().name;
+    run.setup.device_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_device).count();
     render::Renderer renderer(ctx, setup->scene, setup->quality);
+    run.setup.renderer = renderer.setup_stats();
+    if (!args.quiet) {
+        const SetupTimes& t = run.setup;
+        const render::SetupStats& r = t.renderer;
+        std::fprintf(err, "furgather: set up in %.0f ms: scene %.0f, device %.0f, skin BVH %.0f, "
+                          "culling masks %.0f, hair BVH %.0f, auto layer %.0f, pipelines %.0f\n",
+                     t.load_ms + t.device_ms + r.total_ms, t.load_ms, t.device_ms, r.skin_ms,
+                     r.cull_masks_ms, r.hair_bvh_ms, r.auto_layer_ms, r.pipelines_ms);
+    }
 
     const int frames = last - first + 1;
     for (int f = first; f <= last; ++f) {

@@ -30,6 +30,7 @@ std::vector<vk::Binding> gathering_bindings() {
     b.push_back(binding(gpu::kBindingStrandLayer)); // the auto layer (hair_gather.glsl)
     b.push_back(binding(gpu::kBindingSkinLayer));
     b.push_back(binding(gpu::kBindingLayerCalibration));
+    b.push_back(binding(gpu::kBindingRayCull)); // lib/ray_cull.glsl, in hair_gather.glsl
     return b;
 }
 

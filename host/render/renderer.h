@@ -34,6 +34,18 @@ struct FrameStats {
     bool skin_pass = false, gather_pass = false, specular = false;
 };
 
+// What the renderer's construction cost (host wall time, ms): the time outside the frames.
+// The scene's uploads count where this renderer built them (a shared GpuScene's earlier
+// builds are not repeated): the skin only when the renderer made its own GpuScene.
+struct SetupStats {
+    double skin_ms = 0.0;       // skin BVH build and upload, fur coverage, shading normals
+    double cull_masks_ms = 0.0; // the gather rays' skin culling masks (ray_cull.h)
+    double hair_bvh_ms = 0.0;   // ray-traced occlusion only
+    double auto_layer_ms = 0.0; // density "auto": the layer's tables and calibration
+    double pipelines_ms = 0.0;  // the passes' pipelines (shader compiles on lavapipe)
+    double total_ms = 0.0;      // the whole constructor
+};
+
 struct Frame {
     uint32_t width = 0, height = 0;
     std::vector<gpu::PixelOut> pixels; // row-major, row 0 at the top
@@ -63,6 +75,7 @@ public:
 
     // Reference mode: no cache, every hair sample gathers with these ray counts.
     bool reference() const { return !quality_.use_cache; }
+    const SetupStats& setup_stats() const { return setup_; }
 
 private:
     struct PerFrame;
@@ -76,6 +89,7 @@ private:
     OcclusionSettings occlusion_;
     glm::vec3 skin_albedo_{0.0f};
     Quality quality_;
+    SetupStats setup_;
     Specialization spec_;
     bool has_skin_ = false, has_hair_ = false, raytraced_ = false;
     std::unique_ptr<PerFrame> frame_;

@@ -23,6 +23,8 @@
     X(HairNodes,        2, TEXEL,   R32G32B32A32_SFLOAT) /* kBvhNodeTexels per node            */ \
     X(HairSegments,     3, TEXEL,   R32G32B32A32_SFLOAT) /* kHairSegmentTexels per segment     */ \
     X(HairSegmentIds,   4, TEXEL,   R32G32_UINT)         /* per segment: id, strand            */ \
+    /* Skin culling masks of the gather rays (ray_cull_layout.h; GLSL: lib/ray_cull.glsl): */     \
+    X(RayCull,          5, TEXEL,   R32G32B32A32_UINT)   /* kRayCullTexels per strand          */ \
     X(EnvironmentMap,  12, TEXEL,   R32G32B32A32_SFLOAT) /* the lat-long map's texels          */ \
     X(Frame,           16, UNIFORM, UNDEFINED)           /* FrameUniforms                      */ \
     X(HairPoints,      17, TEXEL,   R32G32B32A32_SFLOAT) /* per point: P.xyz, radius           */ \
