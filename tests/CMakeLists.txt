@@ -25,6 +25,7 @@ add_executable(furgather_tests
     render/layer_known_answer_test.cpp
     render/loop_budget_test.cpp
     render/gpu_scene_test.cpp
+    render/ray_cull_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp

@@ -9,8 +9,10 @@
 #include "render/fur_coverage.h"
 #include "render/layer_calibration.h"
 #include "render/occlusion_density.h"
+#include "render/ray_cull.h"
 #include "render_layout.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,7 +20,16 @@
 
 namespace fg::render {
 
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
 GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene) : ctx_(ctx), pipelines_(ctx) {
+    const auto t_start = std::chrono::steady_clock::now();
     if (!scene.environment) throw InputError("render: the scene has no environment");
     if (!scene.hair) throw InputError("render: the scene has no hair arrays");
     hair_ = scene.hair;
@@ -59,6 +70,9 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene) : ctx_(ctx), pipe
                                         "no BVH ids");
     dummy_rg32f_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingLayerCalibration),
                                            "no layer calibration");
+    dummy_rgba32ui_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingRayCull),
+                                              "no ray cull masks");
+    const auto t_skin = std::chrono::steady_clock::now();
     if (has_skin_) {
         skin_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_triangle_bvh(*skin_));
         skin_bvh_ = std::make_unique<bvh::GpuBvh>(
@@ -70,20 +84,34 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene) : ctx_(ctx), pipe
         const FurCoverage coverage = fur_coverage(*skin_, roots);
         skin_normals_ = upload_skin_normals(ctx, *skin_, coverage.vertex);
     }
+    times_.skin_ms = ms_since(t_skin);
     environment_ = std::make_unique<image::GpuEnvironment>(ctx, *scene.environment);
+    times_.construct_ms = ms_since(t_start);
 }
 
 GpuScene::~GpuScene() = default;
 
 void GpuScene::ensure_hair_bvh() {
     if (hair_bvh_ || !has_hair_) return;
+    const auto t0 = std::chrono::steady_clock::now();
     const scene::Groom groom = groom_of(*hair_);
     hair_bvh_ = std::make_unique<bvh::GpuBvh>(
         bvh::upload_hair_bvh(ctx_, bvh::build_segment_bvh(groom), groom, "hair BVH"));
+    times_.hair_bvh_ms += ms_since(t0);
+}
+
+bool GpuScene::ensure_ray_cull() {
+    if (ray_cull_.view.handle() != VK_NULL_HANDLE) return true;
+    if (!has_skin_ || !has_hair_) return false;
+    const auto t0 = std::chrono::steady_clock::now();
+    ray_cull_ = upload_ray_cull(ctx_, skin_cull_masks(*hair_, *skin_));
+    times_.ray_cull_ms += ms_since(t0);
+    return true;
 }
 
 void GpuScene::ensure_auto_layer() {
     if (has_auto_layer_) return;
+    const auto t0 = std::chrono::steady_clock::now();
     const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
     const OcclusionDensity d = bake_occlusion_density(*hair_, skin);
     strand_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.strand_texels),
@@ -97,6 +125,7 @@ void GpuScene::ensure_auto_layer() {
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),
                                                  "layer calibration");
     has_auto_layer_ = true;
+    times_.auto_layer_ms += ms_since(t0);
     if (std::getenv("FURGATHER_LAYER_DEBUG")) {
         std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
                              "calibration %llu rays, %.2f s; Omega (rows: height, columns: mu -1..1):\n",
@@ -110,7 +139,7 @@ void GpuScene::ensure_auto_layer() {
     }
 }
 
-void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer) const {
+void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull) const {
     for (const BoundTexels& t : hair_texels_) table.set(t.binding, t.texels.view);
     for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
                        gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
@@ -118,6 +147,9 @@ void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer) const
         table.set(b, dummy_rgba_.view);
     table.set(gpu::kBindingHairSegmentIds, dummy_rg_.view);
     table.set(gpu::kBindingLayerCalibration, dummy_rg32f_.view);
+    table.set(gpu::kBindingRayCull, ray_cull && ray_cull_.view.handle() != VK_NULL_HANDLE
+                                        ? ray_cull_.view
+                                        : dummy_rgba32ui_.view);
     if (auto_layer && has_auto_layer_) {
         table.set(gpu::kBindingStrandLayer, strand_layer_.view);
         if (skin_layer_.view.handle() != VK_NULL_HANDLE) table.set(gpu::kBindingSkinLayer, skin_layer_.view);

@@ -2,7 +2,8 @@
 // The scene on the device, built once per scene and shared by every Renderer of it (the
 // viewer's progressive levels and every settings change): the hair arrays, the skin BVH, its
 // shading normals with the fur coverage, the environment map, the stand-ins for the BVHs a
-// scene lacks, and the hair BVH (built the first time a ray-traced renderer asks for it). It
+// scene lacks, the hair BVH (built the first time a ray-traced renderer asks for it) and the
+// gather rays' skin culling masks (the first time a renderer with Quality::cull_rays asks). It
 // owns every upload; nothing in it depends on the materials, the occlusion settings or the
 // quality; the pipelines it keeps are keyed by their specialization. Positions are relative to
 // origin(), the centre of the scene's bounds.
@@ -32,6 +33,15 @@ class Context;
 
 namespace fg::render {
 
+// Host wall times of the scene's uploads so far (ms); each ensure_* adds its build once.
+struct GpuSceneTimes {
+    double construct_ms = 0.0;  // the whole constructor
+    double skin_ms = 0.0;       // skin BVH build and upload, fur coverage, shading normals
+    double hair_bvh_ms = 0.0;   // ensure_hair_bvh
+    double auto_layer_ms = 0.0; // ensure_auto_layer
+    double ray_cull_ms = 0.0;   // ensure_ray_cull
+};
+
 class GpuScene {
 public:
     // Uses scene.hair, scene.skin and scene.environment (required); copies what it moves.
@@ -53,9 +63,14 @@ public:
     // (density "auto"; render/occlusion_density.h, render/layer_calibration.h). They depend on
     // the hair and skin only: density_scale is a uniform.
     void ensure_auto_layer();
+    // Builds and uploads the gather rays' skin culling masks (render/ray_cull.h) unless they
+    // exist; none without skin or hair. True when they exist.
+    bool ensure_ray_cull();
     // Every binding of the scene's data into `table`: the hair BVH's when it exists and
-    // `raytraced`, the auto layer's when it exists and `auto_layer`, the stand-ins otherwise.
-    void bind(ResourceTable& table, bool raytraced, bool auto_layer) const;
+    // `raytraced`, the auto layer's when it exists and `auto_layer`, the culling masks when
+    // they exist and `ray_cull`, the stand-ins otherwise.
+    void bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull) const;
+    const GpuSceneTimes& times() const { return times_; }
     // The pipelines of this scene's renderers, shared between them.
     PipelineLibrary& pipelines() { return pipelines_; }
 
@@ -74,7 +89,9 @@ private:
     vk::TexelBuffer skin_normals_;
     vk::TexelBuffer strand_layer_, skin_layer_, layer_calibration_; // the auto layer's tables
     bool has_auto_layer_ = false;
-    vk::TexelBuffer dummy_rgba_, dummy_rg_, dummy_rg32f_; // for the bindings a scene lacks
+    vk::TexelBuffer ray_cull_; // the gather rays' skin culling masks (ray_cull.h)
+    vk::TexelBuffer dummy_rgba_, dummy_rg_, dummy_rg32f_, dummy_rgba32ui_; // for the bindings a scene lacks
+    GpuSceneTimes times_;
     std::unique_ptr<image::GpuEnvironment> environment_;
     PipelineLibrary pipelines_;
 };

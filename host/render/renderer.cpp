@@ -29,6 +29,10 @@ namespace {
 
 uint32_t as_bool(bool b) { return b ? 1u : 0u; }
 
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 uint32_t checked_u32(uint64_t v, const char* what) {
     if (v > 0xffffffffull) throw InputError(std::string(what) + " exceeds 2^32");
     return static_cast<uint32_t>(v);
@@ -37,13 +41,18 @@ uint32_t checked_u32(uint64_t v, const char* what) {
 } // namespace
 
 Renderer::Renderer(vk::Context& ctx, const RenderScene& scene, const Quality& quality)
-    : Renderer(ctx, std::make_shared<GpuScene>(ctx, scene), scene, quality) {}
+    : Renderer(ctx, std::make_shared<GpuScene>(ctx, scene), scene, quality) {
+    // The scene's uploads were this renderer's too.
+    setup_.skin_ms = gpu_->times().skin_ms;
+    setup_.total_ms += gpu_->times().construct_ms;
+}
 
 Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
                    const RenderScene& settings, const Quality& quality)
     : ctx_(ctx), gpu_(std::move(gpu_scene)), material_(settings.hair_material),
       occlusion_(settings.occlusion), skin_albedo_(settings.skin_albedo), quality_(quality),
       frame_(std::make_unique<PerFrame>()) {
+    const auto t_start = std::chrono::steady_clock::now();
     const uint32_t side = static_cast<uint32_t>(std::lround(std::sqrt(double(quality.spp))));
     if (quality.spp == 0 || side * side != quality.spp || quality.spp > 256)
         throw InputError("render: samples per pixel must be a square number in [1, 256], got " +
@@ -73,10 +82,20 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
         as_bool(density_auto && spec_[gpu::kSpecOcclusionMode] == gpu::kOcclusionVolumetric);
     spec_[gpu::kSpecEnvironmentKind] = gpu_->environment().params().kind;
 
+    const GpuSceneTimes before = gpu_->times();
     if (raytraced_) gpu_->ensure_hair_bvh();
     if (spec_[gpu::kSpecDensityAuto]) gpu_->ensure_auto_layer();
-    gpu_->bind(table_, raytraced_, spec_[gpu::kSpecDensityAuto] != 0);
+    // Culling tests gather rays against the skin: only where they trace it.
+    const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && has_hair_ &&
+                      gpu_->ensure_ray_cull();
+    spec_[gpu::kSpecRayCull] = as_bool(cull);
+    gpu_->bind(table_, raytraced_, spec_[gpu::kSpecDensityAuto] != 0, cull);
+    const GpuSceneTimes& after = gpu_->times();
+    setup_.hair_bvh_ms = after.hair_bvh_ms - before.hair_bvh_ms;
+    setup_.auto_layer_ms = after.auto_layer_ms - before.auto_layer_ms;
+    setup_.cull_masks_ms = after.ray_cull_ms - before.ray_cull_ms;
 
+    const auto t_pipelines = std::chrono::steady_clock::now();
     visibility_ = std::make_unique<VisibilityPass>(gpu_->pipelines(), spec_, has_skin_, has_hair_);
     if (has_hair_ && quality.use_cache) {
         request_ = std::make_unique<RequestPass>(gpu_->pipelines(), spec_);
@@ -86,6 +105,8 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
     if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(gpu_->pipelines(), spec_);
     if (has_skin_) skin_shade_ = std::make_unique<SkinShadePass>(gpu_->pipelines(), spec_);
     resolve_ = std::make_unique<ResolvePass>(gpu_->pipelines(), spec_);
+    setup_.pipelines_ms = ms_since(t_pipelines);
+    setup_.total_ms = ms_since(t_start);
 }
 
 Renderer::~Renderer() = default;

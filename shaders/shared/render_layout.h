@@ -67,7 +67,8 @@ FG_CONST uint kSpecSkinOcclusion = 6;    // bool: gather rays test the skin BVH
 FG_CONST uint kSpecEnvironmentKind = 7;  // environment kind (environment_layout.h)
 FG_CONST uint kSpecReference = 8;        // bool: no cache, every sample gathers
 FG_CONST uint kSpecDensityAuto = 9;     // bool: the layer's density from the groom (tables)
-FG_CONST uint kSpecCount = 10;
+FG_CONST uint kSpecRayCull = 10;        // bool: gathers test the skin culling masks (ray_cull_layout.h)
+FG_CONST uint kSpecCount = 11;
 
 // Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
 // scalar layout; vec3 + scalar pairs keep it naturally packed.
@@ -152,8 +153,10 @@ struct RenderCounters {
     uint64_t specular_gathered;
     uint64_t resolved_samples;  // samples the resolve finished: must equal the frame's samples
     uint64_t truncated_invocations;  // invocations whose loops the device cut short: must be 0
+    uint64_t culled_rays;       // gather rays whose skin test the culling masks proved a miss
+                                // (ray_cull_layout.h): not traced through the skin BVH
 };
-FG_CHECK_SIZE(RenderCounters, 72);
+FG_CHECK_SIZE(RenderCounters, 80);
 
 // Rays per lobe that one gather invocation traces in one dispatch; more rays take more
 // dispatches, each adding its share to the entry's running sums. Why: lavapipe (gallivm) has a
