@@ -235,6 +235,7 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
     if (s.culled_strands) skipped += "cache points of strands outside the frame; ";
     if (s.counters.skipped_rays) skipped += "rays through nearly opaque fur; ";
     if (s.counters.culled_rays) skipped += "skin tests of rays that cannot hit it; ";
+    if (!skipped.empty()) skipped.resize(skipped.size() - 2); // the last "; "
     std::fprintf(err, "  skipped work       %s\n",
                  skipped.empty() ? "none: the scene uses every pass" : skipped.c_str());
     std::fprintf(err, "  peak device memory %.1f MiB on %s\n",
