@@ -3,6 +3,7 @@
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
 #include "prep/strand_prep.h"
+#include "prep/surface_frame.h"
 #include "scene/render_limits.h"
 #include "scene/scene_assets.h"
 
@@ -49,24 +50,8 @@ struct DenseGuides {
     std::vector<glm::dvec3> fx, fy, ft; // rotation-minimizing frames (simple mode only)
 };
 
-glm::dvec3 any_perpendicular(const glm::dvec3& t) {
-    const glm::dvec3 a = std::fabs(t.x) <= std::fabs(t.y) && std::fabs(t.x) <= std::fabs(t.z)
-                             ? glm::dvec3(1, 0, 0)
-                         : std::fabs(t.y) <= std::fabs(t.z) ? glm::dvec3(0, 1, 0)
-                                                            : glm::dvec3(0, 0, 1);
-    return glm::normalize(a - glm::dot(a, t) * t);
-}
-
 glm::dvec3 skin_normal_at(const Mesh& skin, const bvh::SurfacePoint& sp) {
-    const glm::uvec3 t = skin.triangles[sp.triangle];
-    const glm::dvec3 p0 = skin.positions[t.x], p1 = skin.positions[t.y], p2 = skin.positions[t.z];
-    glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
-    if (skin.normals.size() == skin.positions.size()) {
-        const glm::dvec3 b = sp.barycentric;
-        const glm::dvec3 interp = b.x * glm::dvec3(skin.normals[t.x]) + b.y * glm::dvec3(skin.normals[t.y]) +
-                                  b.z * glm::dvec3(skin.normals[t.z]);
-        if (glm::dot(interp, interp) > 1e-24) n = interp;
-    }
+    const glm::dvec3 n = skin_direction_at(skin, sp);
     const double len = glm::length(n);
     return len > 0 ? n / len : glm::dvec3(0, 1, 0);
 }

@@ -4,6 +4,7 @@
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
 #include "model/frame_ref.h"
+#include "prep/surface_frame.h"
 #include "scene/catmull_rom.h"
 #include "scene/stable_random.h"
 
@@ -14,15 +15,6 @@
 
 namespace fg::scene {
 namespace {
-
-glm::dvec3 any_perpendicular(const glm::dvec3& t) {
-    // The axis least aligned with t, made perpendicular: deterministic and never degenerate.
-    const glm::dvec3 a = std::fabs(t.x) <= std::fabs(t.y) && std::fabs(t.x) <= std::fabs(t.z)
-                             ? glm::dvec3(1, 0, 0)
-                         : std::fabs(t.y) <= std::fabs(t.z) ? glm::dvec3(0, 1, 0)
-                                                            : glm::dvec3(0, 0, 1);
-    return glm::normalize(a - glm::dot(a, t) * t);
-}
 
 // `v` made perpendicular to the unit `t`, or nullopt-like zero when (nearly) parallel.
 glm::dvec3 perpendicular_part(const glm::dvec3& v, const glm::dvec3& t) {
@@ -40,16 +32,8 @@ struct SkinAtRoot {
 SkinAtRoot skin_at(const Mesh& skin, const bvh::Bvh& bvh, glm::vec3 root) {
     const bvh::SurfacePoint sp = bvh::closest_point(bvh, skin, root);
     const glm::uvec3 t = skin.triangles[sp.triangle];
-    const glm::dvec3 p0 = skin.positions[t.x], p1 = skin.positions[t.y], p2 = skin.positions[t.z];
-    glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
-    if (skin.normals.size() == skin.positions.size()) {
-        const glm::dvec3 b = sp.barycentric;
-        const glm::dvec3 interp = b.x * glm::dvec3(skin.normals[t.x]) +
-                                  b.y * glm::dvec3(skin.normals[t.y]) +
-                                  b.z * glm::dvec3(skin.normals[t.z]);
-        if (glm::dot(interp, interp) > 1e-12) n = interp;
-    }
-    n = glm::normalize(n);
+    const glm::dvec3 p0 = skin.positions[t.x], p1 = skin.positions[t.y];
+    const glm::dvec3 n = glm::normalize(skin_direction_at(skin, sp));
     glm::dvec3 e = perpendicular_part(p1 - p0, n);
     if (glm::dot(e, e) == 0.0) e = any_perpendicular(n);
     return {n, e, static_cast<double>(sp.distance)};

@@ -91,12 +91,19 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene) : ctx_(ctx), pipe
 
 GpuScene::~GpuScene() = default;
 
+const bvh::Bvh& GpuScene::host_hair_bvh() {
+    if (!hair_host_bvh_) {
+        hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
+        hair_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_segment_bvh(*hair_groom_));
+    }
+    return *hair_host_bvh_;
+}
+
 void GpuScene::ensure_hair_bvh() {
     if (hair_bvh_ || !has_hair_) return;
     const auto t0 = std::chrono::steady_clock::now();
-    const scene::Groom groom = groom_of(*hair_);
-    hair_bvh_ = std::make_unique<bvh::GpuBvh>(
-        bvh::upload_hair_bvh(ctx_, bvh::build_segment_bvh(groom), groom, "hair BVH"));
+    const bvh::Bvh& bvh = host_hair_bvh();
+    hair_bvh_ = std::make_unique<bvh::GpuBvh>(bvh::upload_hair_bvh(ctx_, bvh, *hair_groom_, "hair BVH"));
     times_.hair_bvh_ms += ms_since(t0);
 }
 
@@ -110,7 +117,7 @@ bool GpuScene::ensure_ray_cull() {
 }
 
 void GpuScene::ensure_auto_layer() {
-    if (has_auto_layer_) return;
+    if (layer_calibration_.view.handle() != VK_NULL_HANDLE) return;
     const auto t0 = std::chrono::steady_clock::now();
     const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
     const OcclusionDensity d = bake_occlusion_density(*hair_, skin);
@@ -119,12 +126,13 @@ void GpuScene::ensure_auto_layer() {
     if (skin)
         skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
                                               gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
-    const LayerCalibration cal = calibrate_layer(*hair_, d, skin, skin ? skin_host_bvh_.get() : nullptr);
+    const bvh::Bvh& hair_bvh = host_hair_bvh(); // builds hair_groom_ too
+    const LayerCalibration cal =
+        calibrate_layer(*hair_, *hair_groom_, hair_bvh, d, skin, skin ? skin_host_bvh_.get() : nullptr);
     const std::vector<glm::vec2> cal_texels = cal.texels();
     layer_calibration_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),
                                                  "layer calibration");
-    has_auto_layer_ = true;
     times_.auto_layer_ms += ms_since(t0);
     if (std::getenv("FURGATHER_LAYER_DEBUG")) {
         std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
@@ -150,7 +158,7 @@ void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool 
     table.set(gpu::kBindingRayCull, ray_cull && ray_cull_.view.handle() != VK_NULL_HANDLE
                                         ? ray_cull_.view
                                         : dummy_rgba32ui_.view);
-    if (auto_layer && has_auto_layer_) {
+    if (auto_layer && layer_calibration_.view.handle() != VK_NULL_HANDLE) {
         table.set(gpu::kBindingStrandLayer, strand_layer_.view);
         if (skin_layer_.view.handle() != VK_NULL_HANDLE) table.set(gpu::kBindingSkinLayer, skin_layer_.view);
         table.set(gpu::kBindingLayerCalibration, layer_calibration_.view);

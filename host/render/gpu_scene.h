@@ -75,6 +75,10 @@ public:
     PipelineLibrary& pipelines() { return pipelines_; }
 
 private:
+    // The hair as a groom and its host BVH, built once on first use: the ray-traced mode uploads
+    // it, the auto layer's calibration traces it.
+    const bvh::Bvh& host_hair_bvh();
+
     vk::Context& ctx_;
     glm::vec3 origin_{0.0f};
     const HairArrays* hair_ = nullptr;
@@ -86,9 +90,10 @@ private:
     std::vector<BoundTexels> hair_texels_;
     std::unique_ptr<bvh::GpuBvh> skin_bvh_, hair_bvh_;
     std::unique_ptr<bvh::Bvh> skin_host_bvh_; // kept for the auto layer's calibration
+    std::unique_ptr<scene::Groom> hair_groom_;
+    std::unique_ptr<bvh::Bvh> hair_host_bvh_;
     vk::TexelBuffer skin_normals_;
     vk::TexelBuffer strand_layer_, skin_layer_, layer_calibration_; // the auto layer's tables
-    bool has_auto_layer_ = false;
     vk::TexelBuffer ray_cull_; // the gather rays' skin culling masks (ray_cull.h)
     vk::TexelBuffer dummy_rgba_, dummy_rg_, dummy_rg32f_, dummy_rgba32ui_; // for the bindings a scene lacks
     GpuSceneTimes times_;

@@ -73,7 +73,8 @@ std::vector<glm::vec2> LayerCalibration::texels() const {
     return t;
 }
 
-LayerCalibration calibrate_layer(const HairArrays& hair, const OcclusionDensity& density,
+LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& groom,
+                                 const bvh::Bvh& hair_bvh, const OcclusionDensity& density,
                                  const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
                                  const CalibrationOptions& options) {
     const auto start = std::chrono::steady_clock::now();
@@ -83,8 +84,6 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const OcclusionDensity&
     const uint32_t n = uint32_t(hair.strand_count());
     if (n == 0 || density.strand_texels.size() < std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels)
         return cal;
-    const scene::Groom groom = groom_of(hair);
-    const bvh::Bvh hair_bvh = bvh::build_segment_bvh(groom);
     const std::vector<uint32_t> strand_of = bvh::strand_of_points(groom);
 
     std::vector<std::vector<double>> taus(kH * kC);

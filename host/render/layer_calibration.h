@@ -44,8 +44,11 @@ struct LayerCalibration {
     double seconds = 0;
 };
 
-// skin and skin_bvh may be null (no skin: no ray is left out). Without strands: Omega = 1.
-LayerCalibration calibrate_layer(const HairArrays& hair, const OcclusionDensity& density,
+// `groom` and `hair_bvh` are the hair as groom_of(hair) gives it and its segment BVH (the
+// GpuScene's, shared with the ray-traced mode). skin and skin_bvh may be null (no skin: no ray
+// is left out). Without strands: Omega = 1.
+LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& groom,
+                                 const bvh::Bvh& hair_bvh, const OcclusionDensity& density,
                                  const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
                                  const CalibrationOptions& options = {});
 

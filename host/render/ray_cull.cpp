@@ -41,10 +41,15 @@ bvh::OriginHull ray_cull_origins(const HairArrays& hair, uint32_t strand, uint32
     return hull;
 }
 
+namespace {
+
+// Masks that cull nothing (every bit set): where skin_cull_masks starts from.
 std::vector<glm::uvec4> full_cull_masks(std::size_t strands) {
     return std::vector<glm::uvec4>(std::max<std::size_t>(strands, 1) * gpu::kRayCullTexels,
                                    glm::uvec4(0xffffffffu));
 }
+
+} // namespace
 
 std::vector<glm::uvec4> skin_cull_masks(const HairArrays& hair, const scene::Mesh& skin, unsigned threads) {
     static_assert(gpu::kRayCullTexels == 2 * gpu::kRayCullRanges);

@@ -26,9 +26,6 @@ bvh::OriginHull ray_cull_origins(const HairArrays& hair, uint32_t strand, uint32
 std::vector<glm::uvec4> skin_cull_masks(const HairArrays& hair, const scene::Mesh& skin,
                                         unsigned threads = 0);
 
-// Masks that cull nothing (every bit set), for a scene without skin occlusion.
-std::vector<glm::uvec4> full_cull_masks(std::size_t strands);
-
 vk::TexelBuffer upload_ray_cull(vk::Context& ctx, const std::vector<glm::uvec4>& texels);
 
 } // namespace fg::render
