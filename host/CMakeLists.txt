@@ -67,6 +67,8 @@ furgather_layer(scene LINKS core SOURCES
     scene/scene_json.cpp
     scene/scene_assets.cpp
     scene/camera_motion.cpp
+    scene/settings_schema.cpp
+    scene/settings_json.cpp
     scene/overrides.cpp
     scene/default_scene.cpp
     scene/catmull_rom.cpp

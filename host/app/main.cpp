@@ -54,7 +54,7 @@ int run(std::vector<std::string> args) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") {
-            std::fputs(command == "render"  ? fg::cli::kRenderUsage
+            std::fputs(command == "render"  ? fg::cli::render_usage().c_str()
                        : command == "view" ? fg::viewer::view_usage().c_str()
                                            : kUsage,
                        stdout);
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
         return run(std::vector<std::string>(argv + 1, argv + argc));
     } catch (const fg::UsageError& e) {
         std::fprintf(stderr, "furgather: %s\n\n%s", e.what(),
-                     g_command == "render"  ? fg::cli::kRenderUsage
+                     g_command == "render"  ? fg::cli::render_usage().c_str()
                      : g_command == "view" ? fg::viewer::view_usage().c_str()
                                            : kUsage);
         return fg::kExitInput;

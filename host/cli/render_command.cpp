@@ -10,6 +10,7 @@
 #include "scene/overrides.h"
 #include "vk/context.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -28,36 +29,31 @@ using session::prepare_render;
 using session::scene_with_overrides;
 using session::write_frame_files;
 
-const char* const kRenderUsage =
-    "usage: furgather render [SCENE.json] [-o OUT.exr] [--preview OUT.png] [options]\n"
-    "  SCENE.json            default: the built-in furball (scenes/furball.json)\n"
-    "  -o, --output PATH     OpenEXR output, a name ending in .exr (default: render.exr); a\n"
-    "                        frame range writes PATH with the frame number before the\n"
-    "                        extension (out.0001.exr)\n"
-    "  --preview PATH        also a tone-mapped sRGB PNG of the beauty (a name ending in .png)\n"
-    "  --frames A-B          render frames A to B (or one frame N) of the camera's animation,\n"
-    "                        integers in [-1000000, 1000000] (default: the scene's)\n"
-    "  --reference           no cache: every hair sample gathers (--reference-rays each lobe)\n"
-    "  --reference-rays N    rays per lobe and sample in reference mode (default 256)\n"
-    "  --skin-rays N         skin gather rays per pixel (default 16)\n"
-    "  --validation          run with the Vulkan validation layers (slow)\n"
-    "  --quiet               no progress or summary on stderr\n"
-    "  --stats PATH          also a JSON file (a name ending in .json) of each frame's settings,\n"
-    "                        wall and per-pass GPU times and counters, for tools/bench\n"
-    "  --random-rays         each shading point draws its own rays, salted by the frame number,\n"
-    "                        instead of its strand's canonical set: an independent estimate\n"
-    "                        (two references differing only in this measure their noise)\n"
-    "  --cull-rays           skip the skin traversal of gather rays proved to miss the skin\n"
-    "                        (masks built once per scene; the image is the same to the bit)\n"
-    "  render settings, as in the scene file: --spp N (a square: 1, 4, 9, .., 256),\n"
-    "  --diffuse-rays N, --specular-rays N,\n"
-    "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
-    "  --cache on|off, --occlusion volumetric|raytraced|none, --lobes cone-shell|kajiya-kay,\n"
-    "  --resolution WxH, --children N (children per guide of every groom with a children\n"
-    "  block; 0: the guides only), --density auto|D (the occlusion layer's), --density-scale X\n"
-    "  Files are written complete or not at all (a temporary file renamed into place).\n"
-    "  exit codes: 0 success, 2 bad usage or input (an unwritable output included),\n"
-    "  3 device failure (out of device memory, a device limit, device loss)\n";
+std::string render_usage() {
+    return "usage: furgather render [SCENE.json] [-o OUT.exr] [--preview OUT.png] [options]\n"
+           "  SCENE.json            default: the built-in furball (scenes/furball.json)\n"
+           "  -o, --output PATH     OpenEXR output, a name ending in .exr (default: render.exr); a\n"
+           "                        frame range writes PATH with the frame number before the\n"
+           "                        extension (out.0001.exr)\n"
+           "  --preview PATH        also a tone-mapped sRGB PNG of the beauty (a name ending in .png)\n"
+           "  --frames A-B          render frames A to B (or one frame N) of the camera's animation,\n"
+           "                        integers in [-1000000, 1000000] (default: the scene's)\n"
+           "  --reference           no cache: every hair sample gathers (--reference-rays each lobe)\n"
+           "  --reference-rays N    rays per lobe and sample in reference mode (default 256)\n"
+           "  --skin-rays N         skin gather rays per pixel (default 16)\n"
+           "  --validation          run with the Vulkan validation layers (slow)\n"
+           "  --quiet               no progress or summary on stderr\n"
+           "  --stats PATH          also a JSON file (a name ending in .json) of each frame's settings,\n"
+           "                        wall and per-pass GPU times and counters, for tools/bench\n"
+           "  --random-rays         each shading point draws its own rays, salted by the frame number,\n"
+           "                        instead of its strand's canonical set: an independent estimate\n"
+           "                        (two references differing only in this measure their noise)\n"
+           "  settings, overriding the scene file's (docs/scene-format.md), with its limits:\n" +
+           scene::overrides_usage() +
+           "  Files are written complete or not at all (a temporary file renamed into place).\n"
+           "  exit codes: 0 success, 2 bad usage or input (an unwritable output included),\n"
+           "  3 device failure (out of device memory, a device limit, device loss)\n";
+}
 
 namespace {
 
@@ -73,7 +69,6 @@ struct RenderArgs {
     bool quiet = false;
     std::optional<std::filesystem::path> stats;
     bool random_rays = false;
-    bool cull_rays = false;
     std::vector<std::pair<std::string, std::string>> overrides;
 };
 
@@ -89,14 +84,15 @@ std::filesystem::path frame_path(const std::filesystem::path& base, int frame, b
 // The frame numbers a scene file accepts (scene_json.cpp's camera.frames).
 constexpr int kMaxFrame = 1'000'000;
 
-// The render command's own flags; with the override keys, what "did you mean" chooses from.
-constexpr std::array<std::string_view, 12> kFlags = {
+// The render command's own flags; with the settings' flags, what "did you mean" chooses from.
+constexpr std::array<std::string_view, 11> kFlags = {
     "output", "preview", "frames", "reference", "reference-rays", "skin-rays", "validation",
-    "quiet", "help", "stats", "random-rays", "cull-rays"};
+    "quiet", "help", "stats", "random-rays"};
 
 [[noreturn]] void unknown_option(const std::string& arg) {
     std::vector<std::string_view> known(kFlags.begin(), kFlags.end());
     for (std::string_view k : scene::override_keys()) known.push_back(k);
+    for (std::string_view k : scene::switch_keys()) known.push_back(k);
     const std::string name = arg.substr(arg.find_first_not_of('-') == std::string::npos
                                             ? arg.size()
                                             : arg.find_first_not_of('-'));
@@ -153,7 +149,6 @@ RenderArgs parse(const std::vector<std::string>& args) {
         else if (a == "--quiet") r.quiet = true;
         else if (a == "--stats") r.stats = value(i);
         else if (a == "--random-rays") r.random_rays = true;
-        else if (a == "--cull-rays") r.cull_rays = true;
         else if (a == "--validation") r.validation = true;
         else if (a == "--reference") r.reference = true;
         else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
@@ -161,10 +156,12 @@ RenderArgs parse(const std::vector<std::string>& args) {
         else if (a == "--frames") r.frames = parse_frames(value(i));
         else if (a.starts_with("--")) {
             const std::string key = a.substr(2);
-            bool known = false;
-            for (std::string_view k : scene::override_keys()) known = known || k == key;
-            if (!known) unknown_option(a);
-            r.overrides.emplace_back(key, value(i));
+            auto listed = [&](std::span<const std::string_view> keys) {
+                return std::find(keys.begin(), keys.end(), key) != keys.end();
+            };
+            if (listed(scene::switch_keys())) r.overrides.emplace_back(key, "on");
+            else if (listed(scene::override_keys())) r.overrides.emplace_back(key, value(i));
+            else unknown_option(a);
         } else if (a.starts_with("-") && a.size() > 1) {
             unknown_option(a);
         } else if (!r.scene) {
@@ -272,7 +269,6 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     run.setup.load_ms = run.load_seconds * 1000.0;
 
     if (args.random_rays) setup->quality.random_rays_per_frame = true;
-    setup->quality.cull_rays = args.cull_rays;
     std::vector<FrameRecord> records;
 
     vk::ContextOptions options;
@@ -314,13 +310,13 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
                               " Vulkan validation message(s) (see above)");
         const std::optional<std::filesystem::path> preview =
             args.preview ? std::optional(frame_path(*args.preview, f, sequence)) : std::nullopt;
-        write_frame_files(frame, frame_path(args.output, f, sequence), preview, sc, setup->quality,
-                          mode, ctx, f, err);
+        write_frame_files(frame, frame_path(args.output, f, sequence), preview, sc, mode, ctx, f,
+                          err);
         if (!args.quiet) print_summary(err, frame.stats, ctx, run);
         records.push_back({f, frame.stats});
     }
     if (args.stats)
-        write_render_stats(*args.stats, sc, setup->quality, run, records);
+        write_render_stats(*args.stats, session::rendered_settings(sc, mode), run, records);
     if (!args.quiet)
         std::fprintf(err, "furgather: wrote %s%s%s in %.2f s\n",
                      frame_path(args.output, first, sequence).c_str(), sequence ? " .. " : "",

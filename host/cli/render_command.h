@@ -9,6 +9,7 @@ namespace fg::cli {
 // throws fg::UsageError / InputError / DeviceError for main() to report.
 int render_command(const std::vector<std::string>& args, std::FILE* out, std::FILE* err);
 
-extern const char* const kRenderUsage;
+// The usage text of `furgather render --help` (the settings listed from the settings table).
+std::string render_usage();
 
 } // namespace fg::cli

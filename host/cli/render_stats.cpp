@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "image/atomic_file.h"
+#include "scene/settings_schema.h"
 
 #include <nlohmann/json.hpp>
 
@@ -9,15 +10,6 @@
 
 namespace fg::cli {
 namespace {
-
-const char* occlusion_name(scene::OcclusionMode m) {
-    switch (m) {
-    case scene::OcclusionMode::Volumetric: return "volumetric";
-    case scene::OcclusionMode::Raytraced: return "raytraced";
-    case scene::OcclusionMode::None: return "none";
-    }
-    return "?";
-}
 
 nlohmann::json frame_json(const FrameRecord& f) {
     const render::FrameStats& s = f.stats;
@@ -56,30 +48,14 @@ nlohmann::json frame_json(const FrameRecord& f) {
 } // namespace
 
 void write_render_stats(const std::filesystem::path& path, const scene::Scene& sc,
-                        const render::Quality& q, const StatsRun& run,
-                        const std::vector<FrameRecord>& frames) {
-    nlohmann::json settings = {
-        {"scene", sc.source},
-        {"mode", run.reference ? "reference" : "cache"},
-        {"resolution", {sc.camera.resolution.x, sc.camera.resolution.y}},
-        {"spp", q.spp},
-        {"diffuse_rays", q.diffuse_rays},
-        {"specular_rays", q.specular_rays},
-        {"skin_rays", run.skin_rays},
-        {"diffuse_density", q.cache.diffuse_density_px},
-        {"specular_density", q.cache.specular_density_px},
-        {"min_points", q.cache.min_points},
-        {"max_points", q.cache.max_points},
-        {"cache", q.use_cache},
-        {"random_rays", run.random_rays},
-        {"cull_rays", q.cull_rays},
-        {"occlusion", occlusion_name(sc.occlusion.mode)},
-        {"skin_occlusion", sc.occlusion.skin},
-        {"density", sc.occlusion.density_auto ? nlohmann::json("auto") : nlohmann::json(sc.occlusion.density)},
-        {"density_scale", sc.occlusion.density_scale},
-        {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},
-        {"diffuse_importance", sc.hair.diffuse_importance},
-        {"specular_importance", sc.hair.specular_importance}};
+                        const StatsRun& run, const std::vector<FrameRecord>& frames) {
+    // The scene's settings that the table reports, then the run's own.
+    nlohmann::json settings = {{"scene", sc.source},
+                               {"mode", run.reference ? "reference" : "cache"},
+                               {"skin_rays", run.skin_rays},
+                               {"random_rays", run.random_rays}};
+    for (const scene::Setting& s : scene::settings())
+        if (!s.report.empty()) settings[std::string(s.report)] = scene::report_value(s, sc);
     const nlohmann::json hair = {{"guide_strands", run.guide_strands},
                                  {"child_strands", run.child_strands},
                                  {"points", run.hair_points},

@@ -34,9 +34,9 @@ struct FrameRecord {
     render::FrameStats stats;
 };
 
-// Writes `path` atomically (image/atomic_file.h); throws InputError naming the file.
+// Writes `path` atomically (image/atomic_file.h); throws InputError naming the file. `sc`: the
+// settings as rendered (session::rendered_settings: the mode applied).
 void write_render_stats(const std::filesystem::path& path, const scene::Scene& sc,
-                        const render::Quality& quality, const StatsRun& run,
-                        const std::vector<FrameRecord>& frames);
+                        const StatsRun& run, const std::vector<FrameRecord>& frames);
 
 } // namespace fg::cli

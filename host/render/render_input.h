@@ -68,7 +68,7 @@ struct Quality {
     // Gather rays whose skin test the culling masks prove a miss are not traced
     // (ray_cull_layout.h); the image is the same either way. Off by default: on lavapipe it
     // measured no gain while its masks took 1-3 s to build (docs/benchmarks.md); --cull-rays.
-    bool cull_rays = false;
+    bool cull_rays = scene::RenderSettings{}.cull_rays;
     bool operator==(const Quality&) const = default;
 };
 

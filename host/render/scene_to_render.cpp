@@ -107,6 +107,7 @@ void set_render_settings(const scene::Scene& s, RenderSetup& setup) {
     q.diffuse_rays = s.render.diffuse_rays;
     q.specular_rays = s.render.specular_rays;
     q.use_cache = s.render.cache;
+    q.cull_rays = s.render.cull_rays;
     q.cache.diffuse_density_px = s.render.diffuse_density;
     q.cache.specular_density_px = s.render.specular_density;
     q.cache.min_points = float(s.render.min_points);

@@ -86,6 +86,10 @@ std::string JsonValue::string() const {
 }
 
 std::string JsonValue::choice(std::initializer_list<std::string_view> options) const {
+    return choice(std::span<const std::string_view>(options.begin(), options.size()));
+}
+
+std::string JsonValue::choice(std::span<const std::string_view> options) const {
     const std::string s = string();
     for (std::string_view o : options)
         if (s == o) return s;
@@ -93,8 +97,7 @@ std::string JsonValue::choice(std::initializer_list<std::string_view> options) c
     std::size_t i = 0;
     for (std::string_view o : options) msg += (i++ ? ", '" : "'") + std::string(o) + "'";
     msg += ", got '" + s + "'";
-    const std::vector<std::string_view> known(options);
-    if (auto near = closest_name(s, known)) msg += "; did you mean '" + *near + "'?";
+    if (auto near = closest_name(s, options)) msg += "; did you mean '" + *near + "'?";
     fail(msg);
 }
 
@@ -131,9 +134,11 @@ glm::vec2 JsonValue::vec2(Range r) const {
 }
 
 JsonObject::JsonObject(const JsonValue& value, std::initializer_list<std::string_view> known)
+    : JsonObject(value, std::span<const std::string_view>(known.begin(), known.size())) {}
+
+JsonObject::JsonObject(const JsonValue& value, std::span<const std::string_view> names)
     : value_(value) {
     if (!value.json().is_object()) value.fail("must be an object, got " + type_name(value.json()));
-    const std::vector<std::string_view> names(known);
     for (const auto& item : value.json().items()) {
         bool ok = false;
         for (std::string_view k : names) ok = ok || item.key() == k;
@@ -195,6 +200,14 @@ std::string JsonObject::choice(std::string_view key, std::string def,
 glm::vec3 JsonObject::vec3(std::string_view key, glm::vec3 def, Range r) const {
     auto v = find(key);
     return v ? v->vec3(r) : def;
+}
+
+std::filesystem::path resolve_path(const JsonValue& v, const std::filesystem::path& base) {
+    const std::string s = v.string();
+    if (s.empty()) v.fail("must be a file path, got an empty string");
+    if (s.find('\0') != std::string::npos) v.fail("must not contain a NUL character");
+    const std::filesystem::path p(s);
+    return p.is_absolute() ? p : base / p;
 }
 
 nlohmann::json parse_json_document(std::string_view text, const std::string& source) {

@@ -6,8 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +46,7 @@ public:
     std::string string() const;
     // One of `options`; else "must be one of 'a', 'b', got 'c'" (with a suggestion when close).
     std::string choice(std::initializer_list<std::string_view> options) const;
+    std::string choice(std::span<const std::string_view> options) const;
     glm::vec3 vec3(Range r = kAnyFinite) const;
     glm::vec3 unit_vec3() const; // any non-zero vector, normalized
     glm::vec2 vec2(Range r = kAnyFinite) const;
@@ -64,6 +67,7 @@ class JsonObject {
 public:
     // `value` must be an object whose keys are all in `known`.
     JsonObject(const JsonValue& value, std::initializer_list<std::string_view> known);
+    JsonObject(const JsonValue& value, std::span<const std::string_view> known);
 
     bool has(std::string_view key) const;
     JsonValue get(std::string_view key) const; // must be present
@@ -85,6 +89,9 @@ public:
 private:
     JsonValue value_;
 };
+
+// A path field: a non-empty string, resolved against `base` when relative.
+std::filesystem::path resolve_path(const JsonValue& v, const std::filesystem::path& base);
 
 // Parses `text` (a whole document) and rejects duplicate keys; throws InputError
 // "<source>: line L, column C: ..." on a syntax error.

@@ -2,120 +2,164 @@
 
 #include "core/error.h"
 #include "scene/closest_name.h"
-#include "scene/render_limits.h"
+#include "scene/settings_schema.h"
 
-#include <array>
 #include <charconv>
 #include <cmath>
-#include <string>
+#include <vector>
 
 namespace fg::scene {
 namespace {
-
-constexpr std::array<std::string_view, 14> kKeys = {
-    "spp",        "diffuse-rays", "specular-rays", "diffuse-density", "specular-density",
-    "min-points", "max-points",   "cache",         "occlusion",       "lobes",
-    "resolution", "children",     "density",       "density-scale"};
-
-[[noreturn]] void bad(std::string_view key, const std::string& problem, std::string_view value) {
-    throw InputError("--" + std::string(key) + ": " + problem + ", got '" + std::string(value) + "'");
-}
-
-int64_t parse_integer(std::string_view key, std::string_view text, int64_t lo, int64_t hi) {
-    int64_t v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
-        bad(key, "must be an integer in " + range, text);
-    return v;
-}
 
 double parse_number(std::string_view key, std::string_view text, Range r) {
     double v = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) || !r.contains(v))
-        bad(key, "must be a number in " + r.text(), text);
+        override_error(key, "must be a number in " + r.text(), text);
     return v;
 }
 
 bool parse_switch(std::string_view key, std::string_view text) {
     if (text == "on" || text == "true" || text == "1") return true;
     if (text == "off" || text == "false" || text == "0") return false;
-    bad(key, "must be on or off", text);
+    override_error(key, "must be on or off", text);
+}
+
+glm::uvec2 parse_size(std::string_view key, std::string_view value, int64_t hi) {
+    const std::size_t x = value.find('x');
+    if (x == std::string_view::npos) override_error(key, "must be WIDTHxHEIGHT, e.g. 640x480", value);
+    int64_t w = 0, h = 0;
+    const std::string_view ws = value.substr(0, x), hs = value.substr(x + 1);
+    const auto a = std::from_chars(ws.data(), ws.data() + ws.size(), w);
+    const auto b = std::from_chars(hs.data(), hs.data() + hs.size(), h);
+    if (a.ec != std::errc() || a.ptr != ws.data() + ws.size() || b.ec != std::errc() ||
+        b.ptr != hs.data() + hs.size() || w < 1 || h < 1 || w > hi || h > hi)
+        override_error(key, "must be WIDTHxHEIGHT with each in [1, " + std::to_string(hi) + "]", value);
+    return {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
+}
+
+// Sets *field, then the setting's rule; a broken rule puts the old value back.
+template <class V>
+void set_checked(const Setting& s, Scene& sc, std::string_view key, V* field, V value) {
+    const V old = *field;
+    *field = value;
+    if (!s.check) return;
+    const SettingProblem p = s.check(sc, Via::Cli);
+    if (p.problem.empty()) return;
+    *field = old;
+    throw InputError("--" + std::string(key) + ": " + p.problem);
+}
+
+// "volumetric, raytraced or none"
+std::string choice_list(const Setting& s) {
+    std::string t;
+    for (std::size_t i = 0; i < s.choices.size(); ++i)
+        t += (i == 0 ? "" : i + 1 == s.choices.size() ? " or " : ", ") + std::string(s.choices[i].name);
+    return t;
+}
+
+struct Flags {
+    std::vector<std::string_view> values, switches;
+    Flags() {
+        for (const Setting& s : settings())
+            if (!s.flag.empty()) (s.type == SettingType::Switch ? switches : values).push_back(s.flag);
+    }
+};
+const Flags& flags() {
+    static const Flags f;
+    return f;
+}
+
+// What the usage shows for the value: "N", "X", "on|off", "a|b", "auto|X", "WxH".
+std::string value_word(const Setting& s) {
+    switch (s.type) {
+    case SettingType::Integer: return "N";
+    case SettingType::Number: return "X";
+    case SettingType::Boolean: return "on|off";
+    case SettingType::Choice: return range_text(s);
+    case SettingType::AutoNumber: return "auto|X";
+    case SettingType::Size: return "WxH";
+    case SettingType::Custom: return doc_type(s) == "integer" ? "N" : "X";
+    case SettingType::Colour:
+    case SettingType::Switch: break;
+    }
+    return "";
 }
 
 } // namespace
 
-std::span<const std::string_view> override_keys() { return kKeys; }
+[[noreturn]] void override_error(std::string_view key, const std::string& problem, std::string_view value) {
+    throw InputError("--" + std::string(key) + ": " + problem + ", got '" + std::string(value) + "'");
+}
+
+int64_t override_integer(std::string_view key, std::string_view text, int64_t lo, int64_t hi) {
+    int64_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
+        override_error(key, "must be an integer in " + range, text);
+    return v;
+}
+
+std::span<const std::string_view> override_keys() { return flags().values; }
+std::span<const std::string_view> switch_keys() { return flags().switches; }
 
 void apply_override(Scene& scene, std::string_view key, std::string_view value) {
-    RenderSettings& r = scene.render;
-    if (key == "spp") {
-        const int64_t spp = parse_integer(key, value, 1, kMaxSpp);
-        if (!is_valid_spp(spp))
-            throw InputError("--spp: " + std::string(kSppRule) + ", got " + std::string(value));
-        r.spp = static_cast<uint32_t>(spp);
-    } else if (key == "diffuse-rays") {
-        r.diffuse_rays = static_cast<uint32_t>(parse_integer(key, value, 0, kMaxGatherRays));
-    } else if (key == "specular-rays") {
-        r.specular_rays = static_cast<uint32_t>(parse_integer(key, value, 0, kMaxGatherRays));
-    } else if (key == "diffuse-density") {
-        r.diffuse_density = static_cast<float>(parse_number(key, value, kDensityRange));
-    } else if (key == "specular-density") {
-        r.specular_density = static_cast<float>(parse_number(key, value, kDensityRange));
-    } else if (key == "min-points" || key == "max-points") {
-        const uint32_t n = static_cast<uint32_t>(parse_integer(key, value, 1, kMaxCachePoints));
-        const bool min = key == "min-points";
-        if (min ? n > r.max_points : n < r.min_points)
-            bad(key, min ? "must not exceed max-points (" + std::to_string(r.max_points) + ")"
-                         : "must not be below min-points (" + std::to_string(r.min_points) + ")",
-                value);
-        (min ? r.min_points : r.max_points) = n;
-    } else if (key == "cache") {
-        r.cache = parse_switch(key, value);
-    } else if (key == "occlusion") {
-        if (value == "volumetric") scene.occlusion.mode = OcclusionMode::Volumetric;
-        else if (value == "raytraced") scene.occlusion.mode = OcclusionMode::Raytraced;
-        else if (value == "none") scene.occlusion.mode = OcclusionMode::None;
-        else bad(key, "must be volumetric, raytraced or none", value);
-    } else if (key == "density") { // the occlusion layer's: auto or a hand-set optical depth
-        if (value == "auto") {
-            scene.occlusion.density_auto = true;
-        } else {
-            scene.occlusion.density = static_cast<float>(parse_number(key, value, {0, 1e6}));
-            scene.occlusion.density_auto = false;
-        }
-    } else if (key == "density-scale") {
-        if (!scene.occlusion.density_auto) bad(key, "scales the auto density only (--density auto)", value);
-        scene.occlusion.density_scale = static_cast<float>(parse_number(key, value, {0, 1e6}));
-    } else if (key == "lobes") {
-        if (value == "cone-shell") scene.hair.model = LobeModel::ConeShell;
-        else if (value == "kajiya-kay") scene.hair.model = LobeModel::KajiyaKay;
-        else bad(key, "must be cone-shell or kajiya-kay", value);
-    } else if (key == "resolution") {
-        const std::size_t x = value.find('x');
-        if (x == std::string_view::npos) bad(key, "must be WIDTHxHEIGHT, e.g. 640x480", value);
-        const std::string range = "must be WIDTHxHEIGHT with each in [1, " + std::to_string(kMaxResolution) + "]";
-        int64_t w = 0, h = 0;
-        const std::string_view ws = value.substr(0, x), hs = value.substr(x + 1);
-        const auto a = std::from_chars(ws.data(), ws.data() + ws.size(), w);
-        const auto b = std::from_chars(hs.data(), hs.data() + hs.size(), h);
-        if (a.ec != std::errc() || a.ptr != ws.data() + ws.size() || b.ec != std::errc() ||
-            b.ptr != hs.data() + hs.size() || w < 1 || h < 1 || w > kMaxResolution ||
-            h > kMaxResolution)
-            bad(key, range, value);
-        scene.camera.resolution = {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
-    } else if (key == "children") {
-        // Children per guide of every groom with a children block (0: the guides only).
-        const auto n = static_cast<uint32_t>(parse_integer(key, value, 0, kMaxChildrenPerGuide));
-        bool any = false;
-        for (GroomSpec& g : scene.grooms)
-            if (g.has_children_block) g.children.count = n, any = true;
-        if (!any) bad(key, "the scene has no groom with a children block", value);
-    } else {
+    const Setting* s = find_flag(key);
+    if (!s)
         throw InputError("--" + std::string(key) + ": " +
-                         unknown_name_message("render setting", key, kKeys));
+                         unknown_name_message("render setting", key, override_keys()));
+    if (s->refuse)
+        if (const std::string why = s->refuse(scene, Via::Cli); !why.empty()) override_error(key, why, value);
+    if (s->read_text) return s->read_text(scene, value);
+    const SettingRef r = s->ref(scene);
+    if (auto pu = std::get_if<uint32_t*>(&r)) {
+        set_checked(*s, scene, key, *pu,
+                    static_cast<uint32_t>(override_integer(key, value, int64_t(s->range.lo), int64_t(s->range.hi))));
+    } else if (auto pf = std::get_if<float*>(&r)) {
+        set_checked(*s, scene, key, *pf, static_cast<float>(parse_number(key, value, s->range)));
+    } else if (auto pb = std::get_if<bool*>(&r)) {
+        set_checked(*s, scene, key, *pb, parse_switch(key, value));
+    } else if (auto ps = std::get_if<glm::uvec2*>(&r)) {
+        set_checked(*s, scene, key, *ps, parse_size(key, value, int64_t(s->range.hi)));
+    } else if (auto pe = std::get_if<EnumRef>(&r)) {
+        for (const ChoiceName& c : s->choices)
+            if (c.name == value) return pe->set(pe->field, c.value);
+        override_error(key, "must be " + choice_list(*s), value);
+    } else if (auto pa = std::get_if<AutoFloatRef>(&r)) {
+        if (value == "auto") {
+            *pa->is_auto = true;
+        } else {
+            *pa->number = static_cast<float>(parse_number(key, value, s->range));
+            *pa->is_auto = false;
+        }
+    } else {
+        throw InputError("--" + std::string(key) + ": not a command-line setting");
     }
+}
+
+std::string overrides_usage() {
+    // "  --spp N               camera samples per pixel, a square\n"
+    // "                        integer in [1, 256], default 4 (scene file: render.spp)\n"
+    const std::string indent(24, ' ');
+    std::string out;
+    for (const Setting& s : settings()) {
+        if (s.flag.empty()) continue;
+        std::string head = "  --" + std::string(s.flag);
+        if (const std::string w = value_word(s); !w.empty()) head += " " + w;
+        head = head.size() < indent.size() ? head + std::string(indent.size() - head.size(), ' ')
+                                           : head + "\n" + indent;
+        std::string what;
+        if (s.type == SettingType::Integer || s.type == SettingType::Number ||
+            s.type == SettingType::AutoNumber || s.type == SettingType::Size)
+            what = (s.type == SettingType::Integer ? "integer in " : "in ") + range_text(s);
+        if (s.ref && s.type != SettingType::Switch)
+            what += (what.empty() ? "default " : ", default ") + default_text(s);
+        if (!s.key.empty())
+            what += " (scene file: " + std::string(s.section) + "." + std::string(s.key) + ")";
+        out += head + std::string(s.doc) + "\n" + (what.empty() ? "" : indent + what + "\n");
+    }
+    return out;
 }
 
 } // namespace fg::scene

@@ -1,7 +1,9 @@
 #pragma once
 // Everything the renderer consumes, as described by a scene file (docs/scene-format.md) and,
 // after load_scene_assets, with its meshes and grooms loaded, transformed and checked.
-// Angles are stored in degrees as written; lengths in scene units.
+// Angles are stored in degrees as written; lengths in scene units. The settings' defaults are the
+// default member initializers below, the only ones: settings_schema.h describes each setting
+// (key, flag, range, doc) and reads its default from here.
 #include "scene/child_params.h"
 #include "scene/groom.h"
 #include "scene/groom_builder.h"
@@ -130,6 +132,9 @@ struct RenderSettings {
     uint32_t min_points = 2;    // cache points per strand, clamp of n (docs/model.md 1.6)
     uint32_t max_points = 64;
     bool cache = true;
+    // Skip the skin traversal of gather rays the culling masks prove miss it (the same image):
+    // the command line's --cull-rays only, not a scene file field.
+    bool cull_rays = false;
 };
 
 struct Scene {

@@ -8,10 +8,10 @@
 #include "scene/procedural_skin.h"
 #include "scene/render_limits.h"
 #include "scene/scene_assets.h"
+#include "scene/settings_json.h"
 #include "scene/transform.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -22,14 +22,6 @@ constexpr std::size_t kMaxSkins = 256;
 constexpr std::size_t kMaxGrooms = 256;
 constexpr std::size_t kMaxCameraKeys = 100000;
 constexpr int64_t kMaxFrame = 1'000'000;
-
-std::filesystem::path resolve(const JsonValue& v, const std::filesystem::path& base) {
-    const std::string s = v.string();
-    if (s.empty()) v.fail("must be a file path, got an empty string");
-    if (s.find('\0') != std::string::npos) v.fail("must not contain a NUL character");
-    const std::filesystem::path p(s);
-    return p.is_absolute() ? p : base / p;
-}
 
 glm::mat4 parse_transform(const JsonValue& v) {
     const JsonObject t(v, {"translate", "rotate", "scale", "matrix"});
@@ -125,7 +117,7 @@ SkinSpec parse_skin(const JsonValue& v, std::size_t index, const std::filesystem
     if (shapes != 1) s.fail("needs exactly one of obj, sphere, plane");
     if (auto obj = s.find("obj")) {
         skin.shape = SkinShape::Obj;
-        skin.path = resolve(*obj, base);
+        skin.path = resolve_path(*obj, base);
     } else if (s.has("sphere")) {
         const JsonObject sp = s.object("sphere", {"center", "radius", "subdivisions"});
         skin.shape = SkinShape::Sphere;
@@ -177,10 +169,10 @@ GroomSpec parse_groom(const JsonValue& v, std::size_t index, const std::filesyst
     groom.seed = static_cast<uint64_t>(g.integer("seed", 1, 0, std::numeric_limits<uint32_t>::max()));
     if (auto t = g.find("tfx")) {
         groom.kind = GroomKind::Tfx;
-        groom.path = resolve(*t, base);
+        groom.path = resolve_path(*t, base);
     } else if (auto h = g.find("hair")) {
         groom.kind = GroomKind::Hair;
-        groom.path = resolve(*h, base);
+        groom.path = resolve_path(*h, base);
     } else {
         groom.kind = GroomKind::Procedural;
         groom.grow = parse_procedural(g.object("procedural", {"count", "density", "length",
@@ -231,109 +223,6 @@ GroomSpec parse_groom(const JsonValue& v, std::size_t index, const std::filesyst
     return groom;
 }
 
-HairMaterial parse_hair_material(const JsonValue& v) {
-    const JsonObject m(v, {"kd", "ks", "model", "diffuse", "specular"});
-    HairMaterial h;
-    h.kd = m.vec3("kd", h.kd, kUnit);
-    h.ks = m.vec3("ks", h.ks, kUnit);
-    h.model = m.choice("model", "cone-shell", {"cone-shell", "kajiya-kay"}) == "cone-shell"
-                  ? LobeModel::ConeShell
-                  : LobeModel::KajiyaKay;
-    if (m.has("diffuse")) {
-        const JsonObject d = m.object("diffuse", {"theta_min", "theta_max", "importance"});
-        h.diffuse_theta_min = static_cast<float>(d.number("theta_min", 0.0, {0, 180}));
-        h.diffuse_theta_max = static_cast<float>(d.number("theta_max", 180.0, {0, 180}));
-        if (h.diffuse_theta_min > h.diffuse_theta_max)
-            d.fail("theta_min", "must not exceed theta_max (" +
-                                    std::to_string(static_cast<int>(h.diffuse_theta_max)) + ")");
-        h.diffuse_importance = d.boolean("importance", true);
-    }
-    if (m.has("specular")) {
-        const JsonObject s = m.object("specular", {"half_width", "shift", "importance", "exponent"});
-        h.specular_half_width = static_cast<float>(s.number("half_width", 10.0, {0, 90}));
-        h.specular_shift = static_cast<float>(s.number("shift", 0.0, {-90, 90}));
-        h.specular_importance = s.boolean("importance", false);
-        h.kajiya_kay_exponent = static_cast<float>(s.number("exponent", 40.0, {0, 1e4}));
-    }
-    return h;
-}
-
-Occlusion parse_occlusion(const JsonValue& v) {
-    const JsonObject o(v, {"mode", "density", "density_scale", "thickness", "normal_override", "skin"});
-    Occlusion occ;
-    const std::string mode = o.choice("mode", "volumetric", {"volumetric", "raytraced", "none"});
-    occ.mode = mode == "volumetric"  ? OcclusionMode::Volumetric
-               : mode == "raytraced" ? OcclusionMode::Raytraced
-                                     : OcclusionMode::None;
-    if (auto d = o.find("density"); d && !d->is_string()) {
-        occ.density_auto = false;
-        occ.density = static_cast<float>(d->number({0, 1e6}));
-        if (o.has("density_scale"))
-            o.fail("density_scale", "scales the auto density only; with a number density, set the number");
-    } else {
-        if (d) d->choice({"auto"});
-        occ.density_scale = static_cast<float>(o.number("density_scale", 1.0, {0, 1e6}));
-    }
-    if (auto t = o.find("thickness")) {
-        if (t->is_string()) t->choice({"auto"});
-        else occ.thickness = static_cast<float>(t->number(kPositive));
-    }
-    if (auto n = o.find("normal_override")) {
-        if (n->is_string()) {
-            n->choice({"from_root_tangent"});
-            occ.normal = OcclusionNormal::RootTangent;
-        } else {
-            occ.normal = OcclusionNormal::Fixed;
-            occ.fixed_normal = n->unit_vec3();
-        }
-    }
-    occ.skin = o.boolean("skin", true);
-    return occ;
-}
-
-Environment parse_environment(const JsonValue& v, const std::filesystem::path& base) {
-    const JsonObject e(v, {"type", "path", "color", "intensity", "rotation"});
-    Environment env;
-    const std::string type = e.choice("type", "sky", {"file", "sky", "constant"});
-    env.kind = type == "file" ? EnvironmentKind::File
-               : type == "sky" ? EnvironmentKind::Sky
-                               : EnvironmentKind::Constant;
-    if (env.kind == EnvironmentKind::File) {
-        const JsonValue p = e.get("path");
-        env.path = resolve(p, base);
-        std::string ext = env.path.extension().string();
-        for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        if (ext != ".exr" && ext != ".hdr")
-            p.fail("must be a lat-long .exr or Radiance .hdr image, got '" + env.path.filename().string() + "'");
-    } else if (e.has("path")) {
-        e.fail("path", "only an environment of type 'file' has a path");
-    }
-    if (e.has("color") && env.kind != EnvironmentKind::Constant)
-        e.fail("color", "only an environment of type 'constant' has a color");
-    env.color = e.vec3("color", env.color, {0, 1e6});
-    env.intensity = static_cast<float>(e.number("intensity", 1.0, {0, 1e6}));
-    env.rotation_degrees = static_cast<float>(e.number("rotation", 0.0, {-3600, 3600}));
-    return env;
-}
-
-RenderSettings parse_render(const JsonValue& v) {
-    const JsonObject r(v, {"spp", "diffuse_rays", "specular_rays", "diffuse_density",
-                           "specular_density", "min_points", "max_points", "cache"});
-    RenderSettings s;
-    s.spp = static_cast<uint32_t>(r.integer("spp", s.spp, 1, kMaxSpp));
-    if (!is_valid_spp(s.spp)) r.fail("spp", std::string(kSppRule) + ", got " + std::to_string(s.spp));
-    s.diffuse_rays = static_cast<uint32_t>(r.integer("diffuse_rays", s.diffuse_rays, 0, kMaxGatherRays));
-    s.specular_rays = static_cast<uint32_t>(r.integer("specular_rays", s.specular_rays, 0, kMaxGatherRays));
-    s.diffuse_density = static_cast<float>(r.number("diffuse_density", s.diffuse_density, kDensityRange));
-    s.specular_density = static_cast<float>(r.number("specular_density", s.specular_density, kDensityRange));
-    s.min_points = static_cast<uint32_t>(r.integer("min_points", s.min_points, 1, kMaxCachePoints));
-    s.max_points = static_cast<uint32_t>(r.integer("max_points", s.max_points, 1, kMaxCachePoints));
-    if (s.min_points > s.max_points)
-        r.fail("min_points", "must not exceed max_points (" + std::to_string(s.max_points) + ")");
-    s.cache = r.boolean("cache", true);
-    return s;
-}
-
 } // namespace
 
 Scene parse_scene_description(std::string_view json, const std::filesystem::path& base_dir,
@@ -370,14 +259,9 @@ Scene parse_scene_description(std::string_view json, const std::filesystem::path
         for (std::size_t i = 0; i < n; ++i)
             scene.grooms.push_back(parse_groom(grooms->element(i), i, base_dir, scene.skins));
     }
-    if (auto h = root.find("hair_material")) scene.hair = parse_hair_material(*h);
-    if (auto s = root.find("skin_material")) {
-        const JsonObject m(*s, {"albedo"});
-        scene.skin_material.albedo = m.vec3("albedo", scene.skin_material.albedo, kUnit);
-    }
-    if (auto o = root.find("occlusion")) scene.occlusion = parse_occlusion(*o);
-    if (auto e = root.find("environment")) scene.environment = parse_environment(*e, base_dir);
-    if (auto r = root.find("render")) scene.render = parse_render(*r);
+    // The settings sections by the settings table; the structure above is read by hand.
+    for (std::string_view section : kSettingsSections)
+        if (auto v = root.find(section)) read_settings_section(*v, section, scene, base_dir);
     return scene;
 }
 

@@ -9,27 +9,45 @@
 #include "scene/overrides.h"
 #include "scene/scene_assets.h"
 #include "scene/scene_json.h"
+#include "scene/settings_schema.h"
 #include "vk/context.h"
 
+#include <cctype>
 #include <charconv>
 
 namespace fg::session {
 namespace {
 
-image::ExrAttributes attributes_of(const scene::Scene& sc, const render::Quality& q,
-                                   const render::FrameStats& s, const vk::Context& ctx, int frame,
-                                   bool reference) {
+// "diffuse_rays" -> "diffuseRays", the header's spelling.
+std::string camel_case(std::string_view name) {
+    std::string out;
+    for (std::size_t i = 0; i < name.size(); ++i)
+        out += name[i] == '_' && i + 1 < name.size() ? static_cast<char>(std::toupper(name[++i])) : name[i];
+    return out;
+}
+
+// The settings the table reports (as rendered: `sc` is rendered_settings'), under furgather/.
+void add_settings(const scene::Scene& sc, image::ExrAttributes& a) {
+    for (const scene::Setting& s : scene::settings()) {
+        if (s.report.empty()) continue;
+        const std::string name = "furgather/" + camel_case(s.report);
+        const nlohmann::json v = scene::report_value(s, sc);
+        if (v.is_boolean()) a.ints[name] = v.get<bool>() ? 1 : 0;
+        else if (v.is_number_integer()) a.ints[name] = v.get<int>();
+        else if (v.is_number()) a.floats[name] = v.get<float>();
+        else if (v.is_string()) a.strings[name] = v.get<std::string>();
+        // Arrays (the resolution): the header's data window says it already.
+    }
+}
+
+image::ExrAttributes attributes_of(const scene::Scene& sc, const render::FrameStats& s,
+                                   const vk::Context& ctx, int frame, bool reference) {
     image::ExrAttributes a;
     a.strings["furgather/scene"] = sc.source;
     a.strings["furgather/device"] = ctx.info().name;
     a.strings["furgather/mode"] = reference ? "reference" : "cache";
     a.ints["furgather/frame"] = frame;
-    a.ints["furgather/spp"] = int(q.spp);
-    a.ints["furgather/diffuseRays"] = int(q.diffuse_rays);
-    a.ints["furgather/specularRays"] = int(q.specular_rays);
-    a.floats["furgather/diffuseDensity"] = q.cache.diffuse_density_px;
-    a.floats["furgather/specularDensity"] = q.cache.specular_density_px;
-    a.ints["furgather/cache"] = q.use_cache ? 1 : 0;
+    add_settings(sc, a);
     a.floats["furgather/wallMs"] = float(s.wall_ms);
     for (const auto& p : s.passes) a.floats["furgather/passMs/" + p.label] = float(p.milliseconds);
     a.strings["furgather/raysTraced"] = std::to_string(s.counters.gather_rays);
@@ -61,14 +79,26 @@ scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& fi
     return sc;
 }
 
-void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::RenderSetup& setup) {
-    render::set_render_settings(sc, setup);
-    setup.quality.skin_rays = mode.skin_rays;
+scene::Scene rendered_settings(const scene::Scene& sc, const ModeOptions& mode) {
+    scene::Scene s; // the settings only, not the assets
+    s.source = sc.source;
+    s.camera = sc.camera;
+    s.hair = sc.hair;
+    s.skin_material = sc.skin_material;
+    s.occlusion = sc.occlusion;
+    s.environment = sc.environment;
+    s.render = sc.render;
     if (mode.reference) {
-        setup.quality.use_cache = false;
-        setup.quality.diffuse_rays = mode.reference_rays;
-        setup.quality.specular_rays = setup.quality.specular_rays ? mode.reference_rays : 0;
+        s.render.cache = false;
+        s.render.diffuse_rays = mode.reference_rays;
+        s.render.specular_rays = s.render.specular_rays ? mode.reference_rays : 0;
     }
+    return s;
+}
+
+void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::RenderSetup& setup) {
+    render::set_render_settings(rendered_settings(sc, mode), setup);
+    setup.quality.skin_rays = mode.skin_rays;
 }
 
 std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const ModeOptions& mode,
@@ -85,11 +115,12 @@ std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const Mode
 
 void write_frame_files(const render::Frame& frame, const std::filesystem::path& exr,
                        const std::optional<std::filesystem::path>& png, const scene::Scene& sc,
-                       const render::Quality& quality, const ModeOptions& mode,
+                       const ModeOptions& mode,
                        const vk::Context& ctx, int frame_number, std::FILE* err) {
     image::Image img = render::frame_to_image(frame);
     const auto stats =
-        image::write_exr(exr, img, attributes_of(sc, quality, frame.stats, ctx, frame_number, mode.reference));
+        image::write_exr(exr, img, attributes_of(rendered_settings(sc, mode), frame.stats, ctx,
+                                                 frame_number, mode.reference));
     // Per channel, naming the file: clamped half samples, and NaNs written as 0 (a renderer bug).
     for (const std::string& w : image::exr_write_warnings(exr, stats))
         std::fprintf(err, "%s\n", w.c_str());

@@ -41,6 +41,10 @@ scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& fi
 std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const ModeOptions& mode,
                                                     std::FILE* err);
 
+// The scene's settings as a frame renders them: `mode` applied (reference: no cache,
+// reference_rays per lobe); the assets are left out. What the stats and the EXR header report.
+scene::Scene rendered_settings(const scene::Scene& sc, const ModeOptions& mode);
+
 // The scene's materials, occlusion and quality into `setup` again, then `mode` on top: after a
 // setting of `sc` changed (the viewer's keys).
 void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::RenderSetup& setup);
@@ -49,7 +53,7 @@ void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::Ren
 // given, the tone-mapped PNG preview at `png`; warns on `err` about clamped or NaN samples.
 void write_frame_files(const render::Frame& frame, const std::filesystem::path& exr,
                        const std::optional<std::filesystem::path>& png, const scene::Scene& sc,
-                       const render::Quality& quality, const ModeOptions& mode,
+                       const ModeOptions& mode,
                        const vk::Context& ctx, int frame_number, std::FILE* err);
 
 } // namespace fg::session

@@ -41,7 +41,7 @@ const char* const kViewUsage =
 
 std::string view_usage() {
 #ifdef FURGATHER_HAVE_GLFW
-    return std::string(kViewUsage) + kViewKeys;
+    return std::string(kViewUsage) + view_keys();
 #else
     return kViewUsage;
 #endif

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "scene/overrides.h"
+#include "scene/settings_schema.h"
 
 #include <GLFW/glfw3.h>
 
@@ -11,19 +12,48 @@
 
 namespace fg::viewer {
 
-const char* const kViewKeys =
-    "keys:\n"
-    "  mouse: left drag orbits, right (or shift+left) drag pans, the wheel zooms\n"
-    "  1..7        show beauty, diffuse, specular, depth, coverage, strand id, cache points\n"
-    "              per pixel (heat map)\n"
-    "  C           cache on/off          O  occlusion volumetric > raytraced > none\n"
-    "  L           lobes cone-shell <> kajiya-kay\n"
-    "  A / shift+A spp up / down (squares: 1, 4, 9, ..)\n"
-    "  D / shift+D diffuse rays x2 / /2  S / shift+S  specular rays x2 / /2\n"
-    "  ] / [       diffuse cache density coarser / finer (pixels per point x2 / /2)\n"
-    "  } / {       (shift) the same for the specular cache\n"
-    "  R           reset the camera      P  screenshot: EXR + PNG, and the scene JSON\n"
-    "  H           this list             Q or Esc  close\n";
+namespace {
+
+// "C", "shift+D", and shift+[ / ] as the braces they type.
+std::string key_name(const scene::KeyBinding& k) {
+    if (k.shift && k.key == '[') return "{";
+    if (k.shift && k.key == ']') return "}";
+    return (k.shift ? "shift+" : "") + std::string(1, static_cast<char>(k.key));
+}
+
+// "volumetric > raytraced > none"
+std::string cycle_text(const scene::Setting& s) {
+    std::string t;
+    for (const scene::ChoiceName& c : s.choices) t += (t.empty() ? "" : " > ") + std::string(c.name);
+    return t;
+}
+
+} // namespace
+
+std::string view_keys() {
+    std::string out = "keys:\n"
+                      "  mouse: left drag orbits, right (or shift+left) drag pans, the wheel zooms\n"
+                      "  1..7        show beauty, diffuse, specular, depth, coverage, strand id, cache points\n"
+                      "              per pixel (heat map)\n";
+    // The settings' keys, from the settings table.
+    for (const scene::Setting& s : scene::settings()) {
+        const scene::ViewKeys& k = s.keys;
+        if (k.step == scene::KeyStep::None) continue;
+        std::string keys = key_name(k.up) + (k.down.key ? " / " + key_name(k.down) : "");
+        keys.resize(std::max<std::size_t>(keys.size() + 1, 12), ' ');
+        std::string what = std::string(s.flag) + " ";
+        switch (k.step) {
+        case scene::KeyStep::Toggle: what += "on/off"; break;
+        case scene::KeyStep::Cycle: what += cycle_text(s); break;
+        case scene::KeyStep::SquareSide: what += "up / down (squares: 1, 4, 9, ..)"; break;
+        case scene::KeyStep::Double: what += "x2 / /2"; break;
+        case scene::KeyStep::None: break;
+        }
+        out += "  " + keys + what + "\n";
+    }
+    return out + "  R           reset the camera      P  screenshot: EXR + PNG, and the scene JSON\n"
+                 "  H           this list             Q or Esc  close\n";
+}
 
 const char* shown_name(Shown s) {
     switch (s) {
@@ -47,7 +77,7 @@ std::string number(double v) {
 }
 
 // apply_override, with a refused value reported instead of thrown.
-unsigned set(scene::Scene& sc, const char* key, const std::string& value, std::string& note) {
+unsigned set(scene::Scene& sc, std::string_view key, const std::string& value, std::string& note) {
     try {
         scene::apply_override(sc, key, value);
     } catch (const InputError& e) {
@@ -57,46 +87,52 @@ unsigned set(scene::Scene& sc, const char* key, const std::string& value, std::s
     return kSettings;
 }
 
+// The value a key press asks for (up or down by the setting's step); empty: nothing to do.
+std::string stepped(const scene::Setting& s, const scene::Scene& sc, bool up) {
+    const std::string now = scene::value_text(s, sc);
+    switch (s.keys.step) {
+    case scene::KeyStep::Toggle: return now == "on" ? "off" : "on";
+    case scene::KeyStep::Cycle: {
+        for (std::size_t i = 0; i < s.choices.size(); ++i)
+            if (s.choices[i].name == now) return std::string(s.choices[(i + 1) % s.choices.size()].name);
+        return std::string(s.choices[0].name);
+    }
+    case scene::KeyStep::SquareSide: {
+        const int side = int(std::lround(std::sqrt(std::stod(now)))) + (up ? 1 : -1);
+        return side < 1 ? std::string() : std::to_string(side * side);
+    }
+    case scene::KeyStep::Double: {
+        if (s.type == scene::SettingType::Integer) {
+            const unsigned long v = std::stoul(now);
+            return std::to_string(up ? std::max(1ul, v * 2) : v / 2);
+        }
+        return number(std::stod(now) * (up ? 2.0 : 0.5));
+    }
+    case scene::KeyStep::None: break;
+    }
+    return {};
+}
+
 } // namespace
 
 unsigned handle_key(int key, int mods, scene::Scene& sc, ViewControls& controls, std::string& note) {
     const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
-    const scene::RenderSettings& r = sc.render;
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_7) {
         controls.shown = static_cast<Shown>(key - GLFW_KEY_1);
         return kDisplay;
     }
+    // A setting's key (the settings table's; GLFW's codes of these keys are their characters).
+    for (const scene::Setting& s : scene::settings()) {
+        const scene::ViewKeys& k = s.keys;
+        // Shift tells the two directions (or two settings) of one key apart; a key with one
+        // direction (C, O, L) works with or without it, as it always has.
+        const bool up = k.up.key == key && (k.up.shift == shift || (!k.down.key && !k.up.shift));
+        const bool down = k.down.key && k.down.key == key && k.down.shift == shift;
+        if (!up && !down) continue;
+        const std::string value = stepped(s, sc, up);
+        return value.empty() ? kNothing : set(sc, s.flag, value, note);
+    }
     switch (key) {
-    case GLFW_KEY_C: return set(sc, "cache", r.cache ? "off" : "on", note);
-    case GLFW_KEY_O: {
-        const scene::OcclusionMode m = sc.occlusion.mode;
-        return set(sc, "occlusion",
-                   m == scene::OcclusionMode::Volumetric  ? "raytraced"
-                   : m == scene::OcclusionMode::Raytraced ? "none"
-                                                          : "volumetric",
-                   note);
-    }
-    case GLFW_KEY_L:
-        return set(sc, "lobes",
-                   sc.hair.model == scene::LobeModel::ConeShell ? "kajiya-kay" : "cone-shell", note);
-    case GLFW_KEY_A: {
-        const int side = int(std::lround(std::sqrt(double(r.spp)))) + (shift ? -1 : 1);
-        if (side < 1) return kNothing;
-        return set(sc, "spp", std::to_string(side * side), note);
-    }
-    case GLFW_KEY_D:
-        return set(sc, "diffuse-rays",
-                   std::to_string(shift ? r.diffuse_rays / 2 : std::max(1u, r.diffuse_rays * 2)), note);
-    case GLFW_KEY_S:
-        return set(sc, "specular-rays",
-                   std::to_string(shift ? r.specular_rays / 2 : std::max(1u, r.specular_rays * 2)),
-                   note);
-    case GLFW_KEY_RIGHT_BRACKET:
-    case GLFW_KEY_LEFT_BRACKET: {
-        const double f = key == GLFW_KEY_RIGHT_BRACKET ? 2.0 : 0.5;
-        return shift ? set(sc, "specular-density", number(r.specular_density * f), note)
-                     : set(sc, "diffuse-density", number(r.diffuse_density * f), note);
-    }
     case GLFW_KEY_R: return kResetCamera | kCamera;
     case GLFW_KEY_P: return kScreenshot;
     case GLFW_KEY_H: return kHelp;
@@ -107,16 +143,10 @@ unsigned handle_key(int key, int mods, scene::Scene& sc, ViewControls& controls,
 }
 
 std::string settings_line(const scene::Scene& sc, const ViewControls& controls) {
-    const scene::RenderSettings& r = sc.render;
-    const char* occ = sc.occlusion.mode == scene::OcclusionMode::Volumetric  ? "volumetric"
-                      : sc.occlusion.mode == scene::OcclusionMode::Raytraced ? "raytraced"
-                                                                             : "no occlusion";
-    return std::string(shown_name(controls.shown)) + " | cache " + (r.cache ? "on" : "off") +
-           " | " + occ + " | " +
-           (sc.hair.model == scene::LobeModel::ConeShell ? "cone-shell" : "kajiya-kay") +
-           " | spp " + std::to_string(r.spp) + ", rays " + std::to_string(r.diffuse_rays) + "/" +
-           std::to_string(r.specular_rays) + ", density " + number(r.diffuse_density) + "/" +
-           number(r.specular_density) + " px";
+    std::string line = shown_name(controls.shown);
+    for (const scene::Setting& s : scene::settings())
+        if (s.title) line += " | " + std::string(s.flag) + " " + scene::value_text(s, sc);
+    return line;
 }
 
 } // namespace fg::viewer

@@ -35,8 +35,8 @@ struct ViewControls {
 // scene file's limits is refused with a message in `note`.
 unsigned handle_key(int key, int mods, scene::Scene& sc, ViewControls& controls, std::string& note);
 
-// The key list of `furgather view --help`.
-extern const char* const kViewKeys;
+// The key list of `furgather view --help` (the settings' keys from the settings table).
+std::string view_keys();
 
 // One line of the current settings, for the title bar.
 std::string settings_line(const scene::Scene& sc, const ViewControls& controls);

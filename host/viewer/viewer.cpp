@@ -6,6 +6,7 @@
 #include "viewer/orbit_camera.h"
 #include "viewer/presenter.h"
 #include "viewer/swapchain.h"
+#include "scene/settings_schema.h"
 #include "viewer/view_controls.h"
 #include "viewer/view_script.h"
 #include "vk/check.h"
@@ -191,7 +192,7 @@ void Viewer::take_screenshot() {
     ++screenshots_;
     const std::string base = options_.screenshot.string() + "-" + std::to_string(screenshots_);
     const std::filesystem::path exr = base + ".exr", png = base + ".png";
-    session::write_frame_files(shown_, exr, png, scene_, setup_->quality, options_.mode, *ctx_,
+    session::write_frame_files(shown_, exr, png, scene_, options_.mode, *ctx_,
                            scene_.camera.first_frame, err_);
     std::fprintf(err_, "furgather: wrote %s and %s; the scene JSON of this view follows on stdout\n",
                  exr.c_str(), png.c_str());
@@ -267,7 +268,7 @@ void Viewer::run() {
 
         const unsigned pending = std::exchange(pending_, kNothing);
         if (pending & kClose) break;
-        if (pending & kHelp) std::fputs(kViewKeys, err_);
+        if (pending & kHelp) std::fputs(view_keys().c_str(), err_);
         if (pending & kResetCamera) camera_.reset();
         if (pending & kSettings) {
             session::apply_settings(scene_, options_.mode, *setup_);
@@ -344,11 +345,11 @@ std::string view_json(const scene::Scene& sc, const render::CameraDesc& c) {
                    {"min_points", r.min_points},
                    {"max_points", r.max_points},
                    {"cache", r.cache}};
-    j["occlusion"] = {{"mode", sc.occlusion.mode == scene::OcclusionMode::Volumetric  ? "volumetric"
-                               : sc.occlusion.mode == scene::OcclusionMode::Raytraced ? "raytraced"
-                                                                                      : "none"}};
-    j["hair_material"] = {
-        {"model", sc.hair.model == scene::LobeModel::ConeShell ? "cone-shell" : "kajiya-kay"}};
+    auto name = [&](std::string_view section, std::string_view key) {
+        return std::string(scene::choice_name(*scene::find_setting(section, key), sc));
+    };
+    j["occlusion"] = {{"mode", name("occlusion", "mode")}};
+    j["hair_material"] = {{"model", name("hair_material", "model")}};
     return j.dump();
 }
 
