@@ -34,6 +34,7 @@ add_executable(furgather_tests
     scene/procedural_groom_test.cpp
     scene/scene_json_test.cpp
     scene/overrides_test.cpp
+    scene/settings_doc_test.cpp
     scene/camera_motion_test.cpp
     scene/strand_prep_test.cpp
     scene/child_strands_test.cpp
