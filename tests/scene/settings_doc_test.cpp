@@ -225,8 +225,8 @@ TEST(SettingsDoc, AnAlteredDocumentFails) {
     const std::string max_row = "| `max_points` | integer | 64 | [1, 4096] | >= `min_points` |\n";
     EXPECT_NE(altered(max_row, "").find("render.max_points: in the settings table, not documented"),
               std::string::npos);
-    EXPECT_NE(altered(max_row, max_row + "| `dummy_knob` | integer | 3 | [0, 100] | a dummy |\n")
-                  .find("render.dummy_knob: documented, not in the settings table"),
+    EXPECT_NE(altered(max_row, max_row + "| `no_such_knob` | integer | 3 | [0, 100] | not a setting |\n")
+                  .find("render.no_such_knob: documented, not in the settings table"),
               std::string::npos);
     EXPECT_NE(altered("`--density-scale X`", "`density-scale X`").find("--density-scale: not in the command-line"),
               std::string::npos);
