@@ -5,6 +5,7 @@
 #include "scene/overrides.h"
 #include "scene/render_limits.h"
 
+#include <cctype>
 #include <cstdio>
 
 namespace fg::scene {
