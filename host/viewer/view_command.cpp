@@ -28,22 +28,30 @@ const char* const kViewUsage =
     "                        (default: furgather-view) and prints the view's scene JSON\n"
     "  --script FILE         scripted input (keys, drags, resize, close; docs/viewer.md)\n"
     "  --validation          the Vulkan validation layers; any message makes the exit code 3\n"
-    "  --reference, --reference-rays N, --skin-rays N, and the render settings\n"
-    "  (--spp, --diffuse-rays, .., --cache, --occlusion, --lobes): as for 'furgather render'\n"
-    "  No display, no surface support or no GLFW: one line and exit code 2.\n"
-#ifdef FURGATHER_HAVE_GLFW
-    ;
-#else
-    "  (this build has no GLFW: the viewer is unavailable)\n";
-#endif
+    "  --reference, --reference-rays N, --skin-rays N, and the settings: as for\n"
+    "  'furgather render' (its --help gives their values, ranges and defaults):\n";
+
+// The settings' flags, from the settings table, wrapped: "  --lobes, --occlusion, ...".
+std::string settings_flags() {
+    std::string out, line = " ";
+    for (std::string_view k : scene::override_keys()) {
+        const std::string item = " --" + std::string(k) + ",";
+        if (line.size() + item.size() > 92) out += line + "\n", line = " ";
+        line += item;
+    }
+    line.back() = '\n';
+    return out + line;
+}
 
 } // namespace
 
 std::string view_usage() {
+    std::string usage = std::string(kViewUsage) + settings_flags() +
+                        "  No display, no surface support or no GLFW: one line and exit code 2.\n";
 #ifdef FURGATHER_HAVE_GLFW
-    return std::string(kViewUsage) + view_keys();
+    return usage + view_keys();
 #else
-    return kViewUsage;
+    return usage + "  (this build has no GLFW: the viewer is unavailable)\n";
 #endif
 }
 
