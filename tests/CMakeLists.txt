@@ -35,6 +35,7 @@ add_executable(furgather_tests
     scene/scene_json_test.cpp
     scene/overrides_test.cpp
     scene/settings_doc_test.cpp
+    scene/settings_schema_test.cpp
     scene/camera_motion_test.cpp
     scene/strand_prep_test.cpp
     scene/child_strands_test.cpp
