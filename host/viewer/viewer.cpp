@@ -330,26 +330,20 @@ void Viewer::run() {
 
 std::string view_json(const scene::Scene& sc, const render::CameraDesc& c) {
     auto vec = [](glm::vec3 v) { return nlohmann::json::array({double(v.x), double(v.y), double(v.z)}); };
-    const scene::RenderSettings& r = sc.render;
     nlohmann::json j;
     j["camera"] = {{"eye", vec(c.eye)},
                    {"target", vec(c.target)},
                    {"up", vec(c.up)},
                    {"fov", double(c.fov_y_degrees)},
                    {"resolution", {c.width, c.height}}};
-    j["render"] = {{"spp", r.spp},
-                   {"diffuse_rays", r.diffuse_rays},
-                   {"specular_rays", r.specular_rays},
-                   {"diffuse_density", double(r.diffuse_density)},
-                   {"specular_density", double(r.specular_density)},
-                   {"min_points", r.min_points},
-                   {"max_points", r.max_points},
-                   {"cache", r.cache}};
-    auto name = [&](std::string_view section, std::string_view key) {
-        return std::string(scene::choice_name(*scene::find_setting(section, key), sc));
-    };
-    j["occlusion"] = {{"mode", name("occlusion", "mode")}};
-    j["hair_material"] = {{"model", name("hair_material", "model")}};
+    // Every scene-file setting the viewer can change (those with a flag), from the settings
+    // table; one a rule refuses as the scene stands (density_scale with a number density) is
+    // left out, so the paste reads back.
+    for (const scene::Setting& s : scene::settings()) {
+        if (s.flag.empty() || s.key.empty() || !s.ref) continue;
+        if (s.refuse && !s.refuse(sc, scene::Via::Json).empty()) continue;
+        j[std::string(s.section)][std::string(s.key)] = scene::report_value(s, sc);
+    }
     return j.dump();
 }
 

@@ -31,7 +31,7 @@ int run_viewer(const ViewOptions& options, std::FILE* out, std::FILE* err);
 
 // The scene JSON (one line) that makes `furgather render` render this camera and settings:
 // "camera" and "render" complete (they replace the scene's), "occlusion" and "hair_material"
-// with the one key the viewer changes (merged into the scene's).
+// with the keys the viewer changes (the settings table's with a flag; merged into the scene's).
 std::string view_json(const scene::Scene& sc, const render::CameraDesc& camera);
 
 } // namespace fg::viewer
