@@ -80,14 +80,10 @@ scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& fi
 }
 
 scene::Scene rendered_settings(const scene::Scene& sc, const ModeOptions& mode) {
-    scene::Scene s; // the settings only, not the assets
-    s.source = sc.source;
-    s.camera = sc.camera;
-    s.hair = sc.hair;
-    s.skin_material = sc.skin_material;
-    s.occlusion = sc.occlusion;
-    s.environment = sc.environment;
-    s.render = sc.render;
+    // The settings only, not the assets.
+    scene::Scene s{.source = sc.source, .camera = sc.camera, .hair = sc.hair,
+                   .skin_material = sc.skin_material, .occlusion = sc.occlusion,
+                   .environment = sc.environment, .render = sc.render};
     if (mode.reference) {
         s.render.cache = false;
         s.render.diffuse_rays = mode.reference_rays;
