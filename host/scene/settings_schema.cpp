@@ -117,7 +117,9 @@ using T = SettingType;
 
 // How to add a setting: give it a field (with its default) in scene.h's struct and one entry
 // here, in its section, in the order the scene file reads it; add a row to its section's table
-// in docs/scene-format.md (the SettingsDoc tests fail until the row and the entry agree). The
+// in docs/scene-format.md, and with a flag `--flag` to its command-line paragraph (the
+// SettingsDoc tests fail until the document and the table agree; tests/scene/overrides_test.cpp
+// counts the flags that take a value, 14 today). The
 // scene file, the command line (with `flag`), --help, the stats and the EXR header (with
 // `report`), the viewer's title (`title`) and keys (`keys`) then follow. A rule between fields
 // is a `check` (after the value is read) or a `refuse` (before); the renderer reads the field
