@@ -32,7 +32,9 @@ void add_settings(const scene::Scene& sc, image::ExrAttributes& a) {
         if (s.report.empty()) continue;
         const std::string name = "furgather/" + camel_case(s.report);
         const nlohmann::json v = scene::report_value(s, sc);
-        if (v.is_boolean()) a.ints[name] = v.get<bool>() ? 1 : 0;
+        // "auto" or a number: one attribute type whichever it is, a string ("auto", "1.5").
+        if (s.type == scene::SettingType::AutoNumber) a.strings[name] = scene::value_text(s, sc);
+        else if (v.is_boolean()) a.ints[name] = v.get<bool>() ? 1 : 0;
         else if (v.is_number_integer()) a.ints[name] = v.get<int>();
         else if (v.is_number()) a.floats[name] = v.get<float>();
         else if (v.is_string()) a.strings[name] = v.get<std::string>();
