@@ -54,7 +54,8 @@ const char* const kRenderUsage =
     "  --diffuse-density PX, --specular-density PX, --min-points N, --max-points N,\n"
     "  --cache on|off, --occlusion volumetric|raytraced|none, --lobes cone-shell|kajiya-kay,\n"
     "  --resolution WxH, --children N (children per guide of every groom with a children\n"
-    "  block; 0: the guides only), --density auto|D (the occlusion layer's), --density-scale X\n"
+    "  block; 0: the guides only), --density auto|D (the occlusion layer's), --density-scale X,\n"
+    "  --near-distance L (the hybrid: hair traced over L layer thicknesses, the layer beyond; 0 off)\n"
     "  Files are written complete or not at all (a temporary file renamed into place).\n"
     "  exit codes: 0 success, 2 bad usage or input (an unwritable output included),\n"
     "  3 device failure (out of device memory, a device limit, device loss)\n";

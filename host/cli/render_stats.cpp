@@ -77,6 +77,7 @@ void write_render_stats(const std::filesystem::path& path, const scene::Scene& s
         {"skin_occlusion", sc.occlusion.skin},
         {"density", sc.occlusion.density_auto ? nlohmann::json("auto") : nlohmann::json(sc.occlusion.density)},
         {"density_scale", sc.occlusion.density_scale},
+        {"near_distance", sc.occlusion.near_distance},
         {"lobes", sc.hair.model == scene::LobeModel::KajiyaKay ? "kajiya-kay" : "cone-shell"},
         {"diffuse_importance", sc.hair.diffuse_importance},
         {"specular_importance", sc.hair.specular_importance}};

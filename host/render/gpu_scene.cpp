@@ -116,21 +116,29 @@ bool GpuScene::ensure_ray_cull() {
     return true;
 }
 
-void GpuScene::ensure_auto_layer() {
-    if (layer_calibration_.view.handle() != VK_NULL_HANDLE) return;
+void GpuScene::ensure_auto_layer(float near_height, float near_distance) {
+    if (layer_calibrations_.count(near_height)) return;
     const auto t0 = std::chrono::steady_clock::now();
     const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
-    const OcclusionDensity d = bake_occlusion_density(*hair_, skin);
-    strand_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.strand_texels),
-                                            gpu::texel_format(gpu::kBindingStrandLayer), "strand layer");
-    if (skin)
-        skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
-                                              gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
+    if (!layer_density_) {
+        layer_density_ = std::make_unique<OcclusionDensity>(bake_occlusion_density(*hair_, skin));
+        const OcclusionDensity& d = *layer_density_;
+        strand_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.strand_texels),
+                                                gpu::texel_format(gpu::kBindingStrandLayer), "strand layer");
+        if (skin)
+            skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
+                                                  gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
+    }
+    const OcclusionDensity& d = *layer_density_;
     const bvh::Bvh& hair_bvh = host_hair_bvh(); // builds hair_groom_ too
-    const LayerCalibration cal =
-        calibrate_layer(*hair_, *hair_groom_, hair_bvh, d, skin, skin ? skin_host_bvh_.get() : nullptr);
+    CalibrationOptions options;
+    options.near_height = near_height;
+    options.near_distance = near_distance;
+    const LayerCalibration cal = calibrate_layer(*hair_, *hair_groom_, hair_bvh, d, skin,
+                                                 skin ? skin_host_bvh_.get() : nullptr, options);
+
     const std::vector<glm::vec2> cal_texels = cal.texels();
-    layer_calibration_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
+    layer_calibrations_[near_height] = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),
                                                  "layer calibration");
     times_.auto_layer_ms += ms_since(t0);
@@ -147,7 +155,8 @@ void GpuScene::ensure_auto_layer() {
     }
 }
 
-void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull) const {
+void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull,
+                    float near_height) const {
     for (const BoundTexels& t : hair_texels_) table.set(t.binding, t.texels.view);
     for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
                        gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
@@ -158,10 +167,11 @@ void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool 
     table.set(gpu::kBindingRayCull, ray_cull && ray_cull_.view.handle() != VK_NULL_HANDLE
                                         ? ray_cull_.view
                                         : dummy_rgba32ui_.view);
-    if (auto_layer && layer_calibration_.view.handle() != VK_NULL_HANDLE) {
+    const auto cal = layer_calibrations_.find(near_height);
+    if (auto_layer && cal != layer_calibrations_.end()) {
         table.set(gpu::kBindingStrandLayer, strand_layer_.view);
         if (skin_layer_.view.handle() != VK_NULL_HANDLE) table.set(gpu::kBindingSkinLayer, skin_layer_.view);
-        table.set(gpu::kBindingLayerCalibration, layer_calibration_.view);
+        table.set(gpu::kBindingLayerCalibration, cal->second.view);
     }
     if (skin_bvh_) {
         table.set(gpu::kBindingSkinNodes, skin_bvh_->nodes);

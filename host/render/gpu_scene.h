@@ -16,6 +16,7 @@
 
 #include <glm/glm.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -32,6 +33,7 @@ class Context;
 }
 
 namespace fg::render {
+struct OcclusionDensity;
 
 // Host wall times of the scene's uploads so far (ms); each ensure_* adds its build once.
 struct GpuSceneTimes {
@@ -61,15 +63,19 @@ public:
     void ensure_hair_bvh();
     // Bakes, calibrates and uploads the auto-density layer's tables unless they exist
     // (density "auto"; render/occlusion_density.h, render/layer_calibration.h). They depend on
-    // the hair and skin only: density_scale is a uniform.
-    void ensure_auto_layer();
+    // the hair and skin only (density_scale is a uniform), the calibration also on the hybrid's
+    // near range (near_height layer thicknesses, near_distance scene units; 0: off): a new one
+    // recalibrates.
+    void ensure_auto_layer(float near_height = 0.0f, float near_distance = 0.0f);
     // Builds and uploads the gather rays' skin culling masks (render/ray_cull.h) unless they
     // exist; none without skin or hair. True when they exist.
     bool ensure_ray_cull();
     // Every binding of the scene's data into `table`: the hair BVH's when it exists and
     // `raytraced`, the auto layer's when it exists and `auto_layer`, the culling masks when
     // they exist and `ray_cull`, the stand-ins otherwise.
-    void bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull) const;
+    // near_height: which calibration of the auto layer (ensure_auto_layer's).
+    void bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull,
+              float near_height = 0.0f) const;
     const GpuSceneTimes& times() const { return times_; }
     // The pipelines of this scene's renderers, shared between them.
     PipelineLibrary& pipelines() { return pipelines_; }
@@ -93,7 +99,11 @@ private:
     std::unique_ptr<scene::Groom> hair_groom_;
     std::unique_ptr<bvh::Bvh> hair_host_bvh_;
     vk::TexelBuffer skin_normals_;
-    vk::TexelBuffer strand_layer_, skin_layer_, layer_calibration_; // the auto layer's tables
+    vk::TexelBuffer strand_layer_, skin_layer_;       // the auto layer's tables
+    std::unique_ptr<OcclusionDensity> layer_density_; // kept for further calibrations
+    // The calibration per hybrid near height (0: the layer alone), each kept while the scene
+    // lives: a renderer's bindings may point at any of them.
+    std::map<float, vk::TexelBuffer> layer_calibrations_;
     vk::TexelBuffer ray_cull_; // the gather rays' skin culling masks (ray_cull.h)
     vk::TexelBuffer dummy_rgba_, dummy_rg_, dummy_rg32f_, dummy_rgba32ui_; // for the bindings a scene lacks
     GpuSceneTimes times_;

@@ -128,10 +128,16 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
             const bvh::Ray ray{glm::vec3(pos), glm::vec3(w)};
             if (skin && skin_bvh && bvh::any_hit(*skin_bvh, *skin, ray)) continue;
             const double mu = glm::dot(w, n_o);
-            const double tau = layer_area_crossed(density, s, h, w, mu) / std::max(std::abs(mu), 1e-6);
+            const double near = options.near_height;
+            const bool near_blocked =
+                near > 0 && bvh::any_hit(hair_bvh, groom, strand_of,
+                                         bvh::Ray{ray.origin, ray.dir, options.near_distance}, s);
+            const double tau = near_blocked ? std::numeric_limits<double>::infinity()
+                                            : layer_area_crossed(density, s, h + mu * near, w, mu) /
+                                                  std::max(std::abs(mu), 1e-6);
             const uint32_t b = height_bin(h) * kC + cosine_bin(mu);
             taus[b].push_back(tau);
-            visible[b] += bvh::any_hit(hair_bvh, groom, strand_of, ray, s) ? 0.0 : 1.0;
+            visible[b] += near_blocked || bvh::any_hit(hair_bvh, groom, strand_of, ray, s) ? 0.0 : 1.0;
             ++cal.traced;
         }
     }

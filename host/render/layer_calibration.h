@@ -32,6 +32,12 @@ struct CalibrationOptions {
     uint32_t points = 12288;  // random points on the strands
     uint32_t directions = 8;  // uniform random directions from each
     uint64_t seed = 1;
+    // The hybrid (lib/layer_density.glsl, layer_transmittance_beyond): rays blocked within
+    // near_distance (scene units; near_height layer thicknesses) count as blocked in the layer's
+    // mean too, the others carry the layer's depth beyond the near range, so Omega is solved
+    // for the part of the path the layer stands for. 0: the whole path.
+    float near_height = 0;
+    float near_distance = 0;
 };
 
 struct LayerCalibration {

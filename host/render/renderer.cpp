@@ -81,15 +81,23 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
     spec_[gpu::kSpecDensityAuto] =
         as_bool(density_auto && spec_[gpu::kSpecOcclusionMode] == gpu::kOcclusionVolumetric);
     spec_[gpu::kSpecEnvironmentKind] = gpu_->environment().params().kind;
+    // The hybrid: only where the layer is applied to hair rays (volumetric, layer on).
+    near_field_ = spec_[gpu::kSpecOcclusionMode] == gpu::kOcclusionVolumetric && has_hair_ &&
+                  occlusion_.near_distance > 0.0f;
+    spec_[gpu::kSpecNearField] = as_bool(near_field_);
 
     const GpuSceneTimes before = gpu_->times();
-    if (raytraced_) gpu_->ensure_hair_bvh();
-    if (spec_[gpu::kSpecDensityAuto]) gpu_->ensure_auto_layer();
+    if (raytraced_ || near_field_) gpu_->ensure_hair_bvh();
+    if (spec_[gpu::kSpecDensityAuto]) {
+        const float near = near_field_ ? occlusion_.near_distance : 0.0f;
+        gpu_->ensure_auto_layer(near, near * occlusion_.layer_thickness);
+    }
     // Culling tests gather rays against the skin: only where they trace it.
     const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && has_hair_ &&
                       gpu_->ensure_ray_cull();
     spec_[gpu::kSpecRayCull] = as_bool(cull);
-    gpu_->bind(table_, raytraced_, spec_[gpu::kSpecDensityAuto] != 0, cull);
+    gpu_->bind(table_, raytraced_ || near_field_, spec_[gpu::kSpecDensityAuto] != 0, cull,
+               near_field_ ? occlusion_.near_distance : 0.0f);
     const GpuSceneTimes& after = gpu_->times();
     setup_.hair_bvh_ms = after.hair_bvh_ms - before.hair_bvh_ms;
     setup_.auto_layer_ms = after.auto_layer_ms - before.auto_layer_ms;
@@ -227,6 +235,10 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     u.diffuse_entries = diffuse_entries;
     u.environment = gpu_->environment().params();
     u.visibility_piece_samples = std::max(1u, quality_.visibility_piece_samples);
+    if (near_field_) {
+        u.near_height = occlusion_.near_distance;
+        u.near_distance = occlusion_.near_distance * occlusion_.layer_thickness;
+    }
     return u;
 }
 

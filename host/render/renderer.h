@@ -92,6 +92,7 @@ private:
     SetupStats setup_;
     Specialization spec_;
     bool has_skin_ = false, has_hair_ = false, raytraced_ = false;
+    bool near_field_ = false; // the hybrid: volumetric rays trace the hair near the point
     std::unique_ptr<PerFrame> frame_;
     ResourceTable table_;
     std::unique_ptr<VisibilityPass> visibility_;

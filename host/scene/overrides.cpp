@@ -12,10 +12,10 @@
 namespace fg::scene {
 namespace {
 
-constexpr std::array<std::string_view, 14> kKeys = {
+constexpr std::array<std::string_view, 15> kKeys = {
     "spp",        "diffuse-rays", "specular-rays", "diffuse-density", "specular-density",
     "min-points", "max-points",   "cache",         "occlusion",       "lobes",
-    "resolution", "children",     "density",       "density-scale"};
+    "resolution", "children",     "density",       "density-scale", "near-distance"};
 
 [[noreturn]] void bad(std::string_view key, const std::string& problem, std::string_view value) {
     throw InputError("--" + std::string(key) + ": " + problem + ", got '" + std::string(value) + "'");
@@ -88,6 +88,8 @@ void apply_override(Scene& scene, std::string_view key, std::string_view value) 
     } else if (key == "density-scale") {
         if (!scene.occlusion.density_auto) bad(key, "scales the auto density only (--density auto)", value);
         scene.occlusion.density_scale = static_cast<float>(parse_number(key, value, {0, 1e6}));
+    } else if (key == "near-distance") { // the hybrid's traced range, in layer thicknesses
+        scene.occlusion.near_distance = static_cast<float>(parse_number(key, value, {0, 1e3}));
     } else if (key == "lobes") {
         if (value == "cone-shell") scene.hair.model = LobeModel::ConeShell;
         else if (value == "kajiya-kay") scene.hair.model = LobeModel::KajiyaKay;

@@ -106,6 +106,9 @@ struct Occlusion {
     float density_scale = 1;
     float density = 2;
     std::optional<float> thickness;     // layer thickness, scene units; unset: derived
+    // The hybrid: volumetric gather rays trace the hair BVH over this many layer thicknesses
+    // from the shading point, the layer covering only the path beyond (0: off, layer only).
+    float near_distance = 0;
     OcclusionNormal normal = OcclusionNormal::Skin;
     glm::vec3 fixed_normal{0.0f, 1.0f, 0.0f}; // Fixed: unit
     bool skin = true;                   // trace gather rays against the skin BVH

@@ -259,7 +259,8 @@ HairMaterial parse_hair_material(const JsonValue& v) {
 }
 
 Occlusion parse_occlusion(const JsonValue& v) {
-    const JsonObject o(v, {"mode", "density", "density_scale", "thickness", "normal_override", "skin"});
+    const JsonObject o(v, {"mode", "density", "density_scale", "thickness", "normal_override", "skin",
+                           "near_distance"});
     Occlusion occ;
     const std::string mode = o.choice("mode", "volumetric", {"volumetric", "raytraced", "none"});
     occ.mode = mode == "volumetric"  ? OcclusionMode::Volumetric
@@ -288,6 +289,7 @@ Occlusion parse_occlusion(const JsonValue& v) {
         }
     }
     occ.skin = o.boolean("skin", true);
+    occ.near_distance = static_cast<float>(o.number("near_distance", 0.0, {0, 1e3}));
     return occ;
 }
 

@@ -57,9 +57,9 @@ void layer_entry(samplerBuffer table, uint entry, out vec4 diag, out vec3 off) {
     off = texelFetch(table, base + 1).xyz;
 }
 
-// The column of a strand at normalized height h: its entries linear in height (the projected
+// The fur above normalized height h on a strand: its entries linear in height (the projected
 // area above a height is continuous in it), clamped to [0, 1].
-LayerColumn layer_column_of_strand(samplerBuffer table, uint strand, float h) {
+void layer_above(samplerBuffer table, uint strand, float h, out vec4 diag, out vec3 off) {
     uint first = strand * kLayerHeights;
     float x = clamp(h, 0.0, 1.0) * float(kLayerHeights - 1u);
     uint k = min(uint(x), kLayerHeights - 2u);
@@ -68,12 +68,32 @@ LayerColumn layer_column_of_strand(samplerBuffer table, uint strand, float h) {
     vec3 o0, o1;
     layer_entry(table, first + k, d0, o0);
     layer_entry(table, first + k + 1u, d1, o1);
+    diag = mix(d0, d1, f);
+    off = mix(o0, o1, f);
+}
+
+// The column of a strand at normalized height h.
+LayerColumn layer_column_of_strand(samplerBuffer table, uint strand, float h) {
     LayerColumn c;
-    c.above_diag = mix(d0, d1, f);
-    c.above_off = mix(o0, o1, f);
-    layer_entry(table, first, c.total_diag, c.total_off);
+    layer_above(table, strand, h, c.above_diag, c.above_off);
+    layer_entry(table, strand * kLayerHeights, c.total_diag, c.total_off);
     layer_calibration_row(c, h);
     return c;
+}
+
+// The hybrid (docs/renderer.md, "The hybrid"): the part of the path beyond the first `near`
+// layer thicknesses, which the gather traces through the strands. The slab's path from h along
+// w ends near / |mu| thicknesses in at height h + mu near; the layer from there on is the same
+// column's fur above (mu > 0) or below (mu < 0) that height, so the strands between h and the
+// near segment's end count in neither part twice. Past the layer's top or the skin: T = 1 (the
+// skin's own test is exact). The column keeps the point's calibration row: Omega is calibrated
+// for this far part from the shading point's height (render/layer_calibration.h).
+// c: the point's column (layer_column_of_strand at h); two entries fetched per ray.
+float layer_transmittance_beyond(samplerBuffer table, uint strand, LayerColumn c, float h, vec3 w,
+                                 float mu, float near, float scale) {
+    LayerColumn far = c;
+    layer_above(table, strand, h + mu * near, far.above_diag, far.above_off);
+    return layer_transmittance(far, w, mu, scale);
 }
 
 #endif

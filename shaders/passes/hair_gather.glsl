@@ -1,7 +1,7 @@
 // The cone-shell gathers of one hair shading point (docs/model.md 1.2-1.5): the strand's canonical
 // samples rotated into the point's frame, each ray weighted by its lobe, attenuated by the
 // volumetric hair transmittance, tested against the skin BVH (and the hair BVH in ray-traced
-// mode), and lit by the environment. Self-normalized estimator sum q L V T / sum q: exact in a
+// mode, or over the near range in the hybrid), and lit by the environment. Self-normalized estimator sum q L V T / sum q: exact in a
 // furnace, consistent otherwise (lib/cone_shell.glsl). Needs render_common.glsl, hair_point.glsl.
 #ifndef FG_HAIR_GATHER_GLSL
 #define FG_HAIR_GATHER_GLSL
@@ -40,15 +40,21 @@ LayerColumn hair_layer_column(HairPoint hp) {
 // `culled` the skin tests the point's mask `cull` proved to miss (lib/ray_cull.glsl).
 // `column`: the point's auto layer (hair_layer_column), read only with DENSITY_AUTO, where
 // frame.density is the density_scale and the calibration's Omega multiplies the depth.
+// NEAR_FIELD (the hybrid): the hair BVH is traced over [0, frame.near_distance] and the layer
+// covers only the path beyond (lib/layer_density.glsl, layer_transmittance_beyond).
 vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCullMask cull,
                    inout uint traced, inout uint skipped, inout uint culled) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
         float mu = dot(w, hp.n_o);
+        float near = NEAR_FIELD ? frame.near_height : 0.0;
+        float scale = DENSITY_AUTO
+            ? frame.density * layer_calibration(layer_calibration_texels, column, mu) : 0.0;
         transmittance = DENSITY_AUTO
-            ? layer_transmittance(column, w, mu,
-                                  frame.density * layer_calibration(layer_calibration_texels, column, mu))
-            : volumetric_transmittance(hp.h, dot(w, hp.n_o), frame.density * hp.layer);
+            ? (NEAR_FIELD ? layer_transmittance_beyond(strand_layer, hp.strand, column, hp.h, w, mu,
+                                                       near, scale)
+                          : layer_transmittance(column, w, mu, scale))
+            : volumetric_transmittance(hp.h + mu * near, mu, frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
             ++skipped;
             return vec3(0.0);
@@ -56,10 +62,12 @@ vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCul
     }
     bool skin = SKIN_OCCLUSION && (!RAY_CULL || ray_cull_may_hit(cull, w));
     if (SKIN_OCCLUSION && !skin) ++culled;
-    if (skin || OCCLUSION_MODE == kOcclusionRaytraced) ++traced;
+    bool near_field = NEAR_FIELD && OCCLUSION_MODE == kOcclusionVolumetric;
+    if (skin || OCCLUSION_MODE == kOcclusionRaytraced || near_field) ++traced;
     if (skin && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
     if (OCCLUSION_MODE == kOcclusionRaytraced && hair_any_hit(origin, w, kRayInfinity, hp.strand))
         return vec3(0.0);
+    if (near_field && hair_any_hit(origin, w, frame.near_distance, hp.strand)) return vec3(0.0);
     return transmittance * environment_radiance(w);
 }
 

@@ -17,6 +17,7 @@ layout(constant_id = kSpecSkinOcclusion) const bool SKIN_OCCLUSION = true;
 layout(constant_id = kSpecReference) const bool REFERENCE = false;
 layout(constant_id = kSpecDensityAuto) const bool DENSITY_AUTO = false;
 layout(constant_id = kSpecRayCull) const bool RAY_CULL = false;
+layout(constant_id = kSpecNearField) const bool NEAR_FIELD = false;
 
 layout(scalar, set = 0, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
 layout(set = 0, binding = kBindingHairPoints) uniform samplerBuffer hair_points;

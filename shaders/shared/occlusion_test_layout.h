@@ -41,8 +41,9 @@ FG_CHECK_SIZE(LayerEvalIn, 32);
 struct LayerEvalPush {
     uint count;
     float scale; // density_scale
+    float near;  // > 0: the hybrid's far part beyond this many layer thicknesses
 };
-FG_CHECK_SIZE(LayerEvalPush, 8);
+FG_CHECK_SIZE(LayerEvalPush, 12);
 
 FG_END_NAMESPACE
 #endif

@@ -68,7 +68,8 @@ FG_CONST uint kSpecEnvironmentKind = 7;  // environment kind (environment_layout
 FG_CONST uint kSpecReference = 8;        // bool: no cache, every sample gathers
 FG_CONST uint kSpecDensityAuto = 9;     // bool: the layer's density from the groom (tables)
 FG_CONST uint kSpecRayCull = 10;        // bool: gathers test the skin culling masks (ray_cull_layout.h)
-FG_CONST uint kSpecCount = 11;
+FG_CONST uint kSpecNearField = 11;      // bool: the hybrid, volumetric rays trace the hair near the point
+FG_CONST uint kSpecCount = 12;
 
 // Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
 // scalar layout; vec3 + scalar pairs keep it naturally packed.
@@ -107,8 +108,10 @@ struct FrameUniforms {
     // Pixel samples one hair-visibility invocation draws at most (kVisibilityPieceSamples);
     // larger segments are drawn in pieces of this many (visibility_hair.comp).
     uint visibility_piece_samples;
-    uint pad1;
-    uint pad2;
+    // The hybrid (kSpecNearField): gather rays trace the hair BVH over near_distance (scene
+    // units) from the point, near_height layer thicknesses; the layer covers what lies beyond.
+    float near_distance;
+    float near_height;
 };
 FG_CHECK_SIZE(FrameUniforms, 256);
 FG_CHECK_OFFSET(FrameUniforms, environment, 160);

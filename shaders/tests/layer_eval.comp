@@ -1,6 +1,7 @@
 #version 460
 // The auto layer (lib/layer_density.glsl) at points on strands, one invocation per input: the
-// same table fetch and transmittance the gather passes use.
+// same table fetch and transmittance the gather passes use (with push.near > 0 the hybrid's
+// part beyond the near range, as hair_gather.glsl evaluates it).
 #extension GL_EXT_scalar_block_layout : require
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
@@ -19,5 +20,8 @@ void main() {
     if (i >= push.count) return;
     LayerEvalIn v = inputs[i];
     LayerColumn c = layer_column_of_strand(table, v.strand, v.h);
-    outputs[i] = layer_transmittance(c, v.w, dot(v.w, v.n_o), push.scale);
+    float mu = dot(v.w, v.n_o);
+    outputs[i] = push.near > 0.0
+        ? layer_transmittance_beyond(table, v.strand, c, v.h, v.w, mu, push.near, push.scale)
+        : layer_transmittance(c, v.w, mu, push.scale);
 }

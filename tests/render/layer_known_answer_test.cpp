@@ -16,6 +16,13 @@
 //     0.02 of the closed form: the bake's 12% strand-to-strand noise in depth averages out but
 //     biases exp() up by about tau^2 0.12^2 / 2, and for the cone its sqrt(<sin^2>) stands in
 //     for <sin> (under 1% of the depth at 25 degrees).
+// The hybrid (occlusion.near_distance): the strands traced over the first kNear layer
+// thicknesses (host BVH, tmax), the GLSL layer only beyond (layer_transmittance_beyond). For a
+// Boolean model crossings in disjoint parts of the path are independent, so the mean of
+// [near clear] x T_beyond has the same closed form: per bin within z * sqrt(T (1 - T) / n) +
+// 0.02 (the layer's allowance). Counting the near part's strands again beyond, or missing them,
+// moves it by about the near part's depth (0.03-0.1 here). (The calibration is not applied,
+// as above; on this finite patch its grazing bins see rays leave through the patch's sides.)
 // The bias per bin is printed.
 #include "gpu.h"
 #include "bvh/segment_bvh.h"
@@ -45,6 +52,7 @@ constexpr double kCentre = 1.5;    // origins' roots within [-1.5, 1.5]^2 (rays 
 constexpr float kRadius = 0.00125f;
 constexpr uint32_t kPoints = 4;    // per strand: three segments, so heights span table entries
 constexpr int kRaysPerBin = 4000;
+constexpr double kNear = 0.25;     // the hybrid's traced range, layer thicknesses (H = 1)
 
 struct Groom {
     render::HairArrays hair;
@@ -110,7 +118,7 @@ double normal_quantile(double p) {
 }
 
 std::vector<float> eval_layer(vk::Context& c, const std::vector<glm::vec4>& table,
-                              const std::vector<gpu::LayerEvalIn>& in) {
+                              const std::vector<gpu::LayerEvalIn>& in, float near = 0.0f) {
     const char* program = "test_layer_eval";
     vk::Buffer input(c, in.size() * sizeof(gpu::LayerEvalIn), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                      vk::MemoryUse::Device, "layer eval in");
@@ -133,7 +141,7 @@ std::vector<float> eval_layer(vk::Context& c, const std::vector<glm::vec4>& tabl
         .bind(gpu::kLayerEvalBindingTable, texels.view);
     vk::CommandBatch batch(c, program);
     batch.fill(output, 0xffffffffu);
-    const gpu::LayerEvalPush push{uint32_t(in.size()), 1.0f};
+    const gpu::LayerEvalPush push{uint32_t(in.size()), 1.0f, near};
     batch.dispatch(set, push, vk::group_count(in.size(), gpu::kOcclusionEvalGroupSize));
     batch.submit_and_wait();
     std::vector<float> out(in.size());
@@ -173,6 +181,7 @@ protected:
         std::uniform_int_distribution<std::size_t> pick(0, central.size() - 1);
         std::vector<gpu::LayerEvalIn> queries;
         std::vector<double> traced_mean, closed;
+        std::vector<uint8_t> near_clear; // per query: the hybrid's traced part missed
         for (double z : kHeights)
             for (const Direction& d : kDirections) {
                 const double az = d.azimuth_deg * std::numbers::pi / 180.0, st = std::sqrt(1.0 - d.mu * d.mu);
@@ -186,33 +195,47 @@ protected:
                                          g.tangents[s] * (z / g.cos_tilt);
                     const bvh::Ray ray{glm::vec3(o), glm::vec3(w)};
                     visible += bvh::any_hit(bvh, groom, strand_of, ray, s) ? 0 : 1;
+                    near_clear.push_back(bvh::any_hit(bvh, groom, strand_of,
+                                                      bvh::Ray{ray.origin, ray.dir, float(kNear)}, s) ? 0 : 1);
                     queries.push_back({glm::vec3(w), float(z), glm::vec3(0, 0, 1), s});
                 }
                 traced_mean.push_back(double(visible) / kRaysPerBin);
             }
         const std::vector<float> layer = eval_layer(ctx(), density.strand_texels, queries);
+        const std::vector<float> beyond = eval_layer(ctx(), density.strand_texels, queries, float(kNear));
 
         // The whole column's length times diameter per unit area is n_A L d = n_A d / cos(theta).
         std::printf("%s: R %.3f, l d per unit area: median over strands %.4f, exact %.4f\n", name,
                     density.radius, density.median_depth, nad);
         EXPECT_NEAR(density.median_depth, nad, 0.05 * nad);
-        std::printf("    z    mu   azim | closed  traced  layer | traced-closed (tol)  layer-closed (tol)\n");
+        std::printf("    z    mu   azim | closed  traced  layer  hybrid | traced-closed (tol)  "
+                    "layer-closed (tol)  hybrid-closed (tol)\n");
         std::size_t bin = 0;
         for (double z : kHeights)
             for (const Direction& d : kDirections) {
-                double layer_mean = 0;
-                for (int i = 0; i < kRaysPerBin; ++i) layer_mean += layer[bin * kRaysPerBin + i];
+                double layer_mean = 0, hybrid_mean = 0;
+                for (int i = 0; i < kRaysPerBin; ++i) {
+                    const std::size_t q = bin * kRaysPerBin + i;
+                    layer_mean += layer[q];
+                    hybrid_mean += near_clear[q] ? beyond[q] : 0.0f;
+                }
                 layer_mean /= kRaysPerBin;
+                hybrid_mean /= kRaysPerBin;
                 const double t = closed[bin];
-                const double tol_traced = z_crit * std::sqrt(t * (1.0 - t) / kRaysPerBin) + 0.01;
+                const double sd = std::sqrt(t * (1.0 - t) / kRaysPerBin);
+                const double tol_traced = z_crit * sd + 0.01;
                 const double tol_layer = 0.02;
-                std::printf(" %.2f %5.2f %6.0f | %.4f  %.4f  %.4f | %+.4f (%.4f)    %+.4f (%.4f)\n", z,
-                            d.mu, d.azimuth_deg, t, traced_mean[bin], layer_mean, traced_mean[bin] - t,
-                            tol_traced, layer_mean - t, tol_layer);
+                const double tol_hybrid = z_crit * sd + 0.02;
+                std::printf(" %.2f %5.2f %6.0f | %.4f  %.4f  %.4f  %.4f | %+.4f (%.4f)    %+.4f (%.4f)    "
+                            "%+.4f (%.4f)\n", z, d.mu, d.azimuth_deg, t, traced_mean[bin], layer_mean,
+                            hybrid_mean, traced_mean[bin] - t, tol_traced, layer_mean - t, tol_layer,
+                            hybrid_mean - t, tol_hybrid);
                 EXPECT_NEAR(traced_mean[bin], t, tol_traced) << name << " z " << z << " mu " << d.mu;
                 EXPECT_NEAR(layer_mean, t, tol_layer) << name << " z " << z << " mu " << d.mu;
+                EXPECT_NEAR(hybrid_mean, t, tol_hybrid) << name << " hybrid, z " << z << " mu " << d.mu;
                 ++bin;
             }
+
     }
 };
 

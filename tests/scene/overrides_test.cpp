@@ -47,7 +47,9 @@ TEST(Overrides, EachKeySetsItsSetting) {
     apply_override(s, "density-scale", "0.5");
     EXPECT_TRUE(s.occlusion.density_auto);
     EXPECT_EQ(s.occlusion.density_scale, 0.5f);
-    EXPECT_EQ(override_keys().size(), 14u); // "children": tests/scene/child_strands_test.cpp
+    apply_override(s, "near-distance", "0.25");
+    EXPECT_EQ(s.occlusion.near_distance, 0.25f);
+    EXPECT_EQ(override_keys().size(), 15u); // "children": tests/scene/child_strands_test.cpp
 }
 
 TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {

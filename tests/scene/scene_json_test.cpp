@@ -280,6 +280,13 @@ TEST(SceneJson, DensityIsAutoByDefaultANumberOverridesIt) {
     EXPECT_TRUE(bad(minimal(R"("occlusion": {"density": -1})"), {"occlusion.density: must be in [0, "}));
 }
 
+TEST(SceneJson, NearDistanceIsOffByDefault) {
+    EXPECT_EQ(describe(minimal("")).occlusion.near_distance, 0.0f);
+    EXPECT_EQ(describe(minimal(R"("occlusion": {"near_distance": 0.5})")).occlusion.near_distance, 0.5f);
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"near_distance": -0.1})"), {"occlusion.near_distance: must be in [0, "}));
+    EXPECT_TRUE(bad(minimal(R"("occlusion": {"near_distance": "far"})"), {"occlusion.near_distance"}));
+}
+
 TEST(SceneJson, SkinsAndGroomsAreCheckedAgainstEachOther) {
     EXPECT_TRUE(bad(minimal(R"("grooms": [{"procedural": {"count": 5, "length": 1}}])"),
                     {"grooms[0].skin: a procedural groom needs a skin"}));
