@@ -37,14 +37,14 @@ double form(const Entry& e, const glm::dvec3& w) {
     return e.a * std::sqrt(std::max(q, 0.0));
 }
 
-// Omega with mean exp(-Omega tau_i) = visible, in [1/16, 16]: the mean falls with Omega.
-double solve_omega(const std::vector<double>& taus, double visible) {
+// Omega with mean exp(-Omega tau_i) = visible, in [lowest, 16]: the mean falls with Omega.
+double solve_omega(const std::vector<double>& taus, double visible, double lowest) {
     auto mean_t = [&](double omega) {
         double s = 0;
         for (double t : taus) s += std::exp(-omega * t);
         return s / double(taus.size());
     };
-    double lo = std::log(1.0 / 16.0), hi = std::log(16.0);
+    double lo = std::log(lowest), hi = std::log(16.0);
     if (mean_t(std::exp(lo)) <= visible) return std::exp(lo);
     if (mean_t(std::exp(hi)) >= visible) return std::exp(hi);
     for (int i = 0; i < 40; ++i) {
@@ -148,7 +148,10 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     std::vector<bool> decided(kH * kC, false);
     for (uint32_t b = 0; b < kH * kC; ++b) {
         if (taus[b].size() < kMinRays) continue;
-        cal.omega[b] = float(solve_omega(taus[b], visible[b] / double(taus[b].size())));
+        // The hybrid's far part is mostly grazing rays, whose slab depth is unbounded while a
+        // curved groom's is not: its Omega may need to go far lower than the whole path's.
+        cal.omega[b] = float(solve_omega(taus[b], visible[b] / double(taus[b].size()),
+                                         options.near_height > 0 ? 1.0 / 4096.0 : 1.0 / 16.0));
         cal.rays[b] = uint32_t(taus[b].size());
         decided[b] = true;
     }
