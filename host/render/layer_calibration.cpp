@@ -37,14 +37,14 @@ double form(const Entry& e, const glm::dvec3& w) {
     return e.a * std::sqrt(std::max(q, 0.0));
 }
 
-// Omega with mean exp(-Omega tau_i) = visible, in [1/16, 16]: the mean falls with Omega.
-double solve_omega(const std::vector<double>& taus, double visible) {
+// Omega with mean exp(-Omega tau_i) = visible, in [lowest, 16]: the mean falls with Omega.
+double solve_omega(const std::vector<double>& taus, double visible, double lowest) {
     auto mean_t = [&](double omega) {
         double s = 0;
         for (double t : taus) s += std::exp(-omega * t);
         return s / double(taus.size());
     };
-    double lo = std::log(1.0 / 16.0), hi = std::log(16.0);
+    double lo = std::log(lowest), hi = std::log(16.0);
     if (mean_t(std::exp(lo)) <= visible) return std::exp(lo);
     if (mean_t(std::exp(hi)) >= visible) return std::exp(hi);
     for (int i = 0; i < 40; ++i) {
@@ -128,10 +128,16 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
             const bvh::Ray ray{glm::vec3(pos), glm::vec3(w)};
             if (skin && skin_bvh && bvh::any_hit(*skin_bvh, *skin, ray)) continue;
             const double mu = glm::dot(w, n_o);
-            const double tau = layer_area_crossed(density, s, h, w, mu) / std::max(std::abs(mu), 1e-6);
+            const double near = options.near_height;
+            const bool near_blocked =
+                near > 0 && bvh::any_hit(hair_bvh, groom, strand_of,
+                                         bvh::Ray{ray.origin, ray.dir, options.near_distance}, s);
+            const double tau = near_blocked ? std::numeric_limits<double>::infinity()
+                                            : layer_area_crossed(density, s, h + mu * near, w, mu) /
+                                                  std::max(std::abs(mu), 1e-6);
             const uint32_t b = height_bin(h) * kC + cosine_bin(mu);
             taus[b].push_back(tau);
-            visible[b] += bvh::any_hit(hair_bvh, groom, strand_of, ray, s) ? 0.0 : 1.0;
+            visible[b] += near_blocked || bvh::any_hit(hair_bvh, groom, strand_of, ray, s) ? 0.0 : 1.0;
             ++cal.traced;
         }
     }
@@ -142,7 +148,10 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     std::vector<bool> decided(kH * kC, false);
     for (uint32_t b = 0; b < kH * kC; ++b) {
         if (taus[b].size() < kMinRays) continue;
-        cal.omega[b] = float(solve_omega(taus[b], visible[b] / double(taus[b].size())));
+        // The hybrid's far part is mostly grazing rays, whose slab depth is unbounded while a
+        // curved groom's is not: its Omega may need to go far lower than the whole path's.
+        cal.omega[b] = float(solve_omega(taus[b], visible[b] / double(taus[b].size()),
+                                         options.near_height > 0 ? 1.0 / 4096.0 : 1.0 / 16.0));
         cal.rays[b] = uint32_t(taus[b].size());
         decided[b] = true;
     }

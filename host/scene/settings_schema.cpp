@@ -119,7 +119,7 @@ using T = SettingType;
 // here, in its section, in the order the scene file reads it; add a row to its section's table
 // in docs/scene-format.md, and with a flag `--flag` to its command-line paragraph (the
 // SettingsDoc tests fail until the document and the table agree; tests/scene/overrides_test.cpp
-// counts the flags that take a value, 14 today). The
+// counts the flags that take a value, 15 today). The
 // scene file, the command line (with `flag`), --help, the stats and the EXR header (with
 // `report`), the viewer's title (`title`) and keys (`keys`) then follow. A rule between fields
 // is a `check` (after the value is read) or a `refuse` (before); the renderer reads the field
@@ -177,6 +177,9 @@ const Setting kSettings[] = {
     {.section = "occlusion", .key = "skin", .type = T::Boolean,
      .doc = "gather rays are tested against the skin", .ref = FIELD(occlusion.skin),
      .report = "skin_occlusion"},
+    {.section = "occlusion", .key = "near_distance", .flag = "near-distance", .type = T::Number,
+     .range = {0, 1e3}, .doc = "the hybrid: hair traced over this many layer thicknesses, the layer beyond (0: off)",
+     .ref = FIELD(occlusion.near_distance), .report = "near_distance"},
     // environment
     {.section = "environment", .key = "type", .type = T::Choice, .choices = kEnvironmentKinds,
      .doc = "a lat-long image, the built-in sky, or a constant", .ref = FIELD(environment.kind)},
