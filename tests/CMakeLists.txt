@@ -36,6 +36,7 @@ add_executable(furgather_tests
     scene/overrides_test.cpp
     scene/camera_motion_test.cpp
     scene/strand_prep_test.cpp
+    scene/skin_fit_test.cpp
     scene/child_strands_test.cpp
     scene/inspect_cli_test.cpp
     vk/runtime_test.cpp

@@ -4,6 +4,7 @@
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
 #include "model/frame_ref.h"
+#include "prep/skin_fit.h"
 #include "prep/surface_frame.h"
 #include "scene/catmull_rom.h"
 #include "scene/stable_random.h"
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace fg::scene {
 namespace {
@@ -24,6 +26,7 @@ glm::dvec3 perpendicular_part(const glm::dvec3& v, const glm::dvec3& t) {
 }
 
 struct SkinAtRoot {
+    bvh::SurfacePoint point; // the closest skin point
     glm::dvec3 normal;
     glm::dvec3 tangent; // surface tangent (first triangle edge in the tangent plane)
     double distance;
@@ -36,7 +39,15 @@ SkinAtRoot skin_at(const Mesh& skin, const bvh::Bvh& bvh, glm::vec3 root) {
     const glm::dvec3 n = glm::normalize(skin_direction_at(skin, sp));
     glm::dvec3 e = perpendicular_part(p1 - p0, n);
     if (glm::dot(e, e) == 0.0) e = any_perpendicular(n);
-    return {n, e, static_cast<double>(sp.distance)};
+    return {sp, n, e, static_cast<double>(sp.distance)};
+}
+
+// The strand's direction at its root: its first segment of non-zero length (a point lifted onto
+// the skin can land on the root), else `fallback`.
+glm::dvec3 first_direction(const std::vector<glm::dvec3>& p, const glm::dvec3& fallback) {
+    for (std::size_t i = 1; i < p.size(); ++i)
+        if (p[i] != p[0]) return glm::normalize(p[i] - p[0]);
+    return fallback;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -82,18 +93,26 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
                 throw InputError("prepared hair: more than 2^32 points in the scene");
 
             dpoints.assign(pts.begin(), pts.end());
+            std::optional<SkinAtRoot> at;
+            if (in.skin) {
+                at = skin_at(*in.skin, *in.skin_bvh, pts[0]);
+                root_distance_sum += at->distance;
+                out.stats.max_root_distance = std::max(out.stats.max_root_distance, at->distance);
+                ++out.stats.roots_on_skin;
+                if (in.fit_to_skin) {
+                    const SkinFit fit = fit_strand_to_skin(dpoints, at->point, *in.skin, *in.skin_bvh);
+                    out.stats.roots_moved += fit.moved;
+                    out.stats.points_lifted += fit.lifted;
+                }
+            }
             const glm::dvec3 root = dpoints[0];
-            const glm::dvec3 t0 = glm::normalize(dpoints[1] - dpoints[0]);
+            const glm::dvec3 t0 = first_direction(dpoints, at ? at->normal : glm::dvec3(0, 0, 1));
 
             // N_O and the surface tangent that starts the frame.
             glm::dvec3 n_o = t0, surface_tangent(0.0);
-            if (in.skin) {
-                const SkinAtRoot at = skin_at(*in.skin, *in.skin_bvh, pts[0]);
-                surface_tangent = at.tangent;
-                if (occlusion.normal == OcclusionNormal::Skin) n_o = at.normal;
-                root_distance_sum += at.distance;
-                out.stats.max_root_distance = std::max(out.stats.max_root_distance, at.distance);
-                ++out.stats.roots_on_skin;
+            if (at) {
+                surface_tangent = at->tangent;
+                if (occlusion.normal == OcclusionNormal::Skin) n_o = at->normal;
             }
             if (occlusion.normal == OcclusionNormal::Fixed) n_o = glm::dvec3(occlusion.fixed_normal);
             if (occlusion.normal == OcclusionNormal::RootTangent) n_o = t0;
@@ -108,7 +127,7 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
                 arc[i] = length += glm::length(dpoints[i] - dpoints[i - 1]);
             double reach = 0;
             for (std::size_t i = 0; i < pts.size(); ++i) {
-                out.hair.points.push_back(pts[i]);
+                out.hair.points.push_back(glm::vec3(dpoints[i])); // pts[i] unless fitted to the skin
                 out.hair.radii.push_back(rad[i]);
                 out.tangents.push_back(glm::vec3(frames[i].t));
                 out.frame_x.push_back(glm::vec3(frames[i].x));
@@ -170,6 +189,7 @@ PreparedHair prepare_hair(const Scene& scene, const PrepOptions& options,
         HairInput in;
         in.groom = &scene.groom_data.at(i);
         in.seed = g.seed;
+        in.fit_to_skin = g.fit_to_skin;
         if (g.skin) {
             in.skin = &scene.meshes.at(*g.skin);
             in.skin_bvh = &skin_bvhs->at(*g.skin);

@@ -3,6 +3,9 @@
 // - control points, refined where sparse: a strand with fewer than PrepOptions::min_points
 //   points has each segment split into ceil((min_points - 1) / (n - 1)) pieces on a centripetal
 //   Catmull-Rom spline through its points (the originals are kept, so ends stay exact);
+// - strands put on their skin unless the groom says otherwise (prep/skin_fit.h): a root off the
+//   skin moves to its closest skin point with the whole strand, points under the skin are lifted
+//   onto it (after refinement, so the added points are checked too);
 // - a rotation-minimizing frame per point (fg::model::rotation_minimizing_frames), whose first
 //   x is the skin's surface tangent at the root;
 // - the occlusion normal N_O: the interpolated skin normal at the skin point closest to the root
@@ -41,8 +44,10 @@ struct PrepStats {
     std::size_t points_in = 0, points_out = 0;
     std::size_t refined_strands = 0;
     std::size_t roots_on_skin = 0;      // N_O from a skin's closest point
-    double mean_root_distance = 0;      // root to its skin, scene units (over roots_on_skin)
+    double mean_root_distance = 0;      // root to its skin as authored, scene units (over roots_on_skin)
     double max_root_distance = 0;
+    std::size_t roots_moved = 0;        // strands translated onto their skin (prep/skin_fit.h)
+    std::size_t points_lifted = 0;      // points under the skin lifted onto it
     double seconds = 0;
 };
 
@@ -67,6 +72,7 @@ struct HairInput {
     const bvh::Bvh* skin_bvh = nullptr; // required with a skin
     uint64_t seed = 1;
     bool children = false;            // generated child strands (counted apart from the guides)
+    bool fit_to_skin = true;          // with a skin: put the strands on it (prep/skin_fit.h)
 };
 
 // The sample seed of a groom's children: apart from its guides' (strand_seed(seed, index)).

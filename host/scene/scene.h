@@ -73,6 +73,7 @@ struct GroomSpec {
     uint64_t seed = 1;                 // procedural growth and per-strand sample seeds
     ChildParams children;              // count 0: no children block (the guides only)
     bool has_children_block = false;   // the file gave one (--children applies to these)
+    bool fit_to_skin = true;           // strand prep moves roots onto the skin (prep/skin_fit.h)
 };
 
 enum class LobeModel { ConeShell, KajiyaKay };

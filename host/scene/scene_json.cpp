@@ -168,7 +168,7 @@ GrowParams parse_procedural(const JsonObject& p) {
 GroomSpec parse_groom(const JsonValue& v, std::size_t index, const std::filesystem::path& base,
                       const std::vector<SkinSpec>& skins) {
     const JsonObject g(v, {"name", "tfx", "hair", "procedural", "skin", "transform", "radius", "seed",
-                             "children"});
+                             "children", "fit_to_skin"});
     GroomSpec groom;
     groom.name = g.string("name", "groom" + std::to_string(index));
     if (groom.name.empty()) g.fail("name", "must not be empty");
@@ -206,6 +206,7 @@ GroomSpec parse_groom(const JsonValue& v, std::size_t index, const std::filesyst
     }
     if (groom.kind == GroomKind::Procedural && !groom.skin)
         g.fail("skin", "a procedural groom needs a skin to grow on");
+    groom.fit_to_skin = g.boolean("fit_to_skin", true);
     if (auto t = g.find("transform")) {
         if (groom.kind == GroomKind::Procedural)
             t->fail("a procedural groom grows on its (transformed) skin; transform the skin");

@@ -46,7 +46,7 @@ const char* kEveryField = R"({
   "grooms": [
     {"name": "fur", "tfx": "/abs/fur.tfx", "skin": "body", "radius": {"root": 0.1, "tip": 0.02},
      "transform": {"scale": [1, 2, 3]}, "seed": 9},
-    {"name": "strands", "hair": "x.hair", "skin": null},
+    {"name": "strands", "hair": "x.hair", "skin": null, "fit_to_skin": false},
     {"name": "fuzz", "skin": "ball", "seed": 77,
      "procedural": {"count": 1000, "length": 0.2, "length_variation": 0.1, "points": 9,
                     "curl": {"radius": 0.01, "turns": 3}, "gravity": 0.5,
@@ -106,6 +106,8 @@ TEST(SceneJson, EveryDocumentedFieldIsRead) {
     EXPECT_EQ(fur.seed, 9u);
     EXPECT_EQ(s.grooms[1].kind, GroomKind::Hair);
     EXPECT_FALSE(s.grooms[1].skin.has_value());
+    EXPECT_FALSE(s.grooms[1].fit_to_skin);
+    EXPECT_TRUE(s.grooms[0].fit_to_skin);
     EXPECT_EQ(s.grooms[1].path, std::filesystem::path("/scenes/x.hair"));
     const GrowParams& g = s.grooms[2].grow;
     EXPECT_EQ(s.grooms[2].kind, GroomKind::Procedural);
@@ -196,6 +198,7 @@ TEST(SceneJson, DefaultsApplyToEverythingLeftOut) {
     EXPECT_EQ(g.grooms[0].name, "groom0");
     EXPECT_EQ(g.grooms[0].skin, std::optional<std::size_t>(0));
     EXPECT_EQ(g.grooms[0].seed, 1u);
+    EXPECT_TRUE(g.grooms[0].fit_to_skin);
     EXPECT_EQ(g.grooms[0].grow.points, 16u);
     EXPECT_EQ(g.grooms[0].grow.root_radius, 0.04f); // 2% of the length
     EXPECT_EQ(g.grooms[0].grow.tip_radius, 0.01f);
@@ -223,6 +226,8 @@ TEST(SceneJson, WrongTypesAndRangesNameThePath) {
     EXPECT_TRUE(bad(minimal(R"("render": {"min_points": 8, "max_points": 4})"), {"render.min_points: must not exceed max_points"}));
     EXPECT_TRUE(bad(minimal(R"("render": {"diffuse_density": 0})"), {"render.diffuse_density: must be in (0, 100000], got 0"}));
     EXPECT_TRUE(bad(minimal(R"("render": {"cache": 1})"), {"render.cache: must be true or false, got a number"}));
+    EXPECT_TRUE(bad(minimal(R"("skins": [{"sphere": {}}], "grooms": [{"procedural": {"count": 5, "length": 2}, "fit_to_skin": "yes"}])"),
+                    {"grooms[0].fit_to_skin: must be true or false, got a string"}));
     EXPECT_TRUE(bad(R"({"furgather_scene": 1, "camera": {"eye": [0,0,5], "target": [0,0,0], "fov": 0}})",
                     {"camera.fov: must be in (0, 180), got 0"}));
     EXPECT_TRUE(bad(R"({"furgather_scene": 1, "camera": {"eye": [0,0,5], "target": [0,0,0], "resolution": [16385, 10]}})",
