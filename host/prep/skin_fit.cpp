@@ -20,8 +20,9 @@ double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::Surfa
     return 32.0 * FLT_EPSILON * m;
 }
 
-SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, const bvh::SurfacePoint& root_on_skin,
-                           const Mesh& skin, const bvh::Bvh& skin_bvh) {
+SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const float> radii,
+                           const bvh::SurfacePoint& root_on_skin, const Mesh& skin,
+                           const bvh::Bvh& skin_bvh) {
     SkinFit fit;
     if (points.empty() || root_on_skin.triangle == bvh::kNoHit) return fit;
     const glm::dvec3 shift = glm::dvec3(root_on_skin.position) - points[0];
@@ -40,7 +41,7 @@ SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, const bvh::SurfacePo
         // Under the skin: away from the surface against its normal (within 60 degrees of it). A
         // point beside an open mesh's border (v in the surface's plane) is not under it.
         if (glm::dot(v, n) < -0.5 * len) {
-            points[i] = glm::dvec3(sp.position);
+            points[i] = glm::dvec3(sp.position) + double(radii[i]) * n;
             ++fit.lifted;
         }
     }

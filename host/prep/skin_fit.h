@@ -6,7 +6,9 @@
 // - a root farther than on_skin_tolerance from the skin moves to its closest skin point, the
 //   strand translated with it (its shape kept);
 // - then every later point that lies under the skin (against the skin's normal at its closest
-//   point, by more than the tolerance) is lifted onto that closest point.
+//   point, by more than the tolerance) is lifted to rest on it: its axis one radius above that
+//   closest point, along the normal there (a point exactly on the surface would leave its rays
+//   from the surface, where any tilt of N_O against the local normal sends them into the skin).
 // A strand on the skin above it is returned unchanged to the bit.
 #include "bvh/closest_point.h"
 #include "scene/mesh.h"
@@ -14,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace fg::bvh {
@@ -31,8 +34,10 @@ struct SkinFit {
 // its closest point, 32 float ulps of the largest coordinate of p and of the closest triangle.
 double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::SurfacePoint& sp);
 
-// `root_on_skin`: the closest skin point of points[0] (the caller has it already).
-SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, const bvh::SurfacePoint& root_on_skin,
-                           const Mesh& skin, const bvh::Bvh& skin_bvh);
+// `root_on_skin`: the closest skin point of points[0] (the caller has it already); `radii` one
+// per point.
+SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const float> radii,
+                           const bvh::SurfacePoint& root_on_skin, const Mesh& skin,
+                           const bvh::Bvh& skin_bvh);
 
 } // namespace fg::scene

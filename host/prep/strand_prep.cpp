@@ -100,7 +100,7 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
                 out.stats.max_root_distance = std::max(out.stats.max_root_distance, at->distance);
                 ++out.stats.roots_on_skin;
                 if (in.fit_to_skin) {
-                    const SkinFit fit = fit_strand_to_skin(dpoints, at->point, *in.skin, *in.skin_bvh);
+                    const SkinFit fit = fit_strand_to_skin(dpoints, rad, at->point, *in.skin, *in.skin_bvh);
                     out.stats.roots_moved += fit.moved;
                     out.stats.points_lifted += fit.lifted;
                 }

@@ -1,6 +1,6 @@
 // Strands put on their skin (prep/skin_fit.h) with known answers: a strand rooted under or
 // above a plane or a sphere ends up rooted on it with its shape kept, points under the skin
-// are lifted onto it, and strands already on the skin come out unchanged to the bit.
+// are lifted to rest on it, and strands already on the skin come out unchanged to the bit.
 #include "bvh/closest_point.h"
 #include "bvh/triangle_bvh.h"
 #include "prep/strand_prep.h"
@@ -101,14 +101,15 @@ TEST(SkinFit, PointsUnderTheSkinAreLiftedOntoItAndOthersKept) {
     EXPECT_EQ(h.stats.points_lifted, 1u);
     const std::vector<glm::vec3> a = strand(h, 0), b = strand(h, 1);
     EXPECT_EQ(a[0], dip[0]);
-    EXPECT_LT(glm::length(a[1] - glm::vec3(1, 0, 0.5f)), 1e-6f); // onto the closest skin point
+    // Resting on the skin: one radius (0.01) above the closest skin point, along its normal.
+    EXPECT_LT(glm::length(a[1] - glm::vec3(1, 0.01f, 0.5f)), 1e-6f);
     EXPECT_EQ(a[2], dip[2]);
     for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(b[i], beside[i]) << i;
-    // A point lifted onto the root (a strand growing straight into the skin) leaves no
-    // degenerate root tangent: the next distinct point's direction is taken.
+    // A strand growing straight into the skin: its second point rests above its root.
     const std::vector<glm::vec3> into = {{-1, 0, -1}, {-1, -0.3f, -1}, {-0.5f, 0.5f, -1}};
     const PreparedHair k = skin.prepare(groom_of({into}));
     EXPECT_EQ(k.stats.points_lifted, 1u);
+    EXPECT_LT(glm::length(strand(k, 0)[1] - glm::vec3(-1, 0.01f, -1)), 1e-6f);
     for (const glm::vec3& t : k.tangents) {
         EXPECT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z));
         EXPECT_NEAR(glm::length(t), 1.0f, 1e-5f);
