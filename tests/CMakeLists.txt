@@ -100,6 +100,9 @@ target_link_libraries(furgather_bench_bvh PRIVATE furgather_core furgather_warni
 target_include_directories(furgather_bench_bvh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(furgather_bench_bvh PRIVATE FURGATHER_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 furgather_embed_shaders(furgather_bench_bvh TEST)
+# Strand points under their skin, fit_to_skin off and on (docs/benchmarks.md).
+add_executable(furgather_bench_skin_fit bench/bench_skin_fit.cpp)
+target_link_libraries(furgather_bench_skin_fit PRIVATE furgather_core furgather_warnings)
 # The bar to measure against, only where Debian's libembree-dev is installed.
 find_package(embree 3 QUIET)
 if(embree_FOUND)
