@@ -2,6 +2,7 @@
 
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
+#include "prep/parallel_for.h"
 #include "prep/strand_prep.h"
 #include "prep/surface_frame.h"
 #include "scene/render_limits.h"
@@ -54,21 +55,6 @@ glm::dvec3 skin_normal_at(const Mesh& skin, const bvh::SurfacePoint& sp) {
     const glm::dvec3 n = skin_direction_at(skin, sp);
     const double len = glm::length(n);
     return len > 0 ? n / len : glm::dvec3(0, 1, 0);
-}
-
-// Runs body(i) for i in [0, n) on `threads` threads, in chunks taken in turn.
-template <class F> void parallel_for(std::size_t n, unsigned threads, F&& body) {
-    constexpr std::size_t kChunk = 256;
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t a; (a = next.fetch_add(kChunk)) < n;)
-            for (std::size_t i = a; i < std::min(n, a + kChunk); ++i) body(i);
-    };
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, (n + kChunk - 1) / kChunk));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
 }
 
 uint32_t child_points_of(std::size_t guide_points, const ChildParams& p) {

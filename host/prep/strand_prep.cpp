@@ -4,6 +4,7 @@
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
 #include "model/frame_ref.h"
+#include "prep/parallel_for.h"
 #include "prep/skin_fit.h"
 #include "prep/surface_frame.h"
 #include "scene/catmull_rom.h"
@@ -26,7 +27,6 @@ glm::dvec3 perpendicular_part(const glm::dvec3& v, const glm::dvec3& t) {
 }
 
 struct SkinAtRoot {
-    bvh::SurfacePoint point; // the closest skin point
     glm::dvec3 normal;
     glm::dvec3 tangent; // surface tangent (first triangle edge in the tangent plane)
     double distance;
@@ -39,7 +39,7 @@ SkinAtRoot skin_at(const Mesh& skin, const bvh::Bvh& bvh, glm::vec3 root) {
     const glm::dvec3 n = glm::normalize(skin_direction_at(skin, sp));
     glm::dvec3 e = perpendicular_part(p1 - p0, n);
     if (glm::dot(e, e) == 0.0) e = any_perpendicular(n);
-    return {sp, n, e, static_cast<double>(sp.distance)};
+    return {n, e, static_cast<double>(sp.distance)};
 }
 
 // The strand's direction at its root: its first segment of non-zero length (a point lifted onto
@@ -48,6 +48,48 @@ glm::dvec3 first_direction(const std::vector<glm::dvec3>& p, const glm::dvec3& f
     for (std::size_t i = 1; i < p.size(); ++i)
         if (p[i] != p[0]) return glm::normalize(p[i] - p[0]);
     return fallback;
+}
+
+// A groom's strands after refinement and the skin fit, every strand in a slot of its own
+// (the refined point counts), computed on all host threads: the closest skin point of every
+// point is the fit's cost (2.8 M points for the bear with its children).
+struct FittedStrands {
+    std::vector<glm::vec3> points;
+    std::vector<std::size_t> offsets;
+    std::size_t moved = 0, lifted = 0;
+};
+
+FittedStrands fit_strands(const HairInput& in, const PrepOptions& options) {
+    const Groom& g = *in.groom;
+    FittedStrands f;
+    f.offsets.assign(g.strand_count() + 1, 0);
+    for (std::size_t s = 0; s < g.strand_count(); ++s)
+        f.offsets[s + 1] = f.offsets[s] + refined_point_count(g.point_count(s), options.min_points);
+    f.points.resize(f.offsets.back());
+    std::vector<uint8_t> moved(g.strand_count(), 0);
+    std::vector<uint32_t> lifted(g.strand_count(), 0);
+    parallel_for(g.strand_count(), 0, [&](std::size_t s) {
+        thread_local std::vector<glm::vec3> refined;
+        thread_local std::vector<float> refined_radii;
+        thread_local std::vector<glm::dvec3> dpoints;
+        const uint32_t a = g.strand_offsets[s], n = g.strand_offsets[s + 1] - a;
+        std::span<const glm::vec3> pts(g.points.data() + a, n);
+        std::span<const float> rad(g.radii.data() + a, n);
+        if (refined_point_count(n, options.min_points) != n) {
+            catmull_rom_refine(pts, rad, (refined_point_count(n, options.min_points) - 1) / (n - 1),
+                               refined, refined_radii);
+            pts = refined;
+            rad = refined_radii;
+        }
+        dpoints.assign(pts.begin(), pts.end());
+        const SkinFit fit = fit_strand_to_skin(dpoints, rad, bvh::closest_point(*in.skin_bvh, *in.skin, pts[0]),
+                                               *in.skin, *in.skin_bvh);
+        moved[s] = fit.moved;
+        lifted[s] = static_cast<uint32_t>(fit.lifted);
+        for (std::size_t i = 0; i < dpoints.size(); ++i) f.points[f.offsets[s] + i] = glm::vec3(dpoints[i]);
+    });
+    for (std::size_t s = 0; s < g.strand_count(); ++s) f.moved += moved[s], f.lifted += lifted[s];
+    return f;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -77,6 +119,10 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
         const Groom& g = *in.groom;
         if (in.skin && !in.skin_bvh) throw std::invalid_argument("prepare_hair: a skin needs its BVH");
         out.stats.points_in += g.points.size();
+        const bool fit = in.skin && in.fit_to_skin;
+        const FittedStrands fitted = fit ? fit_strands(in, options) : FittedStrands{};
+        out.stats.roots_moved += fitted.moved;
+        out.stats.points_lifted += fitted.lifted;
         for (std::size_t s = 0; s < g.strand_count(); ++s) {
             const uint32_t a = g.strand_offsets[s], b = g.strand_offsets[s + 1];
             const std::size_t n = b - a;
@@ -92,18 +138,17 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
             if (out.hair.points.size() + pts.size() > std::numeric_limits<uint32_t>::max())
                 throw InputError("prepared hair: more than 2^32 points in the scene");
 
-            dpoints.assign(pts.begin(), pts.end());
+            if (fit) // the same count: refined alike
+                dpoints.assign(fitted.points.begin() + static_cast<std::ptrdiff_t>(fitted.offsets[s]),
+                               fitted.points.begin() + static_cast<std::ptrdiff_t>(fitted.offsets[s + 1]));
+            else
+                dpoints.assign(pts.begin(), pts.end());
             std::optional<SkinAtRoot> at;
             if (in.skin) {
-                at = skin_at(*in.skin, *in.skin_bvh, pts[0]);
+                at = skin_at(*in.skin, *in.skin_bvh, pts[0]); // the root as authored
                 root_distance_sum += at->distance;
                 out.stats.max_root_distance = std::max(out.stats.max_root_distance, at->distance);
                 ++out.stats.roots_on_skin;
-                if (in.fit_to_skin) {
-                    const SkinFit fit = fit_strand_to_skin(dpoints, rad, at->point, *in.skin, *in.skin_bvh);
-                    out.stats.roots_moved += fit.moved;
-                    out.stats.points_lifted += fit.lifted;
-                }
             }
             const glm::dvec3 root = dpoints[0];
             const glm::dvec3 t0 = first_direction(dpoints, at ? at->normal : glm::dvec3(0, 0, 1));
@@ -127,7 +172,7 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
                 arc[i] = length += glm::length(dpoints[i] - dpoints[i - 1]);
             double reach = 0;
             for (std::size_t i = 0; i < pts.size(); ++i) {
-                out.hair.points.push_back(glm::vec3(dpoints[i])); // pts[i] unless fitted to the skin
+                out.hair.points.push_back(glm::vec3(dpoints[i])); // pts[i] unless moved by the fit
                 out.hair.radii.push_back(rad[i]);
                 out.tangents.push_back(glm::vec3(frames[i].t));
                 out.frame_x.push_back(glm::vec3(frames[i].x));
