@@ -19,6 +19,7 @@ std::unique_ptr<TestScene> make_test_scene(scene::Groom groom, std::optional<sce
     std::optional<bvh::Bvh> skin_bvh;
     scene::HairInput in;
     in.groom = &t->groom;
+    in.fit_to_skin = false; // the tests place strands exactly, some off the skin on purpose
     if (t->skin) {
         skin_bvh = bvh::build_triangle_bvh(*t->skin);
         in.skin = &*t->skin;

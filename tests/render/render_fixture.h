@@ -26,7 +26,7 @@ struct TestScene {
 };
 
 // Prepares `groom` on `skin` (N_O from the skin, or `occlusion.fixed_normal` when there is
-// none) with the layer thickness `thickness`, lit by `env`.
+// none) with the layer thickness `thickness`, lit by `env`; strands as given (fit_to_skin off).
 std::unique_ptr<TestScene> make_test_scene(scene::Groom groom, std::optional<scene::Mesh> skin,
                                            image::Environment env, float thickness,
                                            glm::vec3 fixed_normal = {0.0f, 1.0f, 0.0f});
