@@ -131,6 +131,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/resource_table.cpp
     render/pass.cpp
     render/pipeline_library.cpp
+    render/pipeline_cache.cpp
     render/pass_bindings.cpp
     render/hair_upload.cpp
     render/ray_cull.cpp

@@ -25,6 +25,8 @@ add_executable(furgather_tests
     render/layer_known_answer_test.cpp
     render/loop_budget_test.cpp
     render/gpu_scene_test.cpp
+    render/auto_layer_threads_test.cpp
+    render/pipeline_cache_test.cpp
     render/ray_cull_test.cpp
     test_main.cpp
     gpu.cpp
@@ -83,6 +85,7 @@ set(FURGATHER_TEST_ENV
     "VK_DRIVER_FILES=${FURGATHER_LAVAPIPE_ICD}"
     "VK_ICD_FILENAMES=${FURGATHER_LAVAPIPE_ICD}"
     "FURGATHER_DEVICE="
+    "FURGATHER_PIPELINE_CACHE=off"
     "XDG_RUNTIME_DIR=/tmp")
 gtest_discover_tests(furgather_tests DISCOVERY_MODE PRE_TEST)
 # gtest_discover_tests flattens a list-valued ENVIRONMENT (CMake 3.25): only the first variable

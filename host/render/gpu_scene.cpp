@@ -28,7 +28,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 } // namespace
 
-GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene) : ctx_(ctx), pipelines_(ctx) {
+GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
+    : ctx_(ctx), pipelines_(ctx, default_pipeline_cache_file(ctx)) {
     const auto t_start = std::chrono::steady_clock::now();
     if (!scene.environment) throw InputError("render: the scene has no environment");
     if (!scene.hair) throw InputError("render: the scene has no hair arrays");
@@ -126,7 +127,9 @@ void GpuScene::ensure_auto_layer() {
     if (skin)
         skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
                                               gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
+    const auto t_bvh = std::chrono::steady_clock::now();
     const bvh::Bvh& hair_bvh = host_hair_bvh(); // builds hair_groom_ too
+    const double bvh_ms = ms_since(t_bvh);
     const LayerCalibration cal =
         calibrate_layer(*hair_, *hair_groom_, hair_bvh, d, skin, skin ? skin_host_bvh_.get() : nullptr);
     const std::vector<glm::vec2> cal_texels = cal.texels();
@@ -136,8 +139,9 @@ void GpuScene::ensure_auto_layer() {
     times_.auto_layer_ms += ms_since(t0);
     if (std::getenv("FURGATHER_LAYER_DEBUG")) {
         std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
-                             "calibration %llu rays, %.2f s; Omega (rows: height, columns: mu -1..1):\n",
-                     d.radius, d.median_depth, d.seconds, (unsigned long long)cal.traced, cal.seconds);
+                             "host hair BVH %.0f ms; calibration %llu rays, %.2f s (points %.2f s); Omega (rows: height, columns: mu -1..1):\n",
+                     d.radius, d.median_depth, d.seconds, bvh_ms, (unsigned long long)cal.traced, cal.seconds,
+                     cal.points_seconds);
         for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
             for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j)
                 std::fprintf(stderr, " %5.2f(%u)", cal.omega[k * gpu::kCalibrationCosines + j],

@@ -2,6 +2,7 @@
 
 #include "bvh/segment_bvh.h"
 #include "bvh/traverse.h"
+#include "core/parallel_for.h"
 #include "render/scene_upload.h"
 #include "render_layout.h"
 #include "scene/mesh.h"
@@ -103,6 +104,19 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     if (!(lo.x <= hi.x)) return cal;
     const glm::dvec3 centre = 0.5 * (lo + hi);
     const double reach = 0.5 * glm::length(hi - lo) * 1.01 + 1e-30;
+    // The points and directions in the random sequence's order (a point's acceptance decides
+    // how many numbers it takes, so this part is serial), then the rays from them on threads,
+    // each into its own slot, summed per bin in the same order: the same bits on any thread
+    // count as a serial loop.
+    struct Origin {
+        glm::dvec3 pos, n_o;
+        double h;
+        uint32_t strand;
+    };
+    std::vector<Origin> origins;
+    std::vector<glm::dvec3> dirs; // options.directions per origin
+    origins.reserve(options.points);
+    dirs.reserve(std::size_t(options.points) * options.directions);
     for (uint32_t p = 0, attempts = 0; p < options.points && attempts < 8 * options.points; ++attempts) {
         const double z0 = 2.0 * u01(rng) - 1.0, phi0 = 2.0 * std::numbers::pi * u01(rng);
         const double r0 = std::sqrt(std::max(0.0, 1.0 - z0 * z0));
@@ -120,20 +134,37 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
         const double t = std::clamp(double(hit.s), 0.0, 1.0);
         const glm::dvec3 pos = glm::mix(glm::dvec3(glm::vec3(hair.points[i])), glm::dvec3(glm::vec3(hair.points[i + 1])), t);
         const double h = double(hair.tangents[i].w) + (double(hair.tangents[i + 1].w) - double(hair.tangents[i].w)) * t;
-        const glm::dvec3 n_o(glm::vec3(hair.strand_normals[s]));
+        origins.push_back({pos, glm::dvec3(glm::vec3(hair.strand_normals[s])), h, s});
         for (uint32_t r = 0; r < options.directions; ++r) {
             const double z = 2.0 * u01(rng) - 1.0, phi = 2.0 * std::numbers::pi * u01(rng);
             const double rr = std::sqrt(std::max(0.0, 1.0 - z * z));
-            const glm::dvec3 w(rr * std::cos(phi), rr * std::sin(phi), z);
-            const bvh::Ray ray{glm::vec3(pos), glm::vec3(w)};
-            if (skin && skin_bvh && bvh::any_hit(*skin_bvh, *skin, ray)) continue;
-            const double mu = glm::dot(w, n_o);
-            const double tau = layer_area_crossed(density, s, h, w, mu) / std::max(std::abs(mu), 1e-6);
-            const uint32_t b = height_bin(h) * kC + cosine_bin(mu);
-            taus[b].push_back(tau);
-            visible[b] += bvh::any_hit(hair_bvh, groom, strand_of, ray, s) ? 0.0 : 1.0;
-            ++cal.traced;
+            dirs.emplace_back(rr * std::cos(phi), rr * std::sin(phi), z);
         }
+    }
+    cal.points_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    struct Traced {
+        double tau;
+        uint32_t bin; // kH * kC: the skin blocks the ray, left out
+        bool visible;
+    };
+    std::vector<Traced> traced(dirs.size());
+    parallel_for(dirs.size(), [&](std::size_t r) {
+        const Origin& o = origins[r / options.directions];
+        const glm::dvec3 w = dirs[r];
+        const bvh::Ray ray{glm::vec3(o.pos), glm::vec3(w)};
+        if (skin && skin_bvh && bvh::any_hit(*skin_bvh, *skin, ray)) {
+            traced[r] = {0.0, kH * kC, false};
+            return;
+        }
+        const double mu = glm::dot(w, o.n_o);
+        const double tau = layer_area_crossed(density, o.strand, o.h, w, mu) / std::max(std::abs(mu), 1e-6);
+        traced[r] = {tau, height_bin(o.h) * kC + cosine_bin(mu), !bvh::any_hit(hair_bvh, groom, strand_of, ray, o.strand)};
+    }, options.threads, 64);
+    for (const Traced& t : traced) {
+        if (t.bin >= kH * kC) continue;
+        taus[t.bin].push_back(t.tau);
+        visible[t.bin] += t.visible ? 1.0 : 0.0;
+        ++cal.traced;
     }
     // A bin decides with enough rays for its mean visibility to within a few percent; others
     // (mostly toward the skin, whose rays it blocks) take the nearest decided bin, in height

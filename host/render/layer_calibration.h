@@ -32,6 +32,7 @@ struct CalibrationOptions {
     uint32_t points = 12288;  // random points on the strands
     uint32_t directions = 8;  // uniform random directions from each
     uint64_t seed = 1;
+    unsigned threads = 0;     // 0: one per hardware thread (the same bits on any number)
 };
 
 struct LayerCalibration {
@@ -42,6 +43,7 @@ struct LayerCalibration {
     std::vector<glm::vec2> texels() const;
     uint64_t traced = 0;
     double seconds = 0;
+    double points_seconds = 0; // of which choosing the points (serial)
 };
 
 // `groom` and `hair_bvh` are the hair as groom_of(hair) gives it and its segment BVH (the

@@ -1,5 +1,6 @@
 #include "render/occlusion_density.h"
 
+#include "core/parallel_for.h"
 #include "render_layout.h"
 #include "scene/mesh.h"
 
@@ -22,8 +23,11 @@ constexpr uint32_t kHeights = gpu::kLayerHeights;
 struct Column {
     std::array<std::array<double, 7>, kHeights> e{};
     void add(const std::array<std::array<float, 7>, kHeights>& o, double weight) {
-        for (uint32_t k = 0; k < kHeights; ++k)
-            for (int c = 0; c < 7; ++c) e[k][c] += weight * o[k][c];
+        // One flat run of kHeights * 7 (the compiler vectorizes it; each sum's order unchanged).
+        static_assert(sizeof(e) == kHeights * 7 * sizeof(double) && sizeof(o) == kHeights * 7 * sizeof(float));
+        double* dst = e[0].data();
+        const float* src = o[0].data();
+        for (uint32_t c = 0; c < kHeights * 7; ++c) dst[c] += weight * double(src[c]);
     }
 };
 using OwnColumn = std::array<std::array<float, 7>, kHeights>;
@@ -168,7 +172,7 @@ void put_entry(std::vector<glm::vec4>& out, const std::array<double, 7>& e, doub
 
 } // namespace
 
-OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin) {
+OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin, unsigned threads) {
     const auto start = std::chrono::steady_clock::now();
     OcclusionDensity out;
     const uint32_t n = uint32_t(hair.strand_count());
@@ -181,31 +185,34 @@ OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mes
 
 
     std::vector<double> depths;
-    depths.reserve(n);
     if (out.radius > 0.0) {
+        // Every strand's and every skin corner's column on its own: threads over them, each
+        // summing its neighbours in the same order as alone (the same bits on any thread count).
         const RootGrid grid(roots, out.radius);
         std::vector<OwnColumn> own(grid.order.size()); // by slot
-        for (std::size_t slot = 0; slot < own.size(); ++slot) own[slot] = own_column(hair, grid.order[slot]);
+        parallel_for(own.size(), [&](std::size_t slot) { own[slot] = own_column(hair, grid.order[slot]); }, threads);
         out.strand_texels.assign(std::size_t(n) * kHeights * gpu::kLayerEntryTexels, glm::vec4(0.0f));
-        std::vector<glm::vec4> entries;
-        for (std::size_t slot = 0; slot < own.size(); ++slot) { // in slot order: neighbours are near
+        depths.assign(own.size(), 0.0);
+        parallel_for(own.size(), [&](std::size_t slot) { // in slot order: neighbours are near
             const uint32_t s = grid.order[slot];
             Column col;
             grid.within(roots[s], [&](uint32_t other, double q) {
                 if (other != slot) col.add(own[other], 1.0 - q);
             });
-            entries.clear();
+            std::vector<glm::vec4> entries;
+            entries.reserve(kHeights * gpu::kLayerEntryTexels);
             for (uint32_t k = 0; k < kHeights; ++k) put_entry(entries, col.e[k], inv_area);
             std::copy(entries.begin(), entries.end(),
                       out.strand_texels.begin() + std::ptrdiff_t(std::size_t(s) * kHeights * gpu::kLayerEntryTexels));
-            depths.push_back(col.e[0][0] * inv_area);
-        }
+            depths[slot] = col.e[0][0] * inv_area;
+        }, threads);
         if (skin) {
             std::vector<Column> vertex(skin->positions.size());
-            for (std::size_t v = 0; v < vertex.size(); ++v)
+            parallel_for(vertex.size(), [&](std::size_t v) {
                 grid.within(skin->positions[v], [&](uint32_t other, double q) {
                     for (int c = 0; c < 7; ++c) vertex[v].e[0][c] += (1.0 - q) * own[other][0][c];
                 });
+            }, threads);
             out.skin_texels.reserve(skin->triangles.size() * 3 * gpu::kLayerEntryTexels);
             for (const glm::uvec3& t : skin->triangles)
                 for (uint32_t v : {t.x, t.y, t.z})

@@ -36,7 +36,8 @@ struct OcclusionDensity {
     double seconds = 0;
 };
 
-// skin may be null (no skin: no skin texels).
-OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin);
+// skin may be null (no skin: no skin texels). threads: 0 for one per hardware thread; the
+// result is the same to the bit on any number.
+OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin, unsigned threads = 0);
 
 } // namespace fg::render

@@ -4,7 +4,10 @@
 // whose specialization constants did not change (ray counts, densities and spp are uniforms,
 // so most settings keys build none). Held by the GpuScene, whose features (skin, environment
 // kind) the specializations carry.
+#include "render/pipeline_cache.h"
 #include "vk/pipeline.h"
+
+#include <filesystem>
 
 #include <compare>
 #include <cstdint>
@@ -18,11 +21,15 @@ namespace fg::render {
 
 class PipelineLibrary {
 public:
-    explicit PipelineLibrary(vk::Context& ctx) : ctx_(ctx) {}
+    // cache_file: where compiled pipelines persist between runs (empty: nowhere;
+    // render/pipeline_cache.h).
+    explicit PipelineLibrary(vk::Context& ctx, std::filesystem::path cache_file = {})
+        : ctx_(ctx), cache_(ctx, std::move(cache_file)) {}
     vk::Context& context() const { return ctx_; }
     // The pipeline of `program` (an embedded SPIR-V name) for `desc`, built on first use.
     std::shared_ptr<const vk::ComputePipeline> get(const std::string& program, const vk::PipelineDesc& desc);
     std::size_t size() const { return pipelines_.size(); }
+    const PipelineCache& cache() const { return cache_; }
 
 private:
     struct Key {
@@ -33,6 +40,7 @@ private:
         auto operator<=>(const Key&) const = default;
     };
     vk::Context& ctx_;
+    PipelineCache cache_; // before pipelines_: it outlives them, and saves what they compiled
     std::map<Key, std::shared_ptr<const vk::ComputePipeline>> pipelines_;
 };
 

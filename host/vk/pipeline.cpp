@@ -53,7 +53,7 @@ ComputePipeline::ComputePipeline(Context& ctx, const PipelineDesc& desc)
         ci.stage.pName = "main";
         ci.stage.pSpecializationInfo = entries.empty() ? nullptr : &spec;
         ci.layout = layout_;
-        FG_VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &ci, nullptr, &pipeline_));
+        FG_VK_CHECK(vkCreateComputePipelines(dev, desc.cache, 1, &ci, nullptr, &pipeline_));
         ctx.set_name(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), name_);
     } catch (...) {
         if (module) vkDestroyShaderModule(dev, module, nullptr);

@@ -26,6 +26,7 @@ struct PipelineDesc {
     std::vector<Binding> bindings;       // all in set 0
     std::vector<uint32_t> specialization; // constant_id i takes specialization[i] (raw 32 bits)
     uint32_t push_constant_bytes = 0;
+    VkPipelineCache cache = VK_NULL_HANDLE; // where the driver may find or keep the compiled code
 };
 
 class ComputePipeline {
