@@ -91,12 +91,18 @@ float u32_to_unit(uint u) { return float(u >> 8) * (1.0 / 16777216.0); }
 
 // Sample k of a pixel: stratified on a sqrt(spp) x sqrt(spp) grid, jittered by a hash of the
 // pixel and k only, so the pattern is the same in every frame and on every device.
-vec2 sample_position(uvec2 pixel, uint k) {
-    uint side = uint(sqrt(float(frame.spp)) + 0.5);
+uint sample_grid_side() { return uint(sqrt(float(frame.spp)) + 0.5); }
+// The same for a caller that steps through k in order and keeps its cell, (k % side, k / side),
+// itself: integer division is scalar on lavapipe (8 divisions per SIMD step), and a loop over
+// the samples pays it in its innermost body.
+vec2 sample_position_in_cell(uvec2 pixel, uint k, uvec2 cell, uint side) {
     uint h = hash_u32(pixel.x * 0x9e3779b9u ^ hash_u32(pixel.y ^ (k << 20)));
     vec2 jitter = vec2(u32_to_unit(h), u32_to_unit(hash_u32(h)));
-    vec2 cell = vec2(float(k % side), float(k / side));
-    return vec2(pixel) + (cell + jitter) / float(side);
+    return vec2(pixel) + (vec2(cell) + jitter) / float(side);
+}
+vec2 sample_position(uvec2 pixel, uint k) {
+    uint side = sample_grid_side();
+    return sample_position_in_cell(pixel, k, uvec2(k % side, k / side), side);
 }
 
 uint sample_index(uvec2 pixel, uint k) {

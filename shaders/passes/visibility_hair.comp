@@ -15,6 +15,10 @@
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingSamples) buffer Samples { uint64_t samples[]; };
+// The same records as 32-bit words (low, high: render_common.glsl, record_depth): a sample whose
+// kept depth word is already below a hit's needs no atomic. A word read cannot tear, and a
+// stale one is only larger (records only fall), so the test never drops a nearer hit.
+layout(scalar, set = 0, binding = kBindingSamples) readonly buffer SampleWords { uint sample_words[]; };
 layout(scalar, set = 0, binding = kBindingSkinTiles) readonly buffer Tiles { float skin_tiles[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 // Segments too large for one invocation (render_layout.h, BigSegmentHeader).
@@ -113,6 +117,7 @@ void draw_piece(uint i, SegmentRaster r, uint piece) {
     // widest radius; only the survivors pay for segment_sample (which the resolve repeats).
     float inv_len2 = dot(d, d) > 0.0 ? 1.0 / dot(d, d) : 0.0;
     float reach = r.r_max + 0.70711; // half a pixel diagonal
+    uint side = sample_grid_side();
     for (int m = m_first; m <= m_last; ++m) {
         float t = r.dd.x != 0.0 ? clamp((float(m) + 0.5 - r.a.x) / r.dd.x, 0.0, 1.0) : 0.0;
         float c = r.a.y + t * r.dd.y;
@@ -125,13 +130,20 @@ void draw_piece(uint i, SegmentRaster r, uint piece) {
             vec2 centre = vec2(pixel) + 0.5;
             vec2 off = centre - (seg.pa.xy + clamp(dot(centre - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
             if (dot(off, off) > reach * reach) continue;
+            uint cx = 0u, cy = 0u; // sample k's cell, (k % side, k / side)
             for (uint k = 0u; k < frame.spp; ++k) {
-                vec2 sp = sample_position(pixel, k);
+                vec2 sp = sample_position_in_cell(pixel, k, uvec2(cx, cy), side);
+                if (++cx == side) {
+                    cx = 0u;
+                    ++cy;
+                }
                 vec2 o = sp - (seg.pa.xy + clamp(dot(sp - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
                 if (dot(o, o) > r.r_max * r.r_max) continue;
                 vec4 hit = segment_sample(seg, sp);
                 if (hit.y > hit.z * hit.z) continue;
-                atomicMin(samples[sample_index(pixel, k)], make_record(hit.w, i));
+                uint index = sample_index(pixel, k);
+                if (sample_words[2u * index + 1u] < floatBitsToUint(hit.w)) continue;
+                atomicMin(samples[index], make_record(hit.w, i));
             }
         }
     }
