@@ -1,7 +1,8 @@
 // Per-strand canonical sample sets (docs/model.md 1.6): every shading point of a strand, in every
 // frame, uses the same (xi1, xi2) set, seeded by the strand id and a stream (lobe), rotated into
-// its own frame by the caller. Integer arithmetic only (32-bit, umulExtended for one 24x24-bit
-// product), so every device computes the same bits; host/model/strand_samples_ref.h is the same
+// its own frame by the caller. Integer results only (32-bit, umulExtended for one 24x24-bit
+// product; the divisions' float estimate is corrected to the exact quotient), so every device
+// computes the same bits; host/model/strand_samples_ref.h is the same
 // code in C++ and the tests compare the two bit for bit.
 //
 // The set is a randomized correlated multi-jittered set (after Kensler 2013, "Correlated
@@ -62,11 +63,31 @@ uint strand_permute(uint i, uint len, uint seed) {
     return x;
 }
 
+// floor(x / d) and x mod d, exactly, for x < 2^31 and x / d < 2^22, with inv about 1 / d (a few
+// ulps off is fine): the float quotient is within 1 of the true one, and one integer step
+// corrects it. Integer division is scalar on lavapipe (one per lane), this is not.
+uvec2 strand_divmod(uint x, uint d, float inv) {
+    uint q = uint(float(x) * inv);
+    int r = int(x) - int(q * d);
+    if (r < 0) {
+        --q;
+        r += int(d);
+    } else if (r >= int(d)) {
+        ++q;
+        r -= int(d);
+    }
+    return uvec2(q, uint(r));
+}
+
 struct StrandSampleSet {
     uint seed;
     uint n; // samples in the set
     uint m; // columns: the largest divisor of n not above sqrt(n)
     uint k; // rows: n / m
+    // What every sample of the set divides by, once: 1 / n and 1 / m for strand_divmod, and
+    // 2^24 / n and 2^24 mod n for the strata.
+    float inv_n, inv_m;
+    uint q_b, r_b;
 };
 
 StrandSampleSet strand_sample_set(uint strand_id, uint stream, uint n) {
@@ -80,16 +101,20 @@ StrandSampleSet strand_sample_set(uint strand_id, uint stream, uint n) {
     while (set.n % m != 0u) --m;
     set.m = m;
     set.k = set.n / m;
+    set.inv_n = 1.0 / float(set.n);
+    set.inv_m = 1.0 / float(set.m);
+    set.q_b = 16777216u / set.n;
+    set.r_b = 16777216u % set.n;
     return set;
 }
 
 // 24-bit fixed-point u in stratum j of n (width 2^24 / n): u in [ceil(j 2^24 / n),
 // ceil((j + 1) 2^24 / n)), picked by the 24-bit jitter d. j rB < n^2 <= 2^30: no overflow.
-uint strand_stratum_fixed(uint j, uint n, uint d) {
-    const uint kB = 16777216u; // 2^24
-    uint qB = kB / n, rB = kB % n;
-    uint lo = j * qB + (j * rB + n - 1u) / n;
-    uint hi = (j + 1u) * qB + ((j + 1u) * rB + n - 1u) / n;
+// (qB, rB: 2^24 = qB n + rB; the quotients below are at most n + 1, their numerators under 2^31.)
+uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
+    uint n = set.n, qB = set.q_b, rB = set.r_b;
+    uint lo = j * qB + strand_divmod(j * rB + n - 1u, n, set.inv_n).x;
+    uint hi = (j + 1u) * qB + strand_divmod((j + 1u) * rB + n - 1u, n, set.inv_n).x;
     uint msb, lsb;
     umulExtended(d, hi - lo, msb, lsb);
     return lo + ((msb << 8) | (lsb >> 24));
@@ -97,13 +122,14 @@ uint strand_stratum_fixed(uint j, uint n, uint d) {
 
 // Sample i (0 <= i < n) as 24-bit fixed point: xi = u * 2^-24.
 uvec2 strand_sample_fixed(StrandSampleSet set, uint i) {
-    uint a = i % set.m, b = i / set.m;
+    uvec2 ba = strand_divmod(i, set.m, set.inv_m);
+    uint a = ba.y, b = ba.x;
     uint sx = a * set.k + strand_permute(b, set.k, set.seed ^ 0xa511e9b3u);
     uint sy = b * set.m + strand_permute(a, set.m, set.seed ^ 0x63d83595u);
     uint h = strand_hash2(set.seed, i);
     uint dx = h >> 8;
     uint dy = strand_hash(h ^ 0x2c1b3c6du) >> 8;
-    return uvec2(strand_stratum_fixed(sx, set.n, dx), strand_stratum_fixed(sy, set.n, dy));
+    return uvec2(strand_stratum_fixed(set, sx, dx), strand_stratum_fixed(set, sy, dy));
 }
 
 vec2 strand_sample(StrandSampleSet set, uint i) {
