@@ -143,6 +143,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/compact_pass.cpp
     render/gather_pass.cpp
     render/reference_pass.cpp
+    render/skin_list_pass.cpp
     render/skin_shade_pass.cpp
     render/resolve_pass.cpp
     render/gpu_scene.cpp

@@ -10,6 +10,7 @@ furgather_shader(NAME request SOURCE passes/request.comp)
 furgather_shader(NAME compact SOURCE passes/compact.comp)
 furgather_shader(NAME gather SOURCE passes/gather.comp)
 furgather_shader(NAME reference_gather SOURCE passes/reference_gather.comp)
+furgather_shader(NAME skin_list SOURCE passes/skin_list.comp)
 furgather_shader(NAME skin_shade SOURCE passes/skin_shade.comp)
 furgather_shader(NAME resolve SOURCE passes/resolve.comp)
 

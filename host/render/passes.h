@@ -111,11 +111,23 @@ private:
 };
 
 // Skin samples gather their own rays (pass 5b, only when the scene has skin).
+// Pass 5a: the samples whose record is skin, listed for skin shading.
+class SkinListPass {
+public:
+    explicit SkinListPass(PipelineLibrary& pipelines);
+    void bind(const ResourceTable& table) { pass_.bind(table); }
+    // The list's header must be zero (count) before.
+    void record(vk::CommandBatch& batch, const FrameShape& shape) const;
+
+private:
+    Pass pass_;
+};
+
 class SkinShadePass {
 public:
     SkinShadePass(PipelineLibrary& pipelines, const Specialization& spec);
     void bind(const ResourceTable& table) { pass_.bind(table); }
-    // Samples [first, first + count), their rays [first_ray, first_ray + kGatherRaysPerDispatch)
+    // Listed skin samples [first, first + count), their rays [first_ray, first_ray + kGatherRaysPerDispatch)
     // (the first dispatch, first_ray 0, starts the sums).
     void record(vk::CommandBatch& batch, uint32_t first, uint32_t count, uint32_t first_ray) const;
 

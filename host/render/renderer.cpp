@@ -22,6 +22,7 @@ struct Renderer::PerFrame {
     vk::TexelBuffer cache_values;     // vec4 per cache entry
     vk::TexelBuffer reference_values; // reference mode: vec4 per sample and lobe
     vk::TexelBuffer skin_values;      // with skin: vec4 per sample
+    vk::Buffer skin_list;             // with skin: GatherListHeader + a sample index per sample
     uint32_t reference_samples = 0, skin_samples = 0;
 };
 
@@ -103,7 +104,10 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
         gather_ = std::make_unique<GatherPass>(gpu_->pipelines(), spec_);
     }
     if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(gpu_->pipelines(), spec_);
-    if (has_skin_) skin_shade_ = std::make_unique<SkinShadePass>(gpu_->pipelines(), spec_);
+    if (has_skin_) {
+        skin_list_ = std::make_unique<SkinListPass>(gpu_->pipelines());
+        skin_shade_ = std::make_unique<SkinShadePass>(gpu_->pipelines(), spec_);
+    }
     resolve_ = std::make_unique<ResolvePass>(gpu_->pipelines(), spec_);
     setup_.pipelines_ms = ms_since(t_pipelines);
     setup_.total_ms = ms_since(t_start);
@@ -126,6 +130,7 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
                  {"reference values (32 bytes per sample)",
                   quality_.use_cache ? 0 : uint64_t(samples) * 32},
                  {"skin values (16 bytes per sample)", has_skin_ ? uint64_t(samples) * 16 : 0},
+                 {"skin sample list (4 bytes per sample)", has_skin_ ? uint64_t(samples) * 4 + 16 : 0},
                  {"list of hair segments drawn in pieces (8 bytes per hair point)",
                   big_segment_list_bytes(gpu_->hair().points.size())}};
     for (const auto& n : needs)
@@ -186,6 +191,8 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.skin_values = vk::TexelBuffer::allocate(ctx_, uint64_t(skin_samples) * 16,
                                                   gpu::texel_format(gpu::kBindingSkinTexel), "skin values",
                                                   storage);
+        f.skin_list = vk::Buffer(ctx_, sizeof(gpu::GatherListHeader) + uint64_t(skin_samples) * 4, storage,
+                                 vk::MemoryUse::Device, "skin sample list");
         f.skin_samples = skin_samples;
     }
     if (!f.counters.valid())
@@ -287,6 +294,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     table_.set(gpu::kBindingReferenceTexel, f.reference_values.view);
     table_.set(gpu::kBindingSkinValues, f.skin_values.buffer);
     table_.set(gpu::kBindingSkinTexel, f.skin_values.view);
+    table_.set(gpu::kBindingSkinList, f.skin_list);
     table_.set(gpu::kBindingBigSegments, f.big_segments);
     visibility_->bind(table_);
     if (request_) {
@@ -295,7 +303,10 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         gather_->bind(table_);
     }
     if (reference_) reference_->bind(table_);
-    if (skin_shade_) skin_shade_->bind(table_);
+    if (skin_shade_) {
+        skin_list_->bind(table_);
+        skin_shade_->bind(table_);
+    }
     resolve_->bind(table_);
     const auto t1 = clock::now();
 
@@ -355,12 +366,18 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         visibility_->record_pieces(batch, pieces.pieces);
         run(batch);
     }
-    if (gathers) {
+    if (gathers || skin_list_) {
         vk::CommandBatch batch(ctx_, "requests");
-        batch.fill(f.requests, 0u);
-        batch.fill(f.gather_list, 0u);
-        request_->record(batch, shape);
-        compact_->record(batch, shape);
+        if (gathers) {
+            batch.fill(f.requests, 0u);
+            batch.fill(f.gather_list, 0u);
+            request_->record(batch, shape);
+            compact_->record(batch, shape);
+        }
+        if (skin_list_) {
+            batch.fill(f.skin_list, 0u, 0, sizeof(gpu::GatherListHeader));
+            skin_list_->record(batch, shape);
+        }
         run(batch);
     }
     report(0.1);
@@ -384,8 +401,14 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
                                     [&](uint32_t r, uint32_t k) { reference_->record(b, first, n, r, k); });
                 });
     }
-    if (skin_shade_)
-        chunked("skin shade", samples, 65536, 8, 0.8, 0.9,
+    uint32_t skin_listed = 0;
+    if (skin_list_) {
+        gpu::GatherListHeader header{};
+        f.skin_list.download(&header, sizeof(header));
+        skin_listed = header.count;
+    }
+    if (skin_shade_ && skin_listed > 0)
+        chunked("skin shade", skin_listed, 65536, 8, 0.8, 0.9,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
                     for_ray_batches(skin_rays, gpu::kGatherRaysPerDispatch,
                                     [&](uint32_t r, uint32_t) { skin_shade_->record(b, first, n, r); });

@@ -99,6 +99,7 @@ private:
     std::unique_ptr<CompactPass> compact_;
     std::unique_ptr<GatherPass> gather_;
     std::unique_ptr<ReferencePass> reference_;
+    std::unique_ptr<SkinListPass> skin_list_;
     std::unique_ptr<SkinShadePass> skin_shade_;
     std::unique_ptr<ResolvePass> resolve_;
 };

@@ -11,6 +11,7 @@ SkinShadePass::SkinShadePass(PipelineLibrary& pipelines, const Specialization& s
                 b.push_back(binding(gpu::kBindingSamplesTexel));
                 b.push_back(binding(gpu::kBindingSkinValues));
                 b.push_back(binding(gpu::kBindingCounters));
+                b.push_back(binding(gpu::kBindingSkinList));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

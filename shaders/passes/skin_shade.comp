@@ -1,5 +1,5 @@
 #version 460
-// Pass 5b: skin shading. One invocation per camera sample; a skin sample gathers its own rays
+// Pass 5b: skin shading. One invocation per skin sample (skin_list.comp); it gathers its own rays
 // (skin_shading.glsl) and leaves its radiance for the resolve. Kept out of the resolve's
 // per-pixel sample loop on purpose, like reference_gather.comp: lavapipe (Mesa 22.3) lost
 // invocations when BVH traversal ran inside that loop.
@@ -18,13 +18,17 @@ layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_re
 // Per sample the running sum of its skin rays' radiance (shade_skin), over this pass's dispatches.
 layout(scalar, set = 0, binding = kBindingSkinValues) buffer SkinValues { vec4 skin_values[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
+layout(scalar, set = 0, binding = kBindingSkinList) readonly buffer SkinList {
+    GatherListHeader skin_header;
+    uint skin_samples[];
+};
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void main() {
-    // Samples [first_item, first_item + item_count), interleaved: skin is not spread evenly.
+    // Listed samples [first_item, first_item + item_count), interleaved: some are costlier.
     uint item = pass_item(push.pass_arg0);
     if (item >= push.item_count) return;
-    uint index = push.first_item + item;
+    uint index = skin_samples[push.first_item + item];
     uvec2 record = texelFetch(sample_records, int(index)).xy;
     uint primitive = record_primitive(record);
     bool on_skin = primitive_is_skin(primitive);

@@ -53,7 +53,8 @@
     /* (40, 41: bvh_test_layout.h.) The auto-density layer (render/occlusion_density.h): */   \
     X(StrandLayer,     42, TEXEL,   R32G32B32A32_SFLOAT) /* kLayerHeights entries per strand   */ \
     X(SkinLayer,       43, TEXEL,   R32G32B32A32_SFLOAT) /* 3 entries per skin triangle        */ \
-    X(LayerCalibration,44, TEXEL,   R32G32_SFLOAT)       /* Omega per (height, mu) bin pair    */
+    X(LayerCalibration,44, TEXEL,   R32G32_SFLOAT)       /* Omega per (height, mu) bin pair    */ \
+    X(SkinList,        45, STORAGE, UNDEFINED)           /* GatherListHeader + skin sample indices */
 // clang-format on
 
 FG_BEGIN_NAMESPACE

@@ -140,6 +140,8 @@ struct GatherListHeader {
     uint pad2;
 };
 FG_CHECK_SIZE(GatherListHeader, 16);
+// The skin list (kBindingSkinList) has the same header, then the indices of the samples whose
+// record is skin (skin_list.comp): skin shading runs on those only.
 
 // What the passes did, counted on the device (storage buffer, 64-bit atomicAdd once per
 // invocation, so a film-resolution reference render cannot overflow them).
