@@ -44,9 +44,14 @@ void main() {
     uint strand_id = 0xffffffffu, centre_points = 0u;
 
     uint resolved = 0u;
+    uint cx = 0u, cy = 0u; // sample k's cell, (k % side, k / side), without a division
     for (uint k = 0u; k < frame.spp; ++k) {
         ++resolved;
-        vec2 sp = sample_position(pixel, k);
+        vec2 sp = sample_position_in_cell(pixel, k, uvec2(cx, cy), side);
+        if (++cx == side) {
+            cx = 0u;
+            ++cy;
+        }
         vec3 dir = camera_ray(sp);
         uvec2 record = texelFetch(sample_records, int(sample_index(pixel, k))).xy;
         uint primitive = record_primitive(record);
