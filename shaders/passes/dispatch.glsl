@@ -7,7 +7,11 @@
 
 // Workgroups of a dispatch are split statically across lavapipe's threads; visiting them in a
 // strided order spreads uneven work (front vs back of the fur) over every thread.
+// (Integer division is scalar on lavapipe, and a 64-bit one is dearer still: the same value in
+// 32 bits where the product fits, none for stride 1, since group < group_count.)
 uint interleaved_group(uint group, uint group_count, uint stride) {
+    if (stride == 1u) return group;
+    if (group_count <= 65536u && stride <= 65536u) return (group * stride) % group_count;
     return uint((uint64_t(group) * uint64_t(stride)) % uint64_t(group_count));
 }
 
