@@ -17,6 +17,7 @@
 #ifndef FG_STRAND_SAMPLES_GLSL
 #define FG_STRAND_SAMPLES_GLSL
 #include "lobe_layout.h"
+#include "lib/divide.glsl"
 
 // lowbias32 (C. Wellons, hash-prospector): xorshift-multiply rounds, full avalanche.
 uint strand_hash(uint x) {
@@ -63,28 +64,13 @@ uint strand_permute(uint i, uint len, uint seed) {
     return x;
 }
 
-// floor(x / d) and x mod d, exactly, for x < 2^31 and x / d < 2^22, with inv about 1 / d (a few
-// ulps off is fine): the float quotient is within 1 of the true one, and one integer step
-// corrects it. Integer division is scalar on lavapipe (one per lane), this is not.
-uvec2 strand_divmod(uint x, uint d, float inv) {
-    uint q = uint(float(x) * inv);
-    int r = int(x) - int(q * d);
-    if (r < 0) {
-        --q;
-        r += int(d);
-    } else if (r >= int(d)) {
-        ++q;
-        r -= int(d);
-    }
-    return uvec2(q, uint(r));
-}
-
 struct StrandSampleSet {
     uint seed;
     uint n; // samples in the set
     uint m; // columns: the largest divisor of n not above sqrt(n)
     uint k; // rows: n / m
-    // What every sample of the set divides by, once: 1 / n and 1 / m for strand_divmod, and
+    // What every sample of the set divides by, once: 1 / n and 1 / m for divmod_small
+    // (lib/divide.glsl), and
     // 2^24 / n and 2^24 mod n for the strata.
     float inv_n, inv_m;
     uint q_b, r_b;
@@ -113,8 +99,8 @@ StrandSampleSet strand_sample_set(uint strand_id, uint stream, uint n) {
 // (qB, rB: 2^24 = qB n + rB; the quotients below are at most n + 1, their numerators under 2^31.)
 uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
     uint n = set.n, qB = set.q_b, rB = set.r_b;
-    uint lo = j * qB + strand_divmod(j * rB + n - 1u, n, set.inv_n).x;
-    uint hi = (j + 1u) * qB + strand_divmod((j + 1u) * rB + n - 1u, n, set.inv_n).x;
+    uint lo = j * qB + divmod_small(j * rB + n - 1u, n, set.inv_n).x;
+    uint hi = (j + 1u) * qB + divmod_small((j + 1u) * rB + n - 1u, n, set.inv_n).x;
     uint msb, lsb;
     umulExtended(d, hi - lo, msb, lsb);
     return lo + ((msb << 8) | (lsb >> 24));
@@ -122,7 +108,7 @@ uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
 
 // Sample i (0 <= i < n) as 24-bit fixed point: xi = u * 2^-24.
 uvec2 strand_sample_fixed(StrandSampleSet set, uint i) {
-    uvec2 ba = strand_divmod(i, set.m, set.inv_m);
+    uvec2 ba = divmod_small(i, set.m, set.inv_m);
     uint a = ba.y, b = ba.x;
     uint sx = a * set.k + strand_permute(b, set.k, set.seed ^ 0xa511e9b3u);
     uint sy = b * set.m + strand_permute(a, set.m, set.seed ^ 0x63d83595u);

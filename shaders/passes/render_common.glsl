@@ -6,6 +6,7 @@
 #define FG_RENDER_COMMON_GLSL
 #include "render_layout.h"
 #include "dispatch.glsl"
+#include "lib/divide.glsl"
 
 layout(constant_id = kSpecHasSkin) const bool HAS_SKIN = false;
 layout(constant_id = kSpecOcclusionMode) const uint OCCLUSION_MODE = kOcclusionVolumetric;
@@ -111,6 +112,13 @@ uint sample_index(uvec2 pixel, uint k) {
 
 // The inverse of sample_index: the pixel and the sample number k of camera sample `index`.
 void sample_of(uint index, out uvec2 pixel, out uint k) {
+    if (frame.resolution.x * frame.resolution.y < 1048576u) { // divmod_small's range
+        uvec2 qk = divmod_small(index, frame.spp, 1.0 / float(frame.spp));
+        uvec2 yx = divmod_small(qk.x, frame.resolution.x, 1.0 / float(frame.resolution.x));
+        k = qk.y;
+        pixel = yx.yx;
+        return;
+    }
     k = index % frame.spp;
     uint pixel_index = index / frame.spp;
     pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);

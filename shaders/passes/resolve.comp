@@ -34,7 +34,10 @@ vec3 cache_lookup(uint tile, float s, uint n, float f) {
 void main() {
     uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
-    uvec2 pixel = uvec2(index % frame.resolution.x, index / frame.resolution.x);
+    uvec2 yx = frame.resolution.x * frame.resolution.y < 1048576u // divmod_small's range
+        ? divmod_small(index, frame.resolution.x, 1.0 / float(frame.resolution.x))
+        : uvec2(index / frame.resolution.x, index % frame.resolution.x);
+    uvec2 pixel = yx.yx;
 
     vec3 beauty = vec3(0.0), diffuse = vec3(0.0), specular = vec3(0.0);
     float depth = uintBitsToFloat(0x7f800000u); // +inf: nothing hit
