@@ -113,6 +113,20 @@ private:
     std::vector<glm::vec3> sorted_;
 };
 
+// A strand's column: the own sums of the roots within R of its root (itself left out), each
+// weighted 1 - (r / R)^2; the bake's inner loop. Also built for AVX2 where the CPU has it: the
+// same multiplies and adds in the same order (AVX2 brings no fused multiply-add), so the same
+// bits as the default build.
+__attribute__((target_clones("avx2", "default"))) Column neighbour_column(const RootGrid& grid,
+                                                                          const std::vector<OwnColumn>& own,
+                                                                          const glm::vec3& root, std::size_t slot) {
+    Column col;
+    grid.within(root, [&](uint32_t other, double q) {
+        if (other != slot) col.add(own[other], 1.0 - q);
+    });
+    return col;
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
@@ -195,10 +209,7 @@ OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mes
         depths.assign(own.size(), 0.0);
         parallel_for(own.size(), [&](std::size_t slot) { // in slot order: neighbours are near
             const uint32_t s = grid.order[slot];
-            Column col;
-            grid.within(roots[s], [&](uint32_t other, double q) {
-                if (other != slot) col.add(own[other], 1.0 - q);
-            });
+            const Column col = neighbour_column(grid, own, roots[s], slot);
             std::vector<glm::vec4> entries;
             entries.reserve(kHeights * gpu::kLayerEntryTexels);
             for (uint32_t k = 0; k < kHeights; ++k) put_entry(entries, col.e[k], inv_area);
