@@ -125,7 +125,16 @@ PipelineCache::PipelineCache(vk::Context& ctx, std::filesystem::path file) : ctx
         ci.pInitialData = bytes.data() + sizeof(FileHeader);
         read_.assign(bytes.begin() + sizeof(FileHeader), bytes.end());
     }
-    FG_VK_CHECK(vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache_));
+    if (!read_.empty() && vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache_) != VK_SUCCESS) {
+        // The driver refused data that passed our checks: start empty rather than fail a render.
+        cache_ = VK_NULL_HANDLE;
+        warning_ = "pipeline cache " + file_.string() + ": the driver refused it; ignored (rebuilt)";
+        warn(warning_);
+        read_.clear();
+        ci.initialDataSize = 0;
+        ci.pInitialData = nullptr;
+    }
+    if (cache_ == VK_NULL_HANDLE) FG_VK_CHECK(vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache_));
     loaded_bytes_ = read_.size();
 }
 
