@@ -134,6 +134,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/resource_table.cpp
     render/pass.cpp
     render/pipeline_library.cpp
+    render/pipeline_cache.cpp
     render/pass_bindings.cpp
     render/hair_upload.cpp
     render/ray_cull.cpp
@@ -145,6 +146,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/compact_pass.cpp
     render/gather_pass.cpp
     render/reference_pass.cpp
+    render/skin_list_pass.cpp
     render/skin_shade_pass.cpp
     render/resolve_pass.cpp
     render/gpu_scene.cpp

@@ -2,7 +2,7 @@
 
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
-#include "prep/parallel_for.h"
+#include "core/parallel_for.h"
 #include "prep/strand_prep.h"
 #include "prep/surface_frame.h"
 #include "scene/render_limits.h"
@@ -86,7 +86,7 @@ DenseGuides densify(const Groom& g, const ChildParams& p, const Mesh* skin, cons
     d.arc.resize(total);
     const bool frames = p.mode == ChildMode::Simple;
     if (frames) d.fx.resize(total), d.fy.resize(total), d.ft.resize(total);
-    parallel_for(n, threads, [&](std::size_t s) {
+    parallel_for(n, [&](std::size_t s) {
         const uint32_t a = g.strand_offsets[s], b = g.strand_offsets[s + 1];
         std::vector<glm::vec3> rp;
         std::vector<float> rr;
@@ -120,7 +120,7 @@ DenseGuides densify(const Groom& g, const ChildParams& p, const Mesh* skin, cons
             for (uint32_t i = 0; i < c.count; ++i)
                 d.fx[c.first + i] = f[i].x, d.fy[c.first + i] = f[i].y, d.ft[c.first + i] = f[i].t;
         }
-    });
+    }, threads);
     return d;
 }
 
@@ -255,7 +255,7 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
         const std::optional<RootGrid> grid =
             p.mode == ChildMode::Interpolated ? std::optional<RootGrid>(std::in_place, d) : std::nullopt;
         const double clump = p.clump, clump_shape = p.clump_shape;
-        parallel_for(n_children, threads, [&](std::size_t child) {
+        parallel_for(n_children, [&](std::size_t child) {
             const std::size_t g = child / p.count, k = child % p.count;
             const GuideCurve& own = d.curves[g];
             const uint32_t np = child_points_of(guides.point_count(g), p);
@@ -331,7 +331,7 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
                 points[base + i] = glm::vec3(q);
                 radii[base + i] = static_cast<float>(rad * thick);
             }
-        });
+        }, threads);
     }
 
     // Into a groom through the shared checks (a child of a guide a few ulps long may collapse).

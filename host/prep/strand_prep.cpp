@@ -3,8 +3,8 @@
 #include "bvh/closest_point.h"
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "model/frame_ref.h"
-#include "prep/parallel_for.h"
 #include "prep/skin_fit.h"
 #include "prep/surface_frame.h"
 #include "scene/catmull_rom.h"
@@ -68,7 +68,7 @@ FittedStrands fit_strands(const HairInput& in, const PrepOptions& options) {
     f.points.resize(f.offsets.back());
     std::vector<uint8_t> moved(g.strand_count(), 0);
     std::vector<uint32_t> lifted(g.strand_count(), 0);
-    parallel_for(g.strand_count(), 0, [&](std::size_t s) {
+    parallel_for(g.strand_count(), [&](std::size_t s) {
         thread_local std::vector<glm::vec3> refined;
         thread_local std::vector<float> refined_radii;
         thread_local std::vector<glm::dvec3> dpoints;
@@ -87,7 +87,7 @@ FittedStrands fit_strands(const HairInput& in, const PrepOptions& options) {
         moved[s] = fit.moved;
         lifted[s] = static_cast<uint32_t>(fit.lifted);
         for (std::size_t i = 0; i < dpoints.size(); ++i) f.points[f.offsets[s] + i] = glm::vec3(dpoints[i]);
-    });
+    }, 0);
     for (std::size_t s = 0; s < g.strand_count(); ++s) f.moved += moved[s], f.lifted += lifted[s];
     return f;
 }

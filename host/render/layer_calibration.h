@@ -38,6 +38,7 @@ struct CalibrationOptions {
     // for the part of the path the layer stands for. 0: the whole path.
     float near_height = 0;
     float near_distance = 0;
+    unsigned threads = 0;     // 0: one per hardware thread (the same bits on any number)
 };
 
 struct LayerCalibration {
@@ -48,6 +49,7 @@ struct LayerCalibration {
     std::vector<glm::vec2> texels() const;
     uint64_t traced = 0;
     double seconds = 0;
+    double points_seconds = 0; // of which choosing the points (serial)
 };
 
 // `groom` and `hair_bvh` are the hair as groom_of(hair) gives it and its segment BVH (the

@@ -34,7 +34,10 @@ vec3 cache_lookup(uint tile, float s, uint n, float f) {
 void main() {
     uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
-    uvec2 pixel = uvec2(index % frame.resolution.x, index / frame.resolution.x);
+    uvec2 yx = frame.resolution.x * frame.resolution.y < 1048576u // divmod_small's range
+        ? divmod_small(index, frame.resolution.x, 1.0 / float(frame.resolution.x))
+        : uvec2(index / frame.resolution.x, index % frame.resolution.x);
+    uvec2 pixel = yx.yx;
 
     vec3 beauty = vec3(0.0), diffuse = vec3(0.0), specular = vec3(0.0);
     float depth = uintBitsToFloat(0x7f800000u); // +inf: nothing hit
@@ -44,9 +47,14 @@ void main() {
     uint strand_id = 0xffffffffu, centre_points = 0u;
 
     uint resolved = 0u;
+    uint cx = 0u, cy = 0u; // sample k's cell, (k % side, k / side), without a division
     for (uint k = 0u; k < frame.spp; ++k) {
         ++resolved;
-        vec2 sp = sample_position(pixel, k);
+        vec2 sp = sample_position_in_cell(pixel, k, uvec2(cx, cy), side);
+        if (++cx == side) {
+            cx = 0u;
+            ++cy;
+        }
         vec3 dir = camera_ray(sp);
         uvec2 record = texelFetch(sample_records, int(sample_index(pixel, k))).xy;
         uint primitive = record_primitive(record);
