@@ -15,7 +15,9 @@ namespace {
 
 class OcclusionModes : public GpuTest {};
 
-TEST_F(OcclusionModes, NoneVolumetricAndRaytracedAgreeInOrder) {
+// The ball both comparisons render: 1500 strands of length 0.2 on a sphere of radius 0.5 under
+// a white sky, 8 / 4 gather rays, one sample per pixel.
+auto furred_ball() {
     const scene::Mesh ball = scene::make_sphere({0.0f, 0.0f, 0.0f}, 0.5f, 3);
     scene::GrowParams grow;
     grow.count = 1500;
@@ -28,6 +30,11 @@ TEST_F(OcclusionModes, NoneVolumetricAndRaytracedAgreeInOrder) {
     t->quality.diffuse_rays = 8;
     t->quality.specular_rays = 4;
     t->quality.spp = 1;
+    return t;
+}
+
+TEST_F(OcclusionModes, NoneVolumetricAndRaytracedAgreeInOrder) {
+    auto t = furred_ball();
     // The material and cache this comparison was made with, from before the render structs
     // took the scene format's defaults. At those defaults (kd .35/.22/.12, ks .25, a 10-degree
     // specular half-width, 2 pixels per cache point) the same ball gives volumetric 0.0594
@@ -73,18 +80,7 @@ TEST_F(OcclusionModes, NoneVolumetricAndRaytracedAgreeInOrder) {
 // the layer alone (the far part from h + mu 1e-6). A wrong world scale of the range, an unbound
 // hair BVH or a far part from the wrong height would break one end or the other.
 TEST_F(OcclusionModes, TheHybridGoesFromTheLayerToRayTracing) {
-    const scene::Mesh ball = scene::make_sphere({0.0f, 0.0f, 0.0f}, 0.5f, 3);
-    scene::GrowParams grow;
-    grow.count = 1500;
-    grow.length = 0.2f;
-    grow.points = 6;
-    grow.root_radius = 0.008f;
-    grow.tip_radius = 0.004f;
-    auto t = make_test_scene(scene::grow_groom(ball, grow), ball,
-                             image::constant_environment({1.0f, 1.0f, 1.0f}), 0.2f);
-    t->quality.diffuse_rays = 8;
-    t->quality.specular_rays = 4;
-    t->quality.spp = 1;
+    auto t = furred_ball();
     t->quality.cache.diffuse_density_px = 8.0f;
     t->quality.cache.specular_density_px = 8.0f;
     render::CameraDesc cam;

@@ -4,6 +4,7 @@
 #include "bvh/closest_point.h"
 #include "bvh/triangle_bvh.h"
 #include "prep/strand_prep.h"
+#include "prep_test_util.h"
 #include "scene/procedural_groom.h"
 #include "scene/procedural_skin.h"
 
@@ -15,30 +16,6 @@ namespace fg::test {
 namespace {
 
 using namespace fg::scene;
-
-Groom groom_of(const std::vector<std::vector<glm::vec3>>& strands) {
-    Groom g;
-    g.source = "test";
-    g.strand_offsets.push_back(0);
-    for (const auto& s : strands) {
-        for (const glm::vec3& p : s) g.points.push_back(p), g.radii.push_back(0.01f);
-        g.strand_offsets.push_back(static_cast<uint32_t>(g.points.size()));
-    }
-    return g;
-}
-
-struct Skinned {
-    Mesh mesh;
-    bvh::Bvh bvh;
-    explicit Skinned(Mesh m) : mesh(std::move(m)), bvh(bvh::build_triangle_bvh(mesh)) {}
-    PreparedHair prepare(const Groom& g, bool fit = true) const {
-        HairInput in{&g, &mesh, &bvh, 1};
-        in.fit_to_skin = fit;
-        PrepOptions o;
-        o.min_points = 2; // no refinement: the output points are the input's
-        return prepare_hair(std::span(&in, 1), Occlusion{}, o);
-    }
-};
 
 std::vector<glm::vec3> strand(const PreparedHair& h, std::size_t s) {
     return {h.hair.points.begin() + h.hair.strand_offsets[s], h.hair.points.begin() + h.hair.strand_offsets[s + 1]};

@@ -5,6 +5,7 @@
 #include "scene/procedural_skin.h"
 #include "scene/stable_random.h"
 #include "prep/strand_prep.h"
+#include "prep_test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -15,24 +16,6 @@ namespace fg::test {
 namespace {
 
 using namespace fg::scene;
-
-Groom groom_of(const std::vector<std::vector<glm::vec3>>& strands) {
-    Groom g;
-    g.source = "test";
-    g.strand_offsets.push_back(0);
-    for (const auto& s : strands) {
-        for (const glm::vec3& p : s) g.points.push_back(p), g.radii.push_back(0.01f);
-        g.strand_offsets.push_back(static_cast<uint32_t>(g.points.size()));
-    }
-    return g;
-}
-
-struct Skinned {
-    Mesh mesh;
-    bvh::Bvh bvh;
-    explicit Skinned(Mesh m) : mesh(std::move(m)), bvh(bvh::build_triangle_bvh(mesh)) {}
-    HairInput input(const Groom& g, uint64_t seed = 1) const { return {&g, &mesh, &bvh, seed}; }
-};
 
 PrepOptions no_refinement() {
     PrepOptions o;
