@@ -23,6 +23,7 @@ add_executable(furgather_tests
     render/skin_shading_test.cpp
     render/fur_coverage_test.cpp
     render/layer_known_answer_test.cpp
+    render/layer_calibration_test.cpp
     render/loop_budget_test.cpp
     render/gpu_scene_test.cpp
     render/ray_cull_test.cpp

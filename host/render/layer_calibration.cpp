@@ -81,6 +81,8 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     LayerCalibration cal;
     cal.omega.assign(kH * kC, 1.0f);
     cal.rays.assign(kH * kC, 0);
+    cal.traced_visible.assign(kH * kC, 0.0f);
+    cal.layer_visible.assign(kH * kC, 0.0f);
     const uint32_t n = uint32_t(hair.strand_count());
     if (n == 0 || density.strand_texels.size() < std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels)
         return cal;
@@ -148,11 +150,18 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     std::vector<bool> decided(kH * kC, false);
     for (uint32_t b = 0; b < kH * kC; ++b) {
         if (taus[b].size() < kMinRays) continue;
-        // The hybrid's far part is mostly grazing rays, whose slab depth is unbounded while a
-        // curved groom's is not: its Omega may need to go far lower than the whole path's.
-        cal.omega[b] = float(solve_omega(taus[b], visible[b] / double(taus[b].size()),
-                                         options.near_height > 0 ? 1.0 / 4096.0 : 1.0 / 16.0));
+        // Grazing rays' slab depth grows without bound as mu -> 0 while a curved or narrow
+        // groom's path does not (a ray leaves the mohawk's crest or Sintel's shell through its
+        // side): Omega there may need to go far below 1/16, for the whole path as for the
+        // hybrid's far part (at 1/16 the mohawk with children clamped in 11 of 32 bins and
+        // rendered at 0.68 of the truth's mean).
+        const double traced = visible[b] / double(taus[b].size());
+        cal.omega[b] = float(solve_omega(taus[b], traced, 1.0 / 4096.0));
         cal.rays[b] = uint32_t(taus[b].size());
+        cal.traced_visible[b] = float(traced);
+        double layer = 0;
+        for (double t : taus[b]) layer += std::exp(-double(cal.omega[b]) * t);
+        cal.layer_visible[b] = float(layer / double(taus[b].size()));
         decided[b] = true;
     }
     for (uint32_t k = 0; k < kH; ++k)

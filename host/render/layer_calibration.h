@@ -44,6 +44,9 @@ struct LayerCalibration {
     // Omega per bin, row-major by height: omega[k * kCalibrationCosines + j].
     std::vector<float> omega;
     std::vector<uint32_t> rays; // per bin: the rays that decided it (0: filled from neighbours)
+    // Per decided bin: the traced mean visibility of its rays, and the layer's mean
+    // exp(-Omega tau) over the same rays at the solved Omega (equal unless Omega hit a bound).
+    std::vector<float> traced_visible, layer_visible;
     // The texels the GPU reads (render_layout.h, kBindingLayerCalibration).
     std::vector<glm::vec2> texels() const;
     uint64_t traced = 0;

@@ -1,0 +1,85 @@
+// The auto layer's calibration (render/layer_calibration.h) on a groom whose paths leave it
+// through its side: a narrow strip of dense strands (as the mohawk's crest), W = 0.1 wide and
+// 4 long on a flat skin (z = 0, no skin mesh), straight strands of height 1 tilted 20 degrees
+// along the strip, 8000 roots per unit area of diameter 0.0025 (column depth n_A d L = 21; the
+// bake's median 16, its neighbourhoods reaching past the strip's edges; the mohawk with
+// children's is 20). The slab the layer assumes is unbounded, so a grazing ray's depth
+// there is about 16 sin a / |mu| (over 60 for |mu| < 0.25), while the traced ray crosses at most the
+// strip's width (depth about 2 across it) and mostly gets out. Omega must then go far below
+// 1/16 for the layer to match. The check: in every bin the calibration decides, the layer's
+// mean exp(-Omega tau) over the bin's rays equals their traced mean visibility (the property
+// Omega is solved for) within 0.005; deterministic (seeded), the solver's bisection is exact to
+// far better. With Omega bounded below by 1/16 (as before) 10 of the 32 bins sat at the bound,
+// their layer at 0.015-0.27 against a traced 0.33-0.36.
+#include "bvh/segment_bvh.h"
+#include "render/layer_calibration.h"
+#include "render/occlusion_density.h"
+#include "render/scene_upload.h"
+#include "render_layout.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+namespace fg::test {
+namespace {
+
+render::HairArrays strip_groom() {
+    constexpr double kWidth = 0.1, kLength = 4.0, kDensity = 8000.0, kTilt = 20.0;
+    constexpr float kRadius = 0.00125f;
+    constexpr uint32_t kPoints = 4;
+    render::HairArrays hair;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(-0.5 * kWidth, 0.5 * kWidth), uy(-0.5 * kLength, 0.5 * kLength);
+    const double th = kTilt * std::numbers::pi / 180.0;
+    const glm::dvec3 t(0.0, std::sin(th), std::cos(th));
+    const uint32_t n = uint32_t(kDensity * kWidth * kLength);
+    for (uint32_t s = 0; s < n; ++s) {
+        const glm::dvec3 root(ux(rng), uy(rng), 0.0);
+        const uint32_t first = uint32_t(hair.points.size());
+        hair.strand_offsets.push_back(first);
+        for (uint32_t i = 0; i < kPoints; ++i) {
+            const double h = double(i) / double(kPoints - 1);
+            hair.points.emplace_back(glm::vec3(root + t * (h / t.z)), kRadius);
+            hair.tangents.emplace_back(glm::vec3(t), float(h));
+            hair.frames.emplace_back(1.0f, 0.0f, 0.0f, float(h));
+            hair.point_strand.push_back(s);
+        }
+        hair.strands.emplace_back(first, kPoints, s, 0u);
+        hair.strand_normals.emplace_back(0.0f, 0.0f, 1.0f, float(1.0 / t.z));
+    }
+    hair.strand_offsets.push_back(uint32_t(hair.points.size()));
+    return hair;
+}
+
+TEST(LayerCalibration, LayerMatchesTracedVisibilityInEveryBinOfANarrowDenseStrip) {
+    const render::HairArrays hair = strip_groom();
+    const render::OcclusionDensity density = render::bake_occlusion_density(hair, nullptr);
+    const scene::Groom groom = render::groom_of(hair);
+    const bvh::Bvh bvh = bvh::build_segment_bvh(groom);
+    const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, density, nullptr, nullptr);
+    std::printf("strip: l d per unit area %.2f (median column); per bin: Omega, traced, layer (rays)\n",
+                density.median_depth);
+    EXPECT_GT(density.median_depth, 15.0);
+    uint32_t decided = 0, below = 0;
+    for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
+        for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j) {
+            const uint32_t b = k * gpu::kCalibrationCosines + j;
+            std::printf(" %6.4f %.3f %.3f (%4u)", cal.omega[b], cal.traced_visible[b], cal.layer_visible[b],
+                        cal.rays[b]);
+            if (cal.rays[b] == 0) continue;
+            ++decided;
+            below += cal.omega[b] < 1.0f / 16.0f ? 1 : 0;
+            EXPECT_NEAR(cal.layer_visible[b], cal.traced_visible[b], 0.005) << "height bin " << k << " mu bin " << j;
+        }
+        std::printf("\n");
+    }
+    EXPECT_GE(decided, 24u);  // most bins have their 200 rays
+    EXPECT_GE(below, 2u);     // the strip needs Omega under 1/16 somewhere (else the test shows nothing)
+}
+
+} // namespace
+} // namespace fg::test
