@@ -189,10 +189,10 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
         // side): Omega there may need to go far below 1/16, for the whole path as for the
         // hybrid's far part (at 1/16 the mohawk with children clamped in 11 of 32 bins and
         // rendered at 0.68 of the truth's mean).
-        const double traced = visible[b] / double(taus[b].size());
-        cal.omega[b] = float(solve_omega(taus[b], traced, 1.0 / 4096.0));
+        const double seen = visible[b] / double(taus[b].size()); // the traced mean visibility
+        cal.omega[b] = float(solve_omega(taus[b], seen, 1.0 / 4096.0));
         cal.rays[b] = uint32_t(taus[b].size());
-        cal.traced_visible[b] = float(traced);
+        cal.traced_visible[b] = float(seen);
         double layer = 0;
         for (double t : taus[b]) layer += std::exp(-double(cal.omega[b]) * t);
         cal.layer_visible[b] = float(layer / double(taus[b].size()));
