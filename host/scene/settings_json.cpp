@@ -79,7 +79,9 @@ void read_settings_section(const JsonValue& v, std::string_view section, Scene& 
     // A nested object ("diffuse") is checked for unknown fields when its first field is read.
     std::vector<std::pair<std::string_view, std::optional<JsonObject>>> nested;
     for (const Setting* s : fields) {
-        const auto [head, key] = split(s->key);
+        // Plain names, not a structured binding: clang 14 (the fuzz preset's) cannot capture one.
+        const std::pair<std::string_view, std::string_view> parts = split(s->key);
+        const std::string_view head = parts.first, key = parts.second;
         const JsonObject* in = &o;
         if (!head.empty()) {
             auto it = std::find_if(nested.begin(), nested.end(), [&](const auto& n) { return n.first == head; });

@@ -18,6 +18,9 @@ add_library(furgather_parsers STATIC
     ${src}/scene/json_fields.cpp
     ${src}/scene/scene_json.cpp
     ${src}/scene/children_json.cpp
+    ${src}/scene/overrides.cpp
+    ${src}/scene/settings_schema.cpp
+    ${src}/scene/settings_json.cpp
     ${src}/scene/scene_assets.cpp
 )
 set(FURGATHER_FUZZ_SANITIZERS address,undefined)
