@@ -161,15 +161,17 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
         const double mu = glm::dot(w, o.n_o);
         // The hybrid: a ray blocked within the near range counts as blocked in the layer's mean
         // too; the others carry the layer's depth beyond it (CalibrationOptions::near_height).
+        // A ray the whole path leaves clear is clear over the near range too: that one is traced
+        // only for the rays something blocks.
         const double near = options.near_height;
+        const bool clear = !bvh::any_hit(hair_bvh, groom, strand_of, ray, o.strand);
         const bool near_blocked =
-            near > 0 && bvh::any_hit(hair_bvh, groom, strand_of,
-                                     bvh::Ray{ray.origin, ray.dir, options.near_distance}, o.strand);
+            near > 0 && !clear &&
+            bvh::any_hit(hair_bvh, groom, strand_of, bvh::Ray{ray.origin, ray.dir, options.near_distance}, o.strand);
         const double tau = near_blocked ? std::numeric_limits<double>::infinity()
                                         : layer_area_crossed(density, o.strand, o.h + mu * near, w, mu) /
                                               std::max(std::abs(mu), 1e-6);
-        traced[r] = {tau, height_bin(o.h) * kC + cosine_bin(mu),
-                     !near_blocked && !bvh::any_hit(hair_bvh, groom, strand_of, ray, o.strand)};
+        traced[r] = {tau, height_bin(o.h) * kC + cosine_bin(mu), clear};
     }, options.threads, 64);
     for (const Traced& t : traced) {
         if (t.bin >= kH * kC) continue;

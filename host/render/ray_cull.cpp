@@ -1,13 +1,13 @@
 #include "render/ray_cull.h"
 
+#include "core/parallel_for.h"
+
 #include "bindings.h"
 #include "ray_cull_layout.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <span>
-#include <thread>
 
 namespace fg::render {
 
@@ -57,26 +57,17 @@ std::vector<glm::uvec4> skin_cull_masks(const HairArrays& hair, const scene::Mes
     std::vector<glm::uvec4> texels = full_cull_masks(hair.strand_count());
     const bvh::SkinSupport support(skin);
     const uint32_t strands = uint32_t(hair.strand_count());
-    std::atomic<uint32_t> next{0};
-    auto work = [&] {
-        constexpr uint32_t kChunk = 256;
-        for (uint32_t begin; (begin = next.fetch_add(kChunk)) < strands;)
-            for (uint32_t s = begin; s < std::min(strands, begin + kChunk); ++s)
-                for (uint32_t r = 0; r < gpu::kRayCullRanges; ++r) {
-                    const bvh::OriginHull origins = ray_cull_origins(hair, s, r);
-                    if (origins.points.empty()) continue; // stays full
-                    const bvh::DirectionMask m = support.mask(origins);
-                    const std::size_t t = (std::size_t(s) * gpu::kRayCullRanges + r) * 2;
-                    texels[t] = glm::uvec4(m[0], m[1], m[2], m[3]);
-                    texels[t + 1] = glm::uvec4(m[4], m[5], m[6], m[7]);
-                }
-    };
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = std::min(threads, std::max(1u, strands / 1024));
-    std::vector<std::thread> pool;
-    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
+    // Each strand writes its own texels: the same masks on any thread count.
+    parallel_for(strands, [&](std::size_t s) {
+        for (uint32_t r = 0; r < gpu::kRayCullRanges; ++r) {
+            const bvh::OriginHull origins = ray_cull_origins(hair, uint32_t(s), r);
+            if (origins.points.empty()) continue; // stays full
+            const bvh::DirectionMask m = support.mask(origins);
+            const std::size_t t = (s * gpu::kRayCullRanges + r) * 2;
+            texels[t] = glm::uvec4(m[0], m[1], m[2], m[3]);
+            texels[t + 1] = glm::uvec4(m[4], m[5], m[6], m[7]);
+        }
+    }, threads, 1024);
     return texels;
 }
 

@@ -15,10 +15,10 @@ void load_scene_assets(Scene& scene);
 // guides and children (every strand in the frame, render_limits.h) against the storage-buffer
 // budget. Throws InputError naming the children block and the largest count that fits.
 // `cache` false (reference mode): nothing to check. Needs load_scene_assets() first.
+void check_cache_budget(const Scene& scene, bool cache, bool specular);
+
 // 1234567 -> "1,234,567" (messages).
 std::string with_commas(uint64_t v);
-
-void check_cache_budget(const Scene& scene, bool cache, bool specular);
 
 // Radius defaults for a groom whose scene entry has no "radius" and whose file has no absolute
 // radii (TressFX): the root radius is this fraction of the mean strand length, the tip radius a

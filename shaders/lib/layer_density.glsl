@@ -96,4 +96,13 @@ float layer_transmittance_beyond(samplerBuffer table, uint strand, LayerColumn c
     return layer_transmittance(far, w, mu, scale);
 }
 
+// The same for a point without a strand's table (the skin, whose column is its corners' whole
+// columns, h = 0): the column's fur taken as uniform in height, the part beyond height mu near
+// is that fraction of it (1 at near 0: the layer alone; 0 past the top: the ray-traced mode).
+float layer_transmittance_beyond_column(LayerColumn c, vec3 w, float mu, float near, float scale) {
+    LayerColumn far = c;
+    far.above_diag.w *= clamp(1.0 - mu * near, 0.0, 1.0);
+    return layer_transmittance(far, w, mu, scale);
+}
+
 #endif

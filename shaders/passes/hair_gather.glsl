@@ -51,9 +51,10 @@ vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCul
         float scale = DENSITY_AUTO
             ? frame.density * layer_calibration(layer_calibration_texels, column, mu) : 0.0;
         transmittance = DENSITY_AUTO
-            ? (NEAR_FIELD ? layer_transmittance_beyond(strand_layer, hp.strand, column, hp.h, w, mu,
-                                                       near, scale)
-                          : layer_transmittance(column, w, mu, scale))
+            ? (!NEAR_FIELD ? layer_transmittance(column, w, mu, scale)
+               : hp.strand == kBvhNoHit // a skin point: no strand table to index
+                   ? layer_transmittance_beyond_column(column, w, mu, near, scale)
+                   : layer_transmittance_beyond(strand_layer, hp.strand, column, hp.h, w, mu, near, scale))
             : volumetric_transmittance(hp.h + mu * near, mu, frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
             ++skipped;
