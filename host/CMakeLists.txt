@@ -140,6 +140,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/ray_cull.cpp
     render/fur_coverage.cpp
     render/occlusion_density.cpp
+    render/occlusion_grid.cpp
     render/layer_calibration.cpp
     render/visibility_pass.cpp
     render/request_pass.cpp

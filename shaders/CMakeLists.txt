@@ -43,5 +43,6 @@ furgather_shader(NAME test_strand_samples_eval SOURCE tests/strand_samples_eval.
 # --- volumetric occlusion (shaders/lib/volumetric_occlusion.glsl) ---
 furgather_shader(NAME test_occlusion_eval SOURCE tests/occlusion_eval.comp TEST)
 furgather_shader(NAME test_layer_eval SOURCE tests/layer_eval.comp TEST)
+furgather_shader(NAME test_layer_grid_eval SOURCE tests/layer_grid_eval.comp TEST)
 
 furgather_shader_targets()

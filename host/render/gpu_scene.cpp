@@ -9,6 +9,7 @@
 #include "render/fur_coverage.h"
 #include "render/layer_calibration.h"
 #include "render/occlusion_density.h"
+#include "render/occlusion_grid.h"
 #include "render/ray_cull.h"
 #include "render_layout.h"
 
@@ -73,6 +74,8 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
                                            "no layer calibration");
     dummy_rgba32ui_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingRayCull),
                                               "no ray cull masks");
+    dummy_r32ui_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingLayerBricks),
+                                           "no layer grid");
     const auto t_skin = std::chrono::steady_clock::now();
     if (has_skin_) {
         skin_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_triangle_bvh(*skin_));
@@ -117,11 +120,21 @@ bool GpuScene::ensure_ray_cull() {
     return true;
 }
 
-void GpuScene::ensure_auto_layer(float near_height, float near_distance) {
-    if (layer_calibrations_.count(near_height)) return;
+void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool grid, float layer_thickness) {
+    if (layer_calibrations_.count({grid, near_height})) return;
     const auto t0 = std::chrono::steady_clock::now();
     const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
-    if (!layer_density_) {
+    if (grid && !layer_grid_) {
+        layer_grid_ = std::make_unique<OcclusionGrid>(bake_occlusion_grid(*hair_, skin, layer_thickness));
+        const OcclusionGrid& g = *layer_grid_;
+        if (!g.empty()) {
+            layer_bricks_ = vk::TexelBuffer::create(ctx_, std::span<const uint32_t>(g.brick_index),
+                                                    gpu::texel_format(gpu::kBindingLayerBricks), "layer bricks");
+            layer_voxels_ = vk::TexelBuffer::create(ctx_, std::span<const glm::uvec4>(g.texels),
+                                                    gpu::texel_format(gpu::kBindingLayerVoxels), "layer voxels");
+        }
+    }
+    if (!grid && !layer_density_) {
         layer_density_ = std::make_unique<OcclusionDensity>(bake_occlusion_density(*hair_, skin));
         const OcclusionDensity& d = *layer_density_;
         strand_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.strand_texels),
@@ -130,21 +143,28 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance) {
             skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
                                                   gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
     }
-    const OcclusionDensity& d = *layer_density_;
+    static const OcclusionDensity kNoColumns;
+    const OcclusionDensity& d = grid ? kNoColumns : *layer_density_;
     const auto t_bvh = std::chrono::steady_clock::now();
     const bvh::Bvh& hair_bvh = host_hair_bvh(); // builds hair_groom_ too
     const double bvh_ms = ms_since(t_bvh);
     CalibrationOptions options;
     options.near_height = near_height;
     options.near_distance = near_distance;
+    options.grid = grid ? layer_grid_.get() : nullptr;
     const LayerCalibration cal = calibrate_layer(*hair_, *hair_groom_, hair_bvh, d, skin,
                                                  skin ? skin_host_bvh_.get() : nullptr, options);
     const std::vector<glm::vec2> cal_texels = cal.texels();
-    layer_calibrations_[near_height] = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
+    layer_calibrations_[{grid, near_height}] = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),
                                                  "layer calibration");
     times_.auto_layer_ms += ms_since(t0);
     if (std::getenv("FURGATHER_LAYER_DEBUG")) {
+        if (grid)
+            std::fprintf(stderr, "grid layer: voxel %.4g, %u x %u x %u voxels, %zu bricks kept, bake %.2f s\n",
+                         layer_grid_->voxel, layer_grid_->voxels.x, layer_grid_->voxels.y, layer_grid_->voxels.z,
+                         layer_grid_->texels.size() / (gpu::kLayerBrickSide * gpu::kLayerBrickSide * gpu::kLayerBrickSide),
+                         layer_grid_->seconds);
         std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
                              "host hair BVH %.0f ms; calibration %llu rays, %.2f s (points %.2f s); Omega (rows: height, columns: mu -1..1):\n",
                      d.radius, d.median_depth, d.seconds, bvh_ms, (unsigned long long)cal.traced, cal.seconds,
@@ -159,7 +179,7 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance) {
 }
 
 void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull,
-                    float near_height) const {
+                    float near_height, bool grid) const {
     for (const BoundTexels& t : hair_texels_) table.set(t.binding, t.texels.view);
     for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
                        gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
@@ -167,13 +187,19 @@ void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool 
         table.set(b, dummy_rgba_.view);
     table.set(gpu::kBindingHairSegmentIds, dummy_rg_.view);
     table.set(gpu::kBindingLayerCalibration, dummy_rg32f_.view);
+    table.set(gpu::kBindingLayerBricks, dummy_r32ui_.view);
+    table.set(gpu::kBindingLayerVoxels, dummy_rgba32ui_.view);
     table.set(gpu::kBindingRayCull, ray_cull && ray_cull_.view.handle() != VK_NULL_HANDLE
                                         ? ray_cull_.view
                                         : dummy_rgba32ui_.view);
-    const auto cal = layer_calibrations_.find(near_height);
+    const auto cal = layer_calibrations_.find({grid, near_height});
     if (auto_layer && cal != layer_calibrations_.end()) {
-        table.set(gpu::kBindingStrandLayer, strand_layer_.view);
-        if (skin_layer_.view.handle() != VK_NULL_HANDLE) table.set(gpu::kBindingSkinLayer, skin_layer_.view);
+        if (grid && layer_voxels_.view.handle() != VK_NULL_HANDLE) {
+            table.set(gpu::kBindingLayerBricks, layer_bricks_.view);
+            table.set(gpu::kBindingLayerVoxels, layer_voxels_.view);
+        }
+        if (!grid) table.set(gpu::kBindingStrandLayer, strand_layer_.view);
+        if (!grid && skin_layer_.view.handle() != VK_NULL_HANDLE) table.set(gpu::kBindingSkinLayer, skin_layer_.view);
         table.set(gpu::kBindingLayerCalibration, cal->second.view);
     }
     if (skin_bvh_) {

@@ -34,6 +34,7 @@ class Context;
 
 namespace fg::render {
 struct OcclusionDensity;
+struct OcclusionGrid;
 
 // Host wall times of the scene's uploads so far (ms); each ensure_* adds its build once.
 struct GpuSceneTimes {
@@ -65,17 +66,20 @@ public:
     // (density "auto"; render/occlusion_density.h, render/layer_calibration.h). They depend on
     // the hair and skin only (density_scale is a uniform), the calibration also on the hybrid's
     // near range (near_height layer thicknesses, near_distance scene units; 0: off): a new one
-    // recalibrates.
-    void ensure_auto_layer(float near_height = 0.0f, float near_distance = 0.0f);
+    // recalibrates. grid: the layer as a grid in space (render/occlusion_grid.h, its voxel from
+    // layer_thickness, scene units) instead of the column tables; each kind is built once.
+    void ensure_auto_layer(float near_height, float near_distance, bool grid, float layer_thickness);
+    // The grid layer once ensure_auto_layer built it (else null).
+    const OcclusionGrid* layer_grid() const { return layer_grid_.get(); }
     // Builds and uploads the gather rays' skin culling masks (render/ray_cull.h) unless they
     // exist; none without skin or hair. True when they exist.
     bool ensure_ray_cull();
     // Every binding of the scene's data into `table`: the hair BVH's when it exists and
     // `raytraced`, the auto layer's when it exists and `auto_layer`, the culling masks when
     // they exist and `ray_cull`, the stand-ins otherwise.
-    // near_height: which calibration of the auto layer (ensure_auto_layer's).
+    // near_height, grid: which calibration and kind of the auto layer (ensure_auto_layer's).
     void bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull,
-              float near_height = 0.0f) const;
+              float near_height = 0.0f, bool grid = false) const;
     const GpuSceneTimes& times() const { return times_; }
     // The pipelines of this scene's renderers, shared between them.
     PipelineLibrary& pipelines() { return pipelines_; }
@@ -101,11 +105,13 @@ private:
     vk::TexelBuffer skin_normals_;
     vk::TexelBuffer strand_layer_, skin_layer_;       // the auto layer's tables
     std::unique_ptr<OcclusionDensity> layer_density_; // kept for further calibrations
-    // The calibration per hybrid near height (0: the layer alone), each kept while the scene
-    // lives: a renderer's bindings may point at any of them.
-    std::map<float, vk::TexelBuffer> layer_calibrations_;
+    std::unique_ptr<OcclusionGrid> layer_grid_;       // the same for the grid layer
+    vk::TexelBuffer layer_bricks_, layer_voxels_;
+    // The calibration per layer kind (grid or not) and hybrid near height (0: the layer alone),
+    // each kept while the scene lives: a renderer's bindings may point at any of them.
+    std::map<std::pair<bool, float>, vk::TexelBuffer> layer_calibrations_;
     vk::TexelBuffer ray_cull_; // the gather rays' skin culling masks (ray_cull.h)
-    vk::TexelBuffer dummy_rgba_, dummy_rg_, dummy_rg32f_, dummy_rgba32ui_; // for the bindings a scene lacks
+    vk::TexelBuffer dummy_rgba_, dummy_rg_, dummy_rg32f_, dummy_rgba32ui_, dummy_r32ui_; // for the bindings a scene lacks
     GpuSceneTimes times_;
     std::unique_ptr<image::GpuEnvironment> environment_;
     PipelineLibrary pipelines_;

@@ -85,7 +85,8 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     cal.traced_visible.assign(kH * kC, 0.0f);
     cal.layer_visible.assign(kH * kC, 0.0f);
     const uint32_t n = uint32_t(hair.strand_count());
-    if (n == 0 || density.strand_texels.size() < std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels)
+    if (n == 0 || (!options.grid && density.strand_texels.size() <
+                                         std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels))
         return cal;
     const std::vector<uint32_t> strand_of = bvh::strand_of_points(groom);
 
@@ -168,9 +169,11 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
         const bool near_blocked =
             near > 0 && !clear &&
             bvh::any_hit(hair_bvh, groom, strand_of, bvh::Ray{ray.origin, ray.dir, options.near_distance}, o.strand);
-        const double tau = near_blocked ? std::numeric_limits<double>::infinity()
-                                        : layer_area_crossed(density, o.strand, o.h + mu * near, w, mu) /
-                                              std::max(std::abs(mu), 1e-6);
+        const double tau =
+            near_blocked  ? std::numeric_limits<double>::infinity()
+            : options.grid ? double(grid_depth(*options.grid, glm::vec3(o.pos), glm::vec3(w), options.near_distance))
+                           : layer_area_crossed(density, o.strand, o.h + mu * near, w, mu) /
+                                 std::max(std::abs(mu), 1e-6);
         traced[r] = {tau, height_bin(o.h) * kC + cosine_bin(mu), clear};
     }, options.threads, 64);
     for (const Traced& t : traced) {

@@ -12,6 +12,7 @@
 // Bins: kCalibrationHeights in normalized height by kCalibrationCosines in mu = w.N_O over
 // [-1, 1]; a gather ray interpolates Omega in both (two texel fetches, lib/layer_density.glsl).
 #include "render/occlusion_density.h"
+#include "render/occlusion_grid.h"
 #include "render/render_input.h"
 
 #include <glm/glm.hpp>
@@ -38,6 +39,9 @@ struct CalibrationOptions {
     // for the part of the path the layer stands for. 0: the whole path.
     float near_height = 0;
     float near_distance = 0;
+    // The grid layer (occlusion_grid.h): its marched depth instead of the column's, which is
+    // then not read (an empty OcclusionDensity will do).
+    const OcclusionGrid* grid = nullptr;
     unsigned threads = 0;     // 0: one per hardware thread (the same bits on any number)
 };
 

@@ -184,14 +184,23 @@ void put_entry(std::vector<glm::vec4>& out, const std::array<double, 7>& e, doub
     out.emplace_back(float(m * e[4]), float(m * e[5]), float(m * e[6]), 0.0f);
 }
 
+std::vector<glm::vec3> roots_of(const HairArrays& hair) {
+    std::vector<glm::vec3> roots(hair.strand_count());
+    for (std::size_t s = 0; s < roots.size(); ++s) roots[s] = glm::vec3(hair.points[hair.strands[s].x]);
+    return roots;
+}
+
 } // namespace
+
+double layer_neighbourhood_radius(const HairArrays& hair, const scene::Mesh* skin) {
+    return hair.strand_count() > 0 ? neighbourhood_radius(roots_of(hair), skin) : 0.0;
+}
 
 OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin, unsigned threads) {
     const auto start = std::chrono::steady_clock::now();
     OcclusionDensity out;
     const uint32_t n = uint32_t(hair.strand_count());
-    std::vector<glm::vec3> roots(n);
-    for (uint32_t s = 0; s < n; ++s) roots[s] = glm::vec3(hair.points[hair.strands[s].x]);
+    const std::vector<glm::vec3> roots = roots_of(hair);
     out.radius = n > 0 ? neighbourhood_radius(roots, skin) : 0.0;
     // Neighbours weigh 1 - (r / R)^2 (smooth in the root positions, less noisy than a disc's
     // count); the weight integrates to pi R^2 / 2 over the disc.

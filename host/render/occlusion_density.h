@@ -36,6 +36,10 @@ struct OcclusionDensity {
     double seconds = 0;
 };
 
+// R, the neighbourhood radius the bake uses (about kLayerNeighbours roots within it of a
+// typical root; 0 without strands).
+double layer_neighbourhood_radius(const HairArrays& hair, const scene::Mesh* skin);
+
 // skin may be null (no skin: no skin texels). threads: 0 for one per hardware thread; the
 // result is the same to the bit on any number.
 OcclusionDensity bake_occlusion_density(const HairArrays& hair, const scene::Mesh* skin, unsigned threads = 0);

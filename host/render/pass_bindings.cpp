@@ -30,6 +30,8 @@ std::vector<vk::Binding> gathering_bindings() {
     b.push_back(binding(gpu::kBindingStrandLayer)); // the auto layer (hair_gather.glsl)
     b.push_back(binding(gpu::kBindingSkinLayer));
     b.push_back(binding(gpu::kBindingLayerCalibration));
+    b.push_back(binding(gpu::kBindingLayerBricks)); // the grid layer (lib/layer_grid.glsl)
+    b.push_back(binding(gpu::kBindingLayerVoxels));
     b.push_back(binding(gpu::kBindingRayCull)); // lib/ray_cull.glsl, in hair_gather.glsl
     return b;
 }

@@ -46,6 +46,7 @@ struct OcclusionSettings {
     // Default false here, not the scene's auto: tests that build this struct stay hand-set.
     bool density_auto = false;
     float density_scale = scene::Occlusion{}.density_scale;
+    bool layer_grid = scene::Occlusion{}.layer == scene::LayerKind::Grid; // else the column tables
     // The hybrid (volumetric only): gather rays trace the hair BVH over near_distance layer
     // thicknesses, the layer covers the path beyond (0: off). layer_thickness: scene units.
     float near_distance = scene::Occlusion{}.near_distance;

@@ -3,6 +3,7 @@
 #include "bindings.h"
 #include "core/error.h"
 #include "image/gpu_environment.h"
+#include "render/occlusion_grid.h"
 #include "vk/context.h"
 
 #include <algorithm>
@@ -86,19 +87,21 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
     near_field_ = spec_[gpu::kSpecOcclusionMode] == gpu::kOcclusionVolumetric && has_hair_ &&
                   occlusion_.near_distance > 0.0f;
     spec_[gpu::kSpecNearField] = as_bool(near_field_);
+    layer_grid_ = spec_[gpu::kSpecDensityAuto] && occlusion_.layer_grid;
+    spec_[gpu::kSpecLayerGrid] = as_bool(layer_grid_);
 
     const GpuSceneTimes before = gpu_->times();
     if (raytraced_ || near_field_) gpu_->ensure_hair_bvh();
     if (spec_[gpu::kSpecDensityAuto]) {
         const float near = near_field_ ? occlusion_.near_distance : 0.0f;
-        gpu_->ensure_auto_layer(near, near * occlusion_.layer_thickness);
+        gpu_->ensure_auto_layer(near, near * occlusion_.layer_thickness, layer_grid_, occlusion_.layer_thickness);
     }
     // Culling tests gather rays against the skin: only where they trace it.
     const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && has_hair_ &&
                       gpu_->ensure_ray_cull();
     spec_[gpu::kSpecRayCull] = as_bool(cull);
     gpu_->bind(table_, raytraced_ || near_field_, spec_[gpu::kSpecDensityAuto] != 0, cull,
-               near_field_ ? occlusion_.near_distance : 0.0f);
+               near_field_ ? occlusion_.near_distance : 0.0f, layer_grid_);
     const GpuSceneTimes& after = gpu_->times();
     setup_.hair_bvh_ms = after.hair_bvh_ms - before.hair_bvh_ms;
     setup_.auto_layer_ms = after.auto_layer_ms - before.auto_layer_ms;
@@ -245,6 +248,11 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     if (near_field_) {
         u.near_height = occlusion_.near_distance;
         u.near_distance = occlusion_.near_distance * occlusion_.layer_thickness;
+    }
+    if (const OcclusionGrid* g = layer_grid_ ? gpu_->layer_grid() : nullptr; g && !g->empty()) {
+        u.grid_origin = g->origin;
+        u.grid_inv_voxel = 1.0f / g->voxel;
+        u.grid_voxels = g->voxels;
     }
     return u;
 }

@@ -93,6 +93,7 @@ private:
     Specialization spec_;
     bool has_skin_ = false, has_hair_ = false, raytraced_ = false;
     bool near_field_ = false; // the hybrid: volumetric rays trace the hair near the point
+    bool layer_grid_ = false; // the auto layer is the grid (render/occlusion_grid.h)
     std::unique_ptr<PerFrame> frame_;
     ResourceTable table_;
     std::unique_ptr<VisibilityPass> visibility_;

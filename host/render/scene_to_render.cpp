@@ -100,6 +100,7 @@ void set_render_settings(const scene::Scene& s, RenderSetup& setup) {
     r.occlusion.density = s.occlusion.density;
     r.occlusion.density_auto = s.occlusion.density_auto;
     r.occlusion.density_scale = s.occlusion.density_scale;
+    r.occlusion.layer_grid = s.occlusion.layer == scene::LayerKind::Grid;
     r.occlusion.skin = s.occlusion.skin;
     r.occlusion.near_distance = s.occlusion.near_distance;
     r.occlusion.layer_thickness = setup.layer_thickness;

@@ -99,6 +99,9 @@ struct SkinMaterial {
 
 enum class OcclusionMode { Volumetric, Raytraced, None };
 enum class OcclusionNormal { Skin, RootTangent, Fixed };
+// The auto layer's shape: a grid in space (render/occlusion_grid.h), or each strand's column of
+// its root's neighbourhood (render/occlusion_density.h).
+enum class LayerKind { Grid, Column };
 
 struct Occlusion {
     OcclusionMode mode = OcclusionMode::Volumetric;
@@ -108,6 +111,7 @@ struct Occlusion {
     bool density_auto = true;
     float density_scale = 1;
     float density = 2;
+    LayerKind layer = LayerKind::Grid;  // the auto density's shape
     std::optional<float> thickness;     // layer thickness, scene units; unset: derived
     // The hybrid: volumetric gather rays trace the hair BVH over this many layer thicknesses
     // from the shading point, the layer covering only the path beyond (0: off, layer only).

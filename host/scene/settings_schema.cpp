@@ -17,6 +17,7 @@ constexpr ChoiceName kLobeModels[] = {{"cone-shell", int(LobeModel::ConeShell)},
 constexpr ChoiceName kOcclusionModes[] = {{"volumetric", int(OcclusionMode::Volumetric)},
                                           {"raytraced", int(OcclusionMode::Raytraced)},
                                           {"none", int(OcclusionMode::None)}};
+constexpr ChoiceName kLayerKinds[] = {{"grid", int(LayerKind::Grid)}, {"column", int(LayerKind::Column)}};
 constexpr ChoiceName kEnvironmentKinds[] = {{"file", int(EnvironmentKind::File)},
                                             {"sky", int(EnvironmentKind::Sky)},
                                             {"constant", int(EnvironmentKind::Constant)}};
@@ -168,6 +169,9 @@ const Setting kSettings[] = {
     {.section = "occlusion", .key = "density_scale", .flag = "density-scale", .type = T::Number,
      .range = {0, 1e6}, .doc = "multiplies the auto density", .ref = FIELD(occlusion.density_scale),
      .report = "density_scale", .refuse = scale_needs_auto},
+    {.section = "occlusion", .key = "layer", .flag = "layer", .type = T::Choice, .choices = kLayerKinds,
+     .doc = "the auto density's shape: a grid in space, or a column per strand", .ref = FIELD(occlusion.layer),
+     .report = "layer"},
     {.section = "occlusion", .key = "thickness", .type = T::AutoNumber, .range = kPositive,
      .doc = "the fur layer's thickness, scene units (auto: derived from the strands)",
      .ref = FIELD(occlusion.thickness)},

@@ -10,6 +10,7 @@
 #include "lib/lobes.glsl"
 #include "lib/volumetric_occlusion.glsl"
 #include "lib/layer_density.glsl"
+#include "lib/layer_grid.glsl"
 #include "lib/bvh_skin.glsl"
 #include "lib/bvh_hair.glsl"
 #include "lib/ray_cull.glsl"
@@ -22,6 +23,22 @@ const float kSkipTransmittance = 1e-4;
 layout(set = 0, binding = kBindingStrandLayer) uniform samplerBuffer strand_layer;
 layout(set = 0, binding = kBindingSkinLayer) uniform samplerBuffer skin_layer;
 layout(set = 0, binding = kBindingLayerCalibration) uniform samplerBuffer layer_calibration_texels;
+// The grid layer's (occlusion.layer "grid"; lib/layer_grid.glsl).
+layout(set = 0, binding = kBindingLayerBricks) uniform usamplerBuffer layer_bricks;
+layout(set = 0, binding = kBindingLayerVoxels) uniform usamplerBuffer layer_voxels;
+
+// Optical depth above which a ray's transmittance is under kSkipTransmittance (-ln 1e-4).
+const float kSkipDepth = 9.2104;
+
+// The grid layer's transmittance along w from origin, Omega and the scale in `scale`; the march
+// starts past the hybrid's near range.
+float grid_transmittance(vec3 origin, vec3 w, float scale) {
+    vec3 q0 = (origin - frame.grid_origin) * frame.grid_inv_voxel;
+    float start = NEAR_FIELD ? frame.near_distance * frame.grid_inv_voxel : 0.0;
+    float tau = layer_grid_depth(layer_bricks, layer_voxels, q0, w, frame.grid_voxels, start,
+                                 kSkipDepth / max(scale, 1e-30));
+    return exp(-scale * tau);
+}
 
 // A hair point's column of the auto layer (zero, and unused, with a hand-set density).
 LayerColumn hair_layer_column(HairPoint hp) {
@@ -30,8 +47,10 @@ LayerColumn hair_layer_column(HairPoint hp) {
     c.above_off = c.total_off = vec3(0.0);
     c.cal_row = 0u;
     c.cal_frac = 0.0;
-    if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric)
-        c = layer_column_of_strand(strand_layer, hp.strand, hp.h);
+    if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric) {
+        if (LAYER_GRID) layer_calibration_row(c, hp.h); // the grid needs no column
+        else c = layer_column_of_strand(strand_layer, hp.strand, hp.h);
+    }
     return c;
 }
 
@@ -51,7 +70,8 @@ vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCul
         float scale = DENSITY_AUTO
             ? frame.density * layer_calibration(layer_calibration_texels, column, mu) : 0.0;
         transmittance = DENSITY_AUTO
-            ? (!NEAR_FIELD ? layer_transmittance(column, w, mu, scale)
+            ? (LAYER_GRID ? grid_transmittance(origin, w, scale)
+               : !NEAR_FIELD ? layer_transmittance(column, w, mu, scale)
                : hp.strand == kBvhNoHit // a skin point: no strand table to index
                    ? layer_transmittance_beyond_column(column, w, mu, near, scale)
                    : layer_transmittance_beyond(strand_layer, hp.strand, column, hp.h, w, mu, near, scale))

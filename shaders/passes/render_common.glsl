@@ -19,6 +19,7 @@ layout(constant_id = kSpecReference) const bool REFERENCE = false;
 layout(constant_id = kSpecDensityAuto) const bool DENSITY_AUTO = false;
 layout(constant_id = kSpecRayCull) const bool RAY_CULL = false;
 layout(constant_id = kSpecNearField) const bool NEAR_FIELD = false;
+layout(constant_id = kSpecLayerGrid) const bool LAYER_GRID = false;
 
 layout(scalar, set = 0, binding = kBindingFrame) uniform FrameBlock { FrameUniforms frame; };
 layout(set = 0, binding = kBindingHairPoints) uniform samplerBuffer hair_points;

@@ -55,7 +55,7 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     column.above_diag = column.total_diag = vec4(0.0);
     column.above_off = column.total_off = vec3(0.0);
     layer_calibration_row(column, 0.0);
-    if (DENSITY_AUTO && OCCLUSION_MODE == kOcclusionVolumetric) {
+    if (DENSITY_AUTO && !LAYER_GRID && OCCLUSION_MODE == kOcclusionVolumetric) {
         vec3 b = vec3(1.0 - hit.barycentric.x - hit.barycentric.y, hit.barycentric.x, hit.barycentric.y);
         for (uint c = 0u; c < 3u; ++c) {
             vec4 d;

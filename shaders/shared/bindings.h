@@ -54,7 +54,10 @@
     X(StrandLayer,     42, TEXEL,   R32G32B32A32_SFLOAT) /* kLayerHeights entries per strand   */ \
     X(SkinLayer,       43, TEXEL,   R32G32B32A32_SFLOAT) /* 3 entries per skin triangle        */ \
     X(LayerCalibration,44, TEXEL,   R32G32_SFLOAT)       /* Omega per (height, mu) bin pair    */ \
-    X(SkinList,        45, STORAGE, UNDEFINED)           /* GatherListHeader + skin sample indices */
+    X(SkinList,        45, STORAGE, UNDEFINED)           /* GatherListHeader + skin sample indices */ \
+    /* The grid layer (render/occlusion_grid.h): */                                              \
+    X(LayerBricks,     46, TEXEL,   R32_UINT)            /* per brick: 0 empty, 1 + its place  */ \
+    X(LayerVoxels,     47, TEXEL,   R32G32B32A32_UINT)   /* per voxel: M's six halves          */
 // clang-format on
 
 FG_BEGIN_NAMESPACE

@@ -45,5 +45,28 @@ struct LayerEvalPush {
 };
 FG_CHECK_SIZE(LayerEvalPush, 12);
 
+// The grid layer's march (lib/layer_grid.glsl), shaders/tests/layer_grid_eval.comp: the
+// optical depth along w from origin (the grid's coordinates), past `start` voxels.
+FG_CONST uint kGridEvalBindingInput = 0;  // storage GridEvalIn[]
+FG_CONST uint kGridEvalBindingOutput = 1; // storage float[]: the optical depth
+FG_CONST uint kGridEvalBindingBricks = 2; // texel R32UI (kBindingLayerBricks' data)
+FG_CONST uint kGridEvalBindingVoxels = 3; // texel RGBA32UI (kBindingLayerVoxels' data)
+
+struct GridEvalIn {
+    vec3 origin;
+    float start; // voxels
+    vec3 w;      // unit
+    float pad;
+};
+FG_CHECK_SIZE(GridEvalIn, 32);
+
+struct GridEvalPush {
+    vec3 grid_origin;
+    float inv_voxel;
+    uvec3 voxels;
+    uint count;
+};
+FG_CHECK_SIZE(GridEvalPush, 32);
+
 FG_END_NAMESPACE
 #endif

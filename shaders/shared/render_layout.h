@@ -48,6 +48,17 @@ FG_CONST uint kLayerEntryTexels = 2;
 // (Omega[k][j], Omega[k + 1][j]).
 FG_CONST uint kCalibrationHeights = 4;
 FG_CONST uint kCalibrationCosines = 8;
+// The layer as a grid in space (occlusion.layer "grid"; host/render/occlusion_grid.h,
+// lib/layer_grid.glsl): voxels in bricks of kLayerBrickSide^3 (kBindingLayerBricks: per brick
+// 0 empty, else 1 + its first texel / kLayerBrickSide^3 in kBindingLayerVoxels, whose RGBA32UI
+// texel per voxel packs the halves (Mxx, Myy), (Mzz, Mxy), (Mxz, Myz)). A gather ray marches
+// kLayerGridSteps steps, one voxel long first, each kLayerGridGrowth times the last. At most kLayerMaxBricks bricks (1 KiB each) and
+// kLayerMaxVoxelsPerAxis voxels along the box's longest side.
+FG_CONST uint kLayerBrickSide = 4;
+FG_CONST uint kLayerGridSteps = 16;
+FG_CONST float kLayerGridGrowth = 1.15f;
+FG_CONST uint kLayerMaxBricks = 32768;
+FG_CONST uint kLayerMaxVoxelsPerAxis = 1024;
 
 // Lobe model and occlusion mode, specialization constants of the gather and resolve passes.
 FG_CONST uint kLobeConeShell = 0;
@@ -69,7 +80,8 @@ FG_CONST uint kSpecReference = 8;        // bool: no cache, every sample gathers
 FG_CONST uint kSpecDensityAuto = 9;     // bool: the layer's density from the groom (tables)
 FG_CONST uint kSpecRayCull = 10;        // bool: gathers test the skin culling masks (ray_cull_layout.h)
 FG_CONST uint kSpecNearField = 11;      // bool: the hybrid, volumetric rays trace the hair near the point
-FG_CONST uint kSpecCount = 12;
+FG_CONST uint kSpecLayerGrid = 12;      // bool: the auto layer is the grid (else the column tables)
+FG_CONST uint kSpecCount = 13;
 
 // Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
 // scalar layout; vec3 + scalar pairs keep it naturally packed.
@@ -112,8 +124,14 @@ struct FrameUniforms {
     // units) from the point, near_height layer thicknesses; the layer covers what lies beyond.
     float near_distance;
     float near_height;
+    // The grid layer (kSpecLayerGrid): its box's low corner in the hair's coordinates, 1 / voxel
+    // side, and the box in voxels (a multiple of kLayerBrickSide on each axis).
+    vec3 grid_origin;
+    float grid_inv_voxel;
+    uvec3 grid_voxels;
+    uint pad_grid;
 };
-FG_CHECK_SIZE(FrameUniforms, 256);
+FG_CHECK_SIZE(FrameUniforms, 288);
 FG_CHECK_OFFSET(FrameUniforms, environment, 160);
 FG_CHECK_OFFSET(FrameUniforms, kd, 80);
 

@@ -16,6 +16,10 @@
 //     0.02 of the closed form: the bake's 12% strand-to-strand noise in depth averages out but
 //     biases exp() up by about tau^2 0.12^2 / 2, and for the cone its sqrt(<sin^2>) stands in
 //     for <sin> (under 1% of the depth at 25 degrees).
+// The grid layer (render/occlusion_grid.h; occlusion.layer "grid", the default): the GLSL march
+// (shaders/tests/layer_grid_eval.comp) on the grid the renderer bakes, its mean exp(-depth)
+// over the same rays within kGridTolerance of the closed form (alone, and beyond the hybrid's
+// near range), and the same march as its C++ twin (the calibration's) ray by ray.
 // The hybrid (occlusion.near_distance): the strands traced over the first kNear layer
 // thicknesses (host BVH, tmax), the GLSL layer only beyond (layer_transmittance_beyond). For a
 // Boolean model crossings in disjoint parts of the path are independent, so the mean of
@@ -29,6 +33,7 @@
 #include "bvh/traverse.h"
 #include "occlusion_test_layout.h"
 #include "render/occlusion_density.h"
+#include "render/occlusion_grid.h"
 #include "render/scene_upload.h"
 #include "render_layout.h"
 #include "vk/buffer.h"
@@ -53,6 +58,10 @@ constexpr float kRadius = 0.00125f;
 constexpr uint32_t kPoints = 4;    // per strand: three segments, so heights span table entries
 constexpr int kRaysPerBin = 4000;
 constexpr double kNear = 0.25;     // the hybrid's traced range, layer thicknesses (H = 1)
+// The grid layer's allowance: its splats blur the slab's two faces over about a voxel (v =
+// 0.069 H here), up to sigma v / (2 |mu|) of optical depth per face, 0.05 at mu = 0.4 where T
+// is about 0.65. (A depth 10% off everywhere moves these bins by 0.02-0.07.)
+constexpr double kGridTolerance = 0.04;
 
 struct Groom {
     render::HairArrays hair;
@@ -149,6 +158,42 @@ std::vector<float> eval_layer(vk::Context& c, const std::vector<glm::vec4>& tabl
     return out;
 }
 
+// The grid layer's optical depth per ray, by the GLSL march (shaders/tests/layer_grid_eval.comp).
+std::vector<float> eval_grid(vk::Context& c, const render::OcclusionGrid& grid, const std::vector<gpu::GridEvalIn>& in) {
+    const char* program = "test_layer_grid_eval";
+    vk::Buffer input(c, in.size() * sizeof(gpu::GridEvalIn), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                     vk::MemoryUse::Device, "grid eval in");
+    vk::Buffer output(c, in.size() * sizeof(float),
+                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                      vk::MemoryUse::Device, "grid eval out");
+    input.upload(std::span<const gpu::GridEvalIn>(in));
+    const vk::TexelBuffer bricks = vk::TexelBuffer::create(c, std::span<const uint32_t>(grid.brick_index),
+                                                           VK_FORMAT_R32_UINT, "grid bricks");
+    const vk::TexelBuffer voxels = vk::TexelBuffer::create(c, std::span<const glm::uvec4>(grid.texels),
+                                                           VK_FORMAT_R32G32B32A32_UINT, "grid voxels");
+    vk::ComputePipeline pipeline(c, {program,
+                                     spirv_test::find(program),
+                                     {{gpu::kGridEvalBindingInput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                                      {gpu::kGridEvalBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                                      {gpu::kGridEvalBindingBricks, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
+                                      {gpu::kGridEvalBindingVoxels, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}},
+                                     {},
+                                     sizeof(gpu::GridEvalPush)});
+    vk::DescriptorSet set(c, pipeline);
+    set.bind(gpu::kGridEvalBindingInput, input)
+        .bind(gpu::kGridEvalBindingOutput, output)
+        .bind(gpu::kGridEvalBindingBricks, bricks.view)
+        .bind(gpu::kGridEvalBindingVoxels, voxels.view);
+    vk::CommandBatch batch(c, program);
+    batch.fill(output, 0xffffffffu);
+    const gpu::GridEvalPush push{grid.origin, 1.0f / grid.voxel, grid.voxels, uint32_t(in.size())};
+    batch.dispatch(set, push, vk::group_count(in.size(), gpu::kOcclusionEvalGroupSize));
+    batch.submit_and_wait();
+    std::vector<float> out(in.size());
+    output.download(out.data(), out.size() * sizeof(float));
+    return out;
+}
+
 struct Direction {
     double mu, azimuth_deg;
 };
@@ -180,6 +225,9 @@ protected:
         std::mt19937_64 rng(seed * 7919u + 1u);
         std::uniform_int_distribution<std::size_t> pick(0, central.size() - 1);
         std::vector<gpu::LayerEvalIn> queries;
+        std::vector<gpu::GridEvalIn> grid_queries, grid_near_queries;
+        const render::OcclusionGrid grid = render::bake_occlusion_grid(g.hair, nullptr, 1.0f);
+        ASSERT_FALSE(grid.empty());
         std::vector<double> traced_mean, closed;
         std::vector<uint8_t> near_clear; // per query: the hybrid's traced part missed
         for (double z : kHeights)
@@ -198,41 +246,61 @@ protected:
                     near_clear.push_back(bvh::any_hit(bvh, groom, strand_of,
                                                       bvh::Ray{ray.origin, ray.dir, float(kNear)}, s) ? 0 : 1);
                     queries.push_back({glm::vec3(w), float(z), glm::vec3(0, 0, 1), s});
+                    grid_queries.push_back({glm::vec3(o), 0.0f, glm::vec3(w), 0.0f});
+                    grid_near_queries.push_back({glm::vec3(o), float(kNear) / grid.voxel, glm::vec3(w), 0.0f});
                 }
                 traced_mean.push_back(double(visible) / kRaysPerBin);
             }
         const std::vector<float> layer = eval_layer(ctx(), density.strand_texels, queries);
         const std::vector<float> beyond = eval_layer(ctx(), density.strand_texels, queries, float(kNear));
+        const std::vector<float> grid_tau = eval_grid(ctx(), grid, grid_queries);
+        const std::vector<float> grid_beyond = eval_grid(ctx(), grid, grid_near_queries);
+        // The GLSL march against its C++ twin (the calibration's), ray by ray.
+        double twin_diff = 0;
+        for (std::size_t q = 0; q < grid_queries.size(); ++q) {
+            const float host = render::grid_depth(grid, grid_queries[q].origin, grid_queries[q].w, 0.0f);
+            twin_diff = std::max(twin_diff, double(std::abs(host - grid_tau[q])) / (1.0 + host));
+        }
+        std::printf("%s: grid voxel %.4f, %u x %u x %u; GLSL against the C++ twin: largest |difference| / (1 + depth) %.2e\n",
+                    name, grid.voxel, grid.voxels.x, grid.voxels.y, grid.voxels.z, twin_diff);
+        EXPECT_LT(twin_diff, 1e-3);
 
         // The whole column's length times diameter per unit area is n_A L d = n_A d / cos(theta).
         std::printf("%s: R %.3f, l d per unit area: median over strands %.4f, exact %.4f\n", name,
                     density.radius, density.median_depth, nad);
         EXPECT_NEAR(density.median_depth, nad, 0.05 * nad);
-        std::printf("    z    mu   azim | closed  traced  layer  hybrid | traced-closed (tol)  "
-                    "layer-closed (tol)  hybrid-closed (tol)\n");
+        std::printf("    z    mu   azim | closed  traced  layer  hybrid  grid   grid-hybrid | traced-closed (tol)  "
+                    "layer-closed (tol)  hybrid-closed (tol)  grid-closed  grid-hybrid-closed\n");
         std::size_t bin = 0;
         for (double z : kHeights)
             for (const Direction& d : kDirections) {
-                double layer_mean = 0, hybrid_mean = 0;
+                double layer_mean = 0, hybrid_mean = 0, grid_mean = 0, grid_hybrid_mean = 0;
                 for (int i = 0; i < kRaysPerBin; ++i) {
                     const std::size_t q = bin * kRaysPerBin + i;
                     layer_mean += layer[q];
                     hybrid_mean += near_clear[q] ? beyond[q] : 0.0f;
+                    grid_mean += std::exp(-double(grid_tau[q]));
+                    grid_hybrid_mean += near_clear[q] ? std::exp(-double(grid_beyond[q])) : 0.0;
                 }
                 layer_mean /= kRaysPerBin;
                 hybrid_mean /= kRaysPerBin;
+                grid_mean /= kRaysPerBin;
+                grid_hybrid_mean /= kRaysPerBin;
                 const double t = closed[bin];
                 const double sd = std::sqrt(t * (1.0 - t) / kRaysPerBin);
                 const double tol_traced = z_crit * sd + 0.01;
                 const double tol_layer = 0.02;
                 const double tol_hybrid = z_crit * sd + 0.02;
-                std::printf(" %.2f %5.2f %6.0f | %.4f  %.4f  %.4f  %.4f | %+.4f (%.4f)    %+.4f (%.4f)    "
-                            "%+.4f (%.4f)\n", z, d.mu, d.azimuth_deg, t, traced_mean[bin], layer_mean,
-                            hybrid_mean, traced_mean[bin] - t, tol_traced, layer_mean - t, tol_layer,
-                            hybrid_mean - t, tol_hybrid);
+                std::printf(" %.2f %5.2f %6.0f | %.4f  %.4f  %.4f  %.4f  %.4f  %.4f | %+.4f (%.4f)    %+.4f (%.4f)    "
+                            "%+.4f (%.4f)  %+.4f  %+.4f\n", z, d.mu, d.azimuth_deg, t, traced_mean[bin], layer_mean,
+                            hybrid_mean, grid_mean, grid_hybrid_mean, traced_mean[bin] - t, tol_traced, layer_mean - t, tol_layer,
+                            hybrid_mean - t, tol_hybrid, grid_mean - t, grid_hybrid_mean - t);
                 EXPECT_NEAR(traced_mean[bin], t, tol_traced) << name << " z " << z << " mu " << d.mu;
                 EXPECT_NEAR(layer_mean, t, tol_layer) << name << " z " << z << " mu " << d.mu;
                 EXPECT_NEAR(hybrid_mean, t, tol_hybrid) << name << " hybrid, z " << z << " mu " << d.mu;
+                EXPECT_NEAR(grid_mean, t, kGridTolerance) << name << " grid, z " << z << " mu " << d.mu;
+                EXPECT_NEAR(grid_hybrid_mean, t, z_crit * sd + kGridTolerance)
+                    << name << " grid hybrid, z " << z << " mu " << d.mu;
                 ++bin;
             }
 

@@ -49,7 +49,10 @@ TEST(Overrides, EachKeySetsItsSetting) {
     EXPECT_EQ(s.occlusion.density_scale, 0.5f);
     apply_override(s, "near-distance", "0.25");
     EXPECT_EQ(s.occlusion.near_distance, 0.25f);
-    EXPECT_EQ(override_keys().size(), 15u); // "children": tests/scene/child_strands_test.cpp
+    EXPECT_EQ(s.occlusion.layer, LayerKind::Grid);
+    apply_override(s, "layer", "column");
+    EXPECT_EQ(s.occlusion.layer, LayerKind::Column);
+    EXPECT_EQ(override_keys().size(), 16u); // "children": tests/scene/child_strands_test.cpp
 }
 
 TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {

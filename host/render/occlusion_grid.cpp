@@ -1,0 +1,196 @@
+#include "render/occlusion_grid.h"
+
+#include "render/occlusion_density.h"
+#include "render_layout.h"
+
+#include <glm/gtc/packing.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace fg::render {
+namespace {
+
+constexpr uint32_t kSide = gpu::kLayerBrickSide, kBrickVoxels = kSide * kSide * kSide;
+
+bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// Calls f(point, weight l d, unit tangent) for points at most `spacing` apart along every
+// segment, each carrying its share of the segment's length times mean diameter.
+template <class F> void for_each_splat(const HairArrays& hair, float spacing, F&& f) {
+    for (std::size_t s = 0; s < hair.strand_count(); ++s) {
+        const uint32_t first = hair.strands[s].x, count = hair.strands[s].y;
+        for (uint32_t i = first; i + 1 < first + count; ++i) {
+            const glm::vec3 a(hair.points[i]), b(hair.points[i + 1]);
+            const float l = glm::length(b - a);
+            const float ld = l * (hair.points[i].w + hair.points[i + 1].w);
+            if (!(l > 0.0f) || !(ld > 0.0f) || !std::isfinite(ld) || !finite(a) || !finite(b)) continue;
+            const glm::vec3 t = (b - a) / l;
+            const uint32_t pieces = std::max(1u, uint32_t(std::ceil(std::min(l / spacing, 1e6f))));
+            for (uint32_t k = 0; k < pieces; ++k)
+                f(glm::mix(a, b, (float(k) + 0.5f) / float(pieces)), ld / float(pieces), t);
+        }
+    }
+}
+
+struct Box {
+    glm::vec3 lo{std::numeric_limits<float>::infinity()}, hi{-std::numeric_limits<float>::infinity()};
+    bool valid() const { return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z; }
+};
+
+Box hair_box(const HairArrays& hair) {
+    Box b;
+    for (const glm::vec4& p : hair.points)
+        if (finite(glm::vec3(p))) { b.lo = glm::min(b.lo, glm::vec3(p)); b.hi = glm::max(b.hi, glm::vec3(p)); }
+    return b;
+}
+
+// The 8 voxels a trilinear splat at p (voxel units) touches, with their weights.
+template <class F> void trilinear(const glm::vec3& q, F&& f) {
+    const glm::vec3 c = q - 0.5f;
+    const glm::ivec3 i0 = glm::ivec3(glm::floor(c));
+    const glm::vec3 fr = c - glm::vec3(i0);
+    for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx)
+                f(i0 + glm::ivec3(dx, dy, dz),
+                  (dx ? fr.x : 1.0f - fr.x) * (dy ? fr.y : 1.0f - fr.y) * (dz ? fr.z : 1.0f - fr.z));
+}
+
+struct Layout {
+    glm::vec3 origin;
+    float voxel;
+    glm::uvec3 voxels, bricks;
+    bool inside(const glm::ivec3& c) const {
+        return c.x >= 0 && c.y >= 0 && c.z >= 0 && uint32_t(c.x) < voxels.x && uint32_t(c.y) < voxels.y &&
+               uint32_t(c.z) < voxels.z;
+    }
+    std::size_t brick_of(const glm::ivec3& c) const {
+        const glm::uvec3 b = glm::uvec3(c) / kSide;
+        return (std::size_t(b.z) * bricks.y + b.y) * bricks.x + b.x;
+    }
+    uint32_t in_brick(const glm::ivec3& c) const {
+        const glm::uvec3 l = glm::uvec3(c) % kSide;
+        return (l.z * kSide + l.y) * kSide + l.x;
+    }
+};
+
+// The box around the hair with a voxel of margin, in whole bricks.
+Layout layout_for(const Box& box, float voxel) {
+    Layout g;
+    g.voxel = voxel;
+    g.origin = box.lo - glm::vec3(voxel);
+    const glm::vec3 extent = (box.hi - box.lo) / voxel + 2.0f;
+    g.bricks = glm::uvec3(glm::max(glm::ceil(extent / float(kSide)), glm::vec3(1.0f)));
+    g.voxels = g.bricks * kSide;
+    return g;
+}
+
+std::size_t kept_bricks(const HairArrays& hair, const Layout& g, std::vector<uint8_t>& used) {
+    used.assign(std::size_t(g.bricks.x) * g.bricks.y * g.bricks.z, 0);
+    std::size_t kept = 0;
+    for_each_splat(hair, 0.25f * g.voxel, [&](const glm::vec3& p, float, const glm::vec3&) {
+        trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float) {
+            if (!g.inside(c)) return;
+            uint8_t& u = used[g.brick_of(c)];
+            kept += u ? 0 : 1;
+            u = 1;
+        });
+    });
+    return kept;
+}
+
+uint32_t pack(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
+
+} // namespace
+
+glm::uvec3 OcclusionGrid::bricks() const { return voxels / kSide; }
+
+OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness) {
+    const auto start = std::chrono::steady_clock::now();
+    OcclusionGrid out;
+    const Box box = hair_box(hair);
+    const double r = layer_neighbourhood_radius(hair, skin);
+    const double h = layer_thickness;
+    if (!box.valid() || !(r > 0.0) || !(h > 0.0) || !std::isfinite(h)) return out;
+    // Finer than R / 4 the strands' own gaps show through the mean field (Sintel's 228 strands
+    // measured worse at H / 32 than at H / 8); coarser than H / 8 the fur's height profile blurs.
+    float voxel = float(std::clamp(0.25 * r, h / 24.0, h / 8.0));
+    const float longest = std::max({box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z});
+    voxel = std::max(voxel, longest / float(gpu::kLayerMaxVoxelsPerAxis));
+    std::vector<uint8_t> used;
+    Layout g = layout_for(box, voxel);
+    while (kept_bricks(hair, g, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
+
+    out.origin = g.origin;
+    out.voxel = g.voxel;
+    out.voxels = g.voxels;
+    out.brick_index.assign(used.size(), 0u);
+    uint32_t next = 0;
+    for (std::size_t b = 0; b < used.size(); ++b)
+        if (used[b]) out.brick_index[b] = ++next;
+    // L and S's six parts per voxel, summed in the strands' order (the same bits every run).
+    std::vector<std::array<float, 7>> sums(std::size_t(next) * kBrickVoxels, std::array<float, 7>{});
+    for_each_splat(hair, 0.25f * g.voxel, [&](const glm::vec3& p, float ld, const glm::vec3& t) {
+        const float s[7] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
+                            -t.x * t.y, -t.x * t.z, -t.y * t.z};
+        trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
+            if (!g.inside(c)) return;
+            const uint32_t b = out.brick_index[g.brick_of(c)];
+            std::array<float, 7>& e = sums[std::size_t(b - 1) * kBrickVoxels + g.in_brick(c)];
+            for (int k = 0; k < 7; ++k) e[k] += w * ld * s[k];
+        });
+    });
+    const double inv_v4 = 1.0 / std::pow(double(g.voxel), 4.0);
+    out.texels.resize(sums.size());
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+        const std::array<float, 7>& e = sums[i];
+        const double m = double(e[0]) * inv_v4; // M = L S / v^4
+        auto c = [&](int k) { return float(m * double(e[std::size_t(k)])); };
+        out.texels[i] = glm::uvec4(pack(c(1), c(2)), pack(c(3), c(4)), pack(c(5), c(6)), 0u);
+    }
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+float grid_depth(const OcclusionGrid& grid, const glm::vec3& origin, const glm::vec3& w, float start, float stop) {
+    if (grid.empty()) return 0.0f;
+    // In voxel units: the box is [0, voxels); steps of one voxel from the start.
+    const glm::vec3 q = (origin - grid.origin) / grid.voxel;
+    const glm::vec3 size(grid.voxels);
+    float enter = 0.0f, exit = std::numeric_limits<float>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (w[a] == 0.0f) {
+            if (q[a] < 0.0f || q[a] >= size[a]) return 0.0f;
+            continue;
+        }
+        const float t0 = (0.0f - q[a]) / w[a], t1 = (size[a] - q[a]) / w[a];
+        enter = std::max(enter, std::min(t0, t1));
+        exit = std::min(exit, std::max(t0, t1));
+    }
+    const glm::uvec3 bricks = grid.bricks();
+    float tau = 0.0f;
+    float a = std::max(start / grid.voxel, enter), step = 1.0f;
+    for (uint32_t i = 0; i < gpu::kLayerGridSteps && tau <= stop; ++i) {
+        const float t = a + 0.5f * step;
+        if (t >= exit) break;
+        const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor(q + w * t)), glm::ivec3(0), glm::ivec3(grid.voxels) - 1);
+        const glm::uvec3 b = glm::uvec3(c) / kSide, l = glm::uvec3(c) % kSide;
+        const uint32_t brick = grid.brick_index[(std::size_t(b.z) * bricks.y + b.y) * bricks.x + b.x];
+        if (brick != 0u) {
+            const glm::uvec4 v = grid.texels[std::size_t(brick - 1) * kBrickVoxels + (l.z * kSide + l.y) * kSide + l.x];
+            const glm::vec2 xy = glm::unpackHalf2x16(v.x), zo = glm::unpackHalf2x16(v.y), oo = glm::unpackHalf2x16(v.z);
+            const float m = xy.x * w.x * w.x + xy.y * w.y * w.y + zo.x * w.z * w.z +
+                            2.0f * (zo.y * w.x * w.y + oo.x * w.x * w.z + oo.y * w.y * w.z);
+            tau += step * std::sqrt(std::max(m, 0.0f));
+        }
+        a += step;
+        step *= gpu::kLayerGridGrowth;
+    }
+    return tau;
+}
+
+} // namespace fg::render
