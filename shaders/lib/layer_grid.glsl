@@ -2,7 +2,7 @@
 // gather ray's optical depth, marched through the voxels' projected-area tensors M (one voxel's
 // optical depth along w is sqrt(w^T M w)). kLayerGridSteps steps from `start`, the first one
 // voxel long and each kLayerGridGrowth times the last (fine near the point, where the fur's
-// structure matters most; 16 steps reach about 56 voxels), each sampled at its centre (nearest
+// structure matters most; 12 steps of 1.2x reach about 40 voxels), each sampled at its centre (nearest
 // voxel), until the box ends or the depth passes `stop`: two texel fetches a step (its brick,
 // its voxel), one in an empty brick. Deterministic: no jitter, so a
 // point's gathers are the same every frame. C++ twin: grid_depth (occlusion_grid.h).

@@ -55,8 +55,8 @@ FG_CONST uint kCalibrationCosines = 8;
 // kLayerGridSteps steps, one voxel long first, each kLayerGridGrowth times the last. At most kLayerMaxBricks bricks (1 KiB each) and
 // kLayerMaxVoxelsPerAxis voxels along the box's longest side.
 FG_CONST uint kLayerBrickSide = 4;
-FG_CONST uint kLayerGridSteps = 16;
-FG_CONST float kLayerGridGrowth = 1.15f;
+FG_CONST uint kLayerGridSteps = 12;
+FG_CONST float kLayerGridGrowth = 1.2f;
 FG_CONST uint kLayerMaxBricks = 32768;
 FG_CONST uint kLayerMaxVoxelsPerAxis = 1024;
 

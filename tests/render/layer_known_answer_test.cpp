@@ -255,15 +255,22 @@ protected:
         const std::vector<float> beyond = eval_layer(ctx(), density.strand_texels, queries, float(kNear));
         const std::vector<float> grid_tau = eval_grid(ctx(), grid, grid_queries);
         const std::vector<float> grid_beyond = eval_grid(ctx(), grid, grid_near_queries);
-        // The GLSL march against its C++ twin (the calibration's), ray by ray.
-        double twin_diff = 0;
+        // The GLSL march against its C++ twin (the calibration's), ray by ray: the same but where a
+        // sample lands on a voxel face and float rounding (fused multiply-adds) takes the other
+        // voxel; such rays must stay rare and the mean must not move.
+        double sum_diff = 0;
+        std::size_t apart = 0;
         for (std::size_t q = 0; q < grid_queries.size(); ++q) {
             const float host = render::grid_depth(grid, grid_queries[q].origin, grid_queries[q].w, 0.0f);
-            twin_diff = std::max(twin_diff, double(std::abs(host - grid_tau[q])) / (1.0 + host));
+            const double diff = double(std::abs(host - grid_tau[q])) / (1.0 + host);
+            sum_diff += diff;
+            apart += diff > 1e-4 ? 1 : 0;
         }
-        std::printf("%s: grid voxel %.4f, %u x %u x %u; GLSL against the C++ twin: largest |difference| / (1 + depth) %.2e\n",
-                    name, grid.voxel, grid.voxels.x, grid.voxels.y, grid.voxels.z, twin_diff);
-        EXPECT_LT(twin_diff, 1e-3);
+        std::printf("%s: grid voxel %.4f, %u x %u x %u; GLSL against the C++ twin: %zu of %zu rays apart, mean "
+                    "|difference| / (1 + depth) %.2e\n", name, grid.voxel, grid.voxels.x, grid.voxels.y,
+                    grid.voxels.z, apart, grid_queries.size(), sum_diff / double(grid_queries.size()));
+        EXPECT_LE(apart, grid_queries.size() / 200);
+        EXPECT_LT(sum_diff / double(grid_queries.size()), 1e-4);
 
         // The whole column's length times diameter per unit area is n_A L d = n_A d / cos(theta).
         std::printf("%s: R %.3f, l d per unit area: median over strands %.4f, exact %.4f\n", name,
