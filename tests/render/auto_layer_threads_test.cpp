@@ -1,11 +1,13 @@
 // The auto layer's bake (render/occlusion_density.h) and calibration (render/layer_calibration.h)
 // run on threads: each strand's column, each skin corner's and each calibration ray is computed
 // on its own and summed in a fixed order, so the tables are the same to the bit on one thread
-// as on several. A race or an order that depends on the schedule fails this.
+// as on several (the grid layer's calibration too). A race or an order that depends on the
+// schedule fails this.
 #include "bvh/segment_bvh.h"
 #include "bvh/triangle_bvh.h"
 #include "render/layer_calibration.h"
 #include "render/occlusion_density.h"
+#include "render/occlusion_grid.h"
 #include "render/scene_upload.h"
 #include "scene/mesh.h"
 
@@ -98,6 +100,19 @@ TEST(AutoLayerThreads, BakeAndCalibrationAreTheSameOnOneThreadAsOnSeveral) {
     uint32_t decided = 0;
     for (uint32_t r : c1.rays) decided += r > 0 ? 1u : 0u;
     EXPECT_GT(decided, 4u);
+
+    // The grid layer's calibration (the march instead of the column) on threads too.
+    const render::OcclusionGrid grid = render::bake_occlusion_grid(hair, &skin, 0.4f);
+    ASSERT_FALSE(grid.empty());
+    o.grid = &grid;
+    o.threads = 1;
+    const render::LayerCalibration g1 = render::calibrate_layer(hair, groom, hair_bvh, {}, &skin, &skin_bvh, o);
+    o.threads = 3;
+    const render::LayerCalibration g3 = render::calibrate_layer(hair, groom, hair_bvh, {}, &skin, &skin_bvh, o);
+    EXPECT_GT(g1.traced, 0u);
+    EXPECT_EQ(g1.rays, g3.rays);
+    EXPECT_TRUE(same_bits(g1.omega, g3.omega));
+    EXPECT_FALSE(same_bits(g1.omega, c1.omega)); // the grid's depths, not the column's
 }
 
 } // namespace

@@ -14,6 +14,7 @@
 #include "bvh/segment_bvh.h"
 #include "render/layer_calibration.h"
 #include "render/occlusion_density.h"
+#include "render/occlusion_grid.h"
 #include "render/scene_upload.h"
 #include "render_layout.h"
 
@@ -79,6 +80,37 @@ TEST(LayerCalibration, LayerMatchesTracedVisibilityInEveryBinOfANarrowDenseStrip
     }
     EXPECT_GE(decided, 24u);  // most bins have their 200 rays
     EXPECT_GE(below, 2u);     // the strip needs Omega under 1/16 somewhere (else the test shows nothing)
+}
+
+// The grid layer on the same strip: its march leaves the strip through the side as the traced
+// rays do, so its calibration needs no such correction. In every decided bin Omega stays
+// within [1/3, 3] (the column's went under 1/16), and the layer matches the traced mean there
+// as above.
+TEST(LayerCalibration, TheGridFollowsTheStripsSidesWithoutALargeCorrection) {
+    const render::HairArrays hair = strip_groom();
+    const render::OcclusionGrid grid = render::bake_occlusion_grid(hair, nullptr, 1.0f);
+    ASSERT_FALSE(grid.empty());
+    const scene::Groom groom = render::groom_of(hair);
+    const bvh::Bvh bvh = bvh::build_segment_bvh(groom);
+    render::CalibrationOptions options;
+    options.grid = &grid;
+    const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, {}, nullptr, nullptr, options);
+    std::printf("strip, grid layer (voxel %.4f): per bin Omega, traced, layer (rays)\n", grid.voxel);
+    uint32_t decided = 0;
+    for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
+        for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j) {
+            const uint32_t b = k * gpu::kCalibrationCosines + j;
+            std::printf(" %6.4f %.3f %.3f (%4u)", cal.omega[b], cal.traced_visible[b], cal.layer_visible[b],
+                        cal.rays[b]);
+            if (cal.rays[b] == 0) continue;
+            ++decided;
+            EXPECT_GT(cal.omega[b], 1.0f / 3.0f) << "height bin " << k << " mu bin " << j;
+            EXPECT_LT(cal.omega[b], 3.0f) << "height bin " << k << " mu bin " << j;
+            EXPECT_NEAR(cal.layer_visible[b], cal.traced_visible[b], 0.005) << "height bin " << k << " mu bin " << j;
+        }
+        std::printf("\n");
+    }
+    EXPECT_GE(decided, 24u);
 }
 
 } // namespace
