@@ -160,6 +160,7 @@ target_link_libraries(fg_render PRIVATE Threads::Threads)
 
 furgather_layer(session LINKS core vk scene image prep render SOURCES
     session/render_flow.cpp
+    session/command_flags.cpp
 )
 
 furgather_layer(cli LINKS core vk scene bvh image prep render session SOURCES

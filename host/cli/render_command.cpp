@@ -1,16 +1,15 @@
 #include "cli/render_command.h"
 
+#include "session/command_flags.h"
 #include "session/render_flow.h"
 #include "cli/render_stats.h"
 #include "core/error.h"
 #include "image/atomic_file.h"
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
-#include "scene/closest_name.h"
 #include "scene/overrides.h"
 #include "vk/context.h"
 
-#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -24,7 +23,6 @@
 namespace fg::cli {
 
 using session::ModeOptions;
-using session::parse_count;
 using session::prepare_render;
 using session::scene_with_overrides;
 using session::write_frame_files;
@@ -37,10 +35,8 @@ std::string render_usage() {
            "                        extension (out.0001.exr)\n"
            "  --preview PATH        also a tone-mapped sRGB PNG of the beauty (a name ending in .png)\n"
            "  --frames A-B          render frames A to B (or one frame N) of the camera's animation,\n"
-           "                        integers in [-1000000, 1000000] (default: the scene's)\n"
-           "  --reference           no cache: every hair sample gathers (--reference-rays each lobe)\n"
-           "  --reference-rays N    rays per lobe and sample in reference mode (default 256)\n"
-           "  --skin-rays N         skin gather rays per pixel (default 16)\n"
+           "                        integers in [-1000000, 1000000] (default: the scene's)\n" +
+           session::mode_usage() +
            "  --validation          run with the Vulkan validation layers (slow)\n"
            "  --quiet               no progress or summary on stderr\n"
            "  --stats PATH          also a JSON file (a name ending in .json) of each frame's settings,\n"
@@ -62,14 +58,12 @@ struct RenderArgs {
     std::filesystem::path output = "render.exr";
     std::optional<std::filesystem::path> preview;
     std::optional<std::pair<int, int>> frames;
-    bool reference = false;
-    uint32_t reference_rays = 256;
-    uint32_t skin_rays = 16;
+    ModeOptions mode; // --reference, --reference-rays, --skin-rays
     bool validation = false;
     bool quiet = false;
     std::optional<std::filesystem::path> stats;
     bool random_rays = false;
-    std::vector<std::pair<std::string, std::string>> overrides;
+    session::Overrides overrides;
 };
 
 std::filesystem::path frame_path(const std::filesystem::path& base, int frame, bool sequence) {
@@ -84,22 +78,10 @@ std::filesystem::path frame_path(const std::filesystem::path& base, int frame, b
 // The frame numbers a scene file accepts (scene_json.cpp's camera.frames).
 constexpr int kMaxFrame = 1'000'000;
 
-// The render command's own flags; with the settings' flags, what "did you mean" chooses from.
-constexpr std::array<std::string_view, 11> kFlags = {
-    "output", "preview", "frames", "reference", "reference-rays", "skin-rays", "validation",
-    "quiet", "help", "stats", "random-rays"};
-
-[[noreturn]] void unknown_option(const std::string& arg) {
-    std::vector<std::string_view> known(kFlags.begin(), kFlags.end());
-    for (std::string_view k : scene::override_keys()) known.push_back(k);
-    for (std::string_view k : scene::switch_keys()) known.push_back(k);
-    const std::string name = arg.substr(arg.find_first_not_of('-') == std::string::npos
-                                            ? arg.size()
-                                            : arg.find_first_not_of('-'));
-    std::string msg = "render: unknown option '" + arg + "'";
-    if (auto near = scene::closest_name(name, known)) msg += "; did you mean '--" + *near + "'?";
-    throw UsageError(msg + " ('furgather render --help' lists the options)");
-}
+// The render command's own flags; with the shared ones (session/command_flags.h), what "did
+// you mean" chooses from.
+constexpr std::array<std::string_view, 8> kFlags = {
+    "output", "preview", "frames", "validation", "quiet", "help", "stats", "random-rays"};
 
 // "A-B", "N", with negative frames allowed ("-5--1"), each in [-kMaxFrame, kMaxFrame].
 std::pair<int, int> parse_frames(const std::string& v) {
@@ -138,32 +120,19 @@ bool has_extension(const std::filesystem::path& p, std::string_view ext) {
 
 RenderArgs parse(const std::vector<std::string>& args) {
     RenderArgs r;
-    auto value = [&](std::size_t& i) -> const std::string& {
-        if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-        return args[++i];
-    };
+    auto value = [&](std::size_t& i) -> const std::string& { return session::flag_value(args, i); };
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
+        if (session::read_shared_flag(args, i, r.mode, r.overrides)) continue;
         if (a == "-o" || a == "--output") r.output = value(i);
         else if (a == "--preview") r.preview = value(i);
         else if (a == "--quiet") r.quiet = true;
         else if (a == "--stats") r.stats = value(i);
         else if (a == "--random-rays") r.random_rays = true;
         else if (a == "--validation") r.validation = true;
-        else if (a == "--reference") r.reference = true;
-        else if (a == "--reference-rays") r.reference_rays = parse_count(a, value(i), 1, 65536);
-        else if (a == "--skin-rays") r.skin_rays = parse_count(a, value(i), 0, 65536);
         else if (a == "--frames") r.frames = parse_frames(value(i));
-        else if (a.starts_with("--")) {
-            const std::string key = a.substr(2);
-            auto listed = [&](std::span<const std::string_view> keys) {
-                return std::find(keys.begin(), keys.end(), key) != keys.end();
-            };
-            if (listed(scene::switch_keys())) r.overrides.emplace_back(key, "on");
-            else if (listed(scene::override_keys())) r.overrides.emplace_back(key, value(i));
-            else unknown_option(a);
-        } else if (a.starts_with("-") && a.size() > 1) {
-            unknown_option(a);
+        else if (a.starts_with("-") && a.size() > 1) {
+            session::unknown_option("render", a, kFlags);
         } else if (!r.scene) {
             r.scene = a;
         } else {
@@ -256,10 +225,10 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     check_outputs(args, first, last, sequence);
 
     say("loading and preparing the scene");
-    const ModeOptions mode{args.reference, args.reference_rays, args.skin_rays};
+    const ModeOptions& mode = args.mode;
     const auto load_start = std::chrono::steady_clock::now();
     std::unique_ptr<render::RenderSetup> setup = prepare_render(sc, mode, err);
-    StatsRun run{{}, {}, args.reference, args.random_rays, args.skin_rays};
+    StatsRun run{{}, {}, mode.reference, args.random_rays, mode.skin_rays};
     run.load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     run.guide_strands = setup->prep.guide_strands;

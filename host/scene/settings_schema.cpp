@@ -126,7 +126,8 @@ using T = SettingType;
 // in render/scene_to_render.cpp. Hand-written elsewhere, because they are structural (arrays,
 // objects of their own, references between them): camera, skins, grooms and their children
 // blocks (scene_json.cpp, children_json.cpp); the mode options of `render` and `view`
-// (--reference, --reference-rays, --skin-rays, --random-rays: session/render_flow.h).
+// (--reference, --reference-rays, --skin-rays: session/command_flags.h) and render's
+// --random-rays (cli/render_command.cpp).
 const Setting kSettings[] = {
     // hair_material
     {.section = "hair_material", .key = "kd", .type = T::Colour, .range = kUnit,

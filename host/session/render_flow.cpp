@@ -13,7 +13,6 @@
 #include "vk/context.h"
 
 #include <cctype>
-#include <charconv>
 
 namespace fg::session {
 namespace {
@@ -58,17 +57,8 @@ image::ExrAttributes attributes_of(const scene::Scene& sc, const render::FrameSt
 
 } // namespace
 
-uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi) {
-    uint32_t n = 0;
-    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-    if (v.empty() || ec != std::errc() || end != v.data() + v.size() || n < lo || n > hi)
-        throw UsageError(flag + ": must be an integer in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "], got '" + v + "'");
-    return n;
-}
-
 scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& file,
-                                  const std::vector<std::pair<std::string, std::string>>& overrides) {
+                                  const Overrides& overrides) {
     scene::Scene sc;
     if (file) {
         // The description only: assets load once, in prepare_render, after the outputs are checked.

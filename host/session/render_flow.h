@@ -22,9 +22,6 @@ class Context;
 
 namespace fg::session {
 
-// The integer value of option `flag`, in [lo, hi]; a UsageError naming the flag otherwise.
-uint32_t parse_count(const std::string& flag, const std::string& v, uint32_t lo, uint32_t hi);
-
 // Settings of the command line that are not scene fields.
 struct ModeOptions {
     bool reference = false;        // no cache, every hair sample gathers
@@ -32,10 +29,13 @@ struct ModeOptions {
     uint32_t skin_rays = 16;
 };
 
+// The settings given on the command line: (flag without the dashes, value), in order.
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
 // The scene file's description (nullopt: the built-in furball) with the `--key value` overrides
 // applied; assets are not loaded yet.
 scene::Scene scene_with_overrides(const std::optional<std::filesystem::path>& file,
-                                  const std::vector<std::pair<std::string, std::string>>& overrides);
+                                  const Overrides& overrides);
 
 // Loads the assets (warnings printed on `err`) and builds the render setup with `mode` applied.
 std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const ModeOptions& mode,

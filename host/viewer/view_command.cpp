@@ -1,15 +1,14 @@
 #include "viewer/view_command.h"
 
-#include "session/render_flow.h"
+#include "session/command_flags.h"
 #include "core/error.h"
-#include "scene/overrides.h"
 
 #ifdef FURGATHER_HAVE_GLFW
 #include "viewer/view_controls.h"
 #include "viewer/viewer.h"
 #endif
 
-#include <charconv>
+#include <array>
 #include <string_view>
 
 namespace fg::viewer {
@@ -28,13 +27,16 @@ const char* const kViewUsage =
     "                        (default: furgather-view) and prints the view's scene JSON\n"
     "  --script FILE         scripted input (keys, drags, resize, close; docs/viewer.md)\n"
     "  --validation          the Vulkan validation layers; any message makes the exit code 3\n"
-    "  --reference, --reference-rays N, --skin-rays N, and the settings: as for\n"
-    "  'furgather render' (its --help gives their values, ranges and defaults):\n";
+    "  and the mode options and settings of 'furgather render' (its --help gives their values,\n"
+    "  ranges and defaults):\n";
 
-// The settings' flags, from the settings table, wrapped: "  --lobes, --occlusion, ...".
-std::string settings_flags() {
+// The view command's own flags; with the shared ones, what "did you mean" chooses from.
+constexpr std::array<std::string_view, 5> kFlags = {"size", "screenshot", "script", "validation", "help"};
+
+// The flags it shares with render (session/command_flags.h), wrapped: "  --reference, ...".
+std::string shared_flag_list() {
     std::string out, line = " ";
-    for (std::string_view k : scene::override_keys()) {
+    for (std::string_view k : session::shared_flags()) {
         const std::string item = " --" + std::string(k) + ",";
         if (line.size() + item.size() > 92) out += line + "\n", line = " ";
         line += item;
@@ -46,7 +48,7 @@ std::string settings_flags() {
 } // namespace
 
 std::string view_usage() {
-    std::string usage = std::string(kViewUsage) + settings_flags() +
+    std::string usage = std::string(kViewUsage) + shared_flag_list() +
                         "  No display, no surface support or no GLFW: one line and exit code 2.\n";
 #ifdef FURGATHER_HAVE_GLFW
     return usage + view_keys();
@@ -63,16 +65,11 @@ int view_command(const std::vector<std::string>& args, std::FILE* out, std::FILE
     throw InputError("view: this furgather was built without GLFW (install libglfw3-dev and rebuild)");
 #else
     ViewOptions o;
-    auto value = [&](std::size_t& i) -> const std::string& {
-        if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-        return args[++i];
-    };
+    auto value = [&](std::size_t& i) -> const std::string& { return session::flag_value(args, i); };
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
+        if (session::read_shared_flag(args, i, o.mode, o.overrides)) continue;
         if (a == "--validation") o.validation = true;
-        else if (a == "--reference") o.mode.reference = true;
-        else if (a == "--reference-rays") o.mode.reference_rays = session::parse_count(a, value(i), 1, 65536);
-        else if (a == "--skin-rays") o.mode.skin_rays = session::parse_count(a, value(i), 0, 65536);
         else if (a == "--screenshot") o.screenshot = value(i);
         else if (a == "--script") o.script = value(i);
         else if (a == "--size") {
@@ -81,15 +78,8 @@ int view_command(const std::vector<std::string>& args, std::FILE* out, std::FILE
             if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + v + "'");
             o.width = session::parse_count("--size", v.substr(0, x), 1, 8192);
             o.height = session::parse_count("--size", v.substr(x + 1), 1, 8192);
-        } else if (a.starts_with("--")) {
-            const std::string key = a.substr(2);
-            bool known = false;
-            for (std::string_view k : scene::override_keys()) known = known || k == key;
-            if (!known)
-                throw UsageError("view: unknown option '" + a + "' ('furgather view --help' lists them)");
-            o.overrides.emplace_back(key, value(i));
         } else if (a.starts_with("-") && a.size() > 1) {
-            throw UsageError("view: unknown option '" + a + "' ('furgather view --help' lists them)");
+            session::unknown_option("view", a, kFlags);
         } else if (!o.scene) {
             o.scene = a;
         } else {

@@ -18,7 +18,7 @@ namespace fg::viewer {
 
 struct ViewOptions {
     std::optional<std::filesystem::path> scene; // nullopt: the built-in furball
-    std::vector<std::pair<std::string, std::string>> overrides;
+    session::Overrides overrides;
     session::ModeOptions mode;
     bool validation = false;
     uint32_t width = 0, height = 0; // 0: the scene's resolution scaled to fit 640 x 480

@@ -1,7 +1,10 @@
 // Command-line overrides of the render settings: each key sets its field, with the scene file's
 // limits, and errors name the flag.
+#include "core/error.h"
 #include "scene/overrides.h"
+#include "scene/settings_schema.h"
 #include "scene_test_util.h"
+#include "session/command_flags.h"
 
 #include <gtest/gtest.h>
 
@@ -80,6 +83,42 @@ TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
     EXPECT_EQ(s.render.spp, 4u);
     EXPECT_EQ(s.camera.resolution, glm::uvec2(640, 480));
     EXPECT_TRUE(s.occlusion.density_auto);
+}
+
+// `furgather render` and `furgather view` read these flags in one place (session/command_flags.h):
+// the mode options and every setting of the table with a flag, a switch without a value.
+TEST(Overrides, TheCommandsShareEverySettingsFlag) {
+    const std::vector<std::string> args = {"--cull-rays", "--spp", "16", "--skin-rays", "8",
+                                           "--reference", "--size", "64x48", "scene.json"};
+    session::ModeOptions mode;
+    session::Overrides overrides;
+    std::vector<std::size_t> read; // where each shared flag started
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::size_t at = i;
+        if (session::read_shared_flag(args, i, mode, overrides)) read.push_back(at);
+        else ++i; // --size's value, then the scene
+    }
+    EXPECT_EQ(read, (std::vector<std::size_t>{0, 1, 3, 5}));
+    EXPECT_EQ(overrides, (session::Overrides{{"cull-rays", "on"}, {"spp", "16"}}));
+    EXPECT_TRUE(mode.reference);
+    EXPECT_EQ(mode.skin_rays, 8u);
+    EXPECT_EQ(mode.reference_rays, 256u);
+
+    // Every flag of the settings table, with a value unless it is a switch.
+    for (const Setting& s : settings()) {
+        if (s.flag.empty()) continue;
+        const bool is_switch = s.type == SettingType::Switch;
+        const std::vector<std::string> one = {"--" + std::string(s.flag), "v"};
+        session::Overrides got;
+        std::size_t i = 0;
+        EXPECT_TRUE(session::read_shared_flag(one, i, mode, got)) << s.flag;
+        EXPECT_EQ(i, is_switch ? 0u : 1u) << s.flag;
+        EXPECT_EQ(got, (session::Overrides{{std::string(s.flag), is_switch ? "on" : "v"}}));
+    }
+    std::size_t i = 0;
+    session::Overrides got;
+    EXPECT_THROW(session::read_shared_flag({"--spp"}, i, mode, got), UsageError);
+    EXPECT_THROW(session::read_shared_flag({"--reference-rays", "0"}, i, mode, got), UsageError);
 }
 
 } // namespace

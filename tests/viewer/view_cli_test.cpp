@@ -4,7 +4,9 @@
 // exit code 3. Each screenshot must equal `furgather render` of the scene JSON the viewer
 // printed for it: the viewer renders with the batch renderer's own passes at the same settings
 // and camera, and the renderer is deterministic, so the images must be identical (max error
-// 0 over every colour channel). Budget: about 25 s on 2 cores, most of it the validation layers.
+// 0 over every colour channel); the view also takes --cull-rays, which changes no pixel, and the
+// batch render without it still matches. Budget: about 25 s on 2 cores, most of it the
+// validation layers.
 #include "../cli_run.h"
 #include "../scene/scene_test_util.h"
 #include "image/compare.h"
@@ -75,11 +77,35 @@ TEST(ViewCli, WithoutADisplayPrintsOneLineAndExits2) {
     fs::remove_all(dir);
 }
 
+// The flags view shares with render are read by the same code (session/command_flags.h): a
+// switch (--cull-rays), a mode option and a setting get past the command line to the display.
+TEST(ViewCli, TakesRendersSharedFlags) {
+    const fs::path dir = test_temp_dir();
+    write_file(dir / "ball.json", kBallScene);
+    const std::string scene = (dir / "ball.json").string();
+    const RunResult r = run_furgather("view " + scene + " --cull-rays --skin-rays 4 --spp 1",
+                                      "env -u DISPLAY -u WAYLAND_DISPLAY");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+    for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+             {"--cul-rays", "view: unknown option '--cul-rays'; did you mean '--cull-rays'?"},
+             {"--sizes 64x48", "did you mean '--size'?"},
+             {"--spp", "--spp needs a value"},
+             {"--spp 3", "--spp: must be a square number"},
+             {"--skin-rays -1", "--skin-rays: must be an integer in [0, 65536]"}}) {
+        const RunResult bad = run_furgather("view " + scene + " " + args);
+        EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
+        EXPECT_NE(bad.output.find(message), std::string::npos) << args << "\n" << bad.output;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(ViewCli, HelpListsTheKeysAndOptions) {
     const RunResult r = run_furgather("view --help");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     for (const char* want : {"usage: furgather view", "--script FILE", "--screenshot BASE",
-                             "--validation", "P  screenshot", "cache on/off", "kajiya-kay"})
+                             "--validation", "--reference-rays,", "--cull-rays", "P  screenshot",
+                             "cache on/off", "kajiya-kay"})
         EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
 }
 
@@ -89,7 +115,7 @@ TEST(ViewCli, ScriptedSessionMatchesTheBatchRender) {
     write_file(dir / "ball.json", kBallScene);
     write_file(dir / "script.txt", kScript);
     const RunResult r = run_furgather("view " + (dir / "ball.json").string() +
-                                          " --validation --screenshot " + (dir / "shot").string() +
+                                          " --validation --cull-rays --screenshot " + (dir / "shot").string() +
                                           " --script " + (dir / "script.txt").string(),
                                       "timeout 180 xvfb-run -a");
     ASSERT_EQ(r.exit_code, 0) << r.output;
