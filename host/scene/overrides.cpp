@@ -50,6 +50,40 @@ void set_checked(const Setting& s, Scene& sc, std::string_view key, V* field, V 
     throw InputError("--" + std::string(key) + ": " + p.problem);
 }
 
+// A refused setting's error: the setting may not be given now (density_scale with a number).
+void check_refuse(const Setting& s, const Scene& sc, std::string_view value) {
+    if (s.refuse)
+        if (const std::string why = s.refuse(sc, Via::Cli); !why.empty())
+            override_error(s.flag, why, value);
+}
+
+// A value as the command line writes it, for messages.
+std::string value_word(const SettingValue& v) {
+    if (auto u = std::get_if<uint32_t>(&v)) return std::to_string(*u);
+    if (auto f = std::get_if<float>(&v)) return number_text(*f);
+    if (auto b = std::get_if<bool>(&v)) return *b ? "on" : "off";
+    return std::string(std::get<ChoiceName>(v).name);
+}
+
+// The setting's field set to `value` after its range check (the refuse rule already asked).
+void set_value(const Setting& s, Scene& sc, const SettingValue& value) {
+    const std::string_view key = s.flag;
+    const SettingRef r = s.ref(sc);
+    if (auto u = std::get_if<uint32_t>(&value)) {
+        if (!s.range.contains(*u))
+            override_error(key, "must be an integer in " + range_text(s), value_word(value));
+        return set_checked(s, sc, key, std::get<uint32_t*>(r), *u);
+    }
+    if (auto f = std::get_if<float>(&value)) {
+        if (!std::isfinite(*f) || !s.range.contains(*f))
+            override_error(key, "must be a number in " + s.range.text(), value_word(value));
+        return set_checked(s, sc, key, std::get<float*>(r), *f);
+    }
+    if (auto b = std::get_if<bool>(&value)) return set_checked(s, sc, key, std::get<bool*>(r), *b);
+    const EnumRef e = std::get<EnumRef>(r);
+    e.set(e.field, std::get<ChoiceName>(value).value);
+}
+
 // "volumetric, raytraced or none"
 std::string choice_list(const Setting& s) {
     std::string t;
@@ -109,22 +143,21 @@ void apply_override(Scene& scene, std::string_view key, std::string_view value) 
     if (!s)
         throw InputError("--" + std::string(key) + ": " +
                          unknown_name_message("render setting", key, override_keys()));
-    if (s->refuse)
-        if (const std::string why = s->refuse(scene, Via::Cli); !why.empty()) override_error(key, why, value);
+    check_refuse(*s, scene, value);
     if (s->read_text) return s->read_text(scene, value);
     const SettingRef r = s->ref(scene);
-    if (auto pu = std::get_if<uint32_t*>(&r)) {
-        set_checked(*s, scene, key, *pu,
-                    static_cast<uint32_t>(override_integer(key, value, int64_t(s->range.lo), int64_t(s->range.hi))));
-    } else if (auto pf = std::get_if<float*>(&r)) {
-        set_checked(*s, scene, key, *pf, static_cast<float>(parse_number(key, value, s->range)));
-    } else if (auto pb = std::get_if<bool*>(&r)) {
-        set_checked(*s, scene, key, *pb, parse_switch(key, value));
+    if (std::holds_alternative<uint32_t*>(r)) {
+        set_value(*s, scene,
+                  static_cast<uint32_t>(override_integer(key, value, int64_t(s->range.lo), int64_t(s->range.hi))));
+    } else if (std::holds_alternative<float*>(r)) {
+        set_value(*s, scene, static_cast<float>(parse_number(key, value, s->range)));
+    } else if (std::holds_alternative<bool*>(r)) {
+        set_value(*s, scene, parse_switch(key, value));
     } else if (auto ps = std::get_if<glm::uvec2*>(&r)) {
         set_checked(*s, scene, key, *ps, parse_size(key, value, int64_t(s->range.hi)));
-    } else if (auto pe = std::get_if<EnumRef>(&r)) {
+    } else if (std::holds_alternative<EnumRef>(r)) {
         for (const ChoiceName& c : s->choices)
-            if (c.name == value) return pe->set(pe->field, c.value);
+            if (c.name == value) return set_value(*s, scene, c);
         override_error(key, "must be " + choice_list(*s), value);
     } else if (auto pa = std::get_if<AutoFloatRef>(&r)) {
         if (value == "auto") {
@@ -136,6 +169,11 @@ void apply_override(Scene& scene, std::string_view key, std::string_view value) 
     } else {
         throw InputError("--" + std::string(key) + ": not a command-line setting");
     }
+}
+
+void set_setting(Scene& scene, const Setting& s, const SettingValue& value) {
+    check_refuse(s, scene, value_word(value));
+    set_value(s, scene, value);
 }
 
 std::string overrides_usage() {

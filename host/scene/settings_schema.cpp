@@ -236,13 +236,13 @@ const Setting kSettings[] = {
 #undef FIELD
 #undef AUTO_FIELD
 
+} // namespace
+
 std::string number_text(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
 }
-
-} // namespace
 
 std::span<const Setting> settings() { return kSettings; }
 

@@ -130,6 +130,8 @@ std::string setting_name(const Setting& s, Via via);
 // "cone-shell", "auto", "[0.35, 0.22, 0.12]", "640x480"; the default: on a default Scene.
 std::string value_text(const Setting& s, const Scene& sc, Via via = Via::Cli);
 std::string default_text(const Setting& s, Via via = Via::Cli);
+// A number as value_text writes it (printf's %g).
+std::string number_text(double v);
 // Its range as the docs and the usage write it: "[1, 256]", "(0, 100000]", "cone-shell|kajiya-kay".
 std::string range_text(const Setting& s);
 // The type word of the docs' tables: "integer", "number", "boolean", "string", "[r, g, b]", ...

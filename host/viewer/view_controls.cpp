@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <optional>
 
 namespace fg::viewer {
 
@@ -70,16 +70,11 @@ const char* shown_name(Shown s) {
 
 namespace {
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%g", v);
-    return buf;
-}
-
-// apply_override, with a refused value reported instead of thrown.
-unsigned set(scene::Scene& sc, std::string_view key, const std::string& value, std::string& note) {
+// scene::set_setting, with a refused value reported instead of thrown.
+unsigned set(scene::Scene& sc, const scene::Setting& s, const scene::SettingValue& value,
+             std::string& note) {
     try {
-        scene::apply_override(sc, key, value);
+        scene::set_setting(sc, s, value);
     } catch (const InputError& e) {
         note = e.what();
         return kNothing;
@@ -87,30 +82,31 @@ unsigned set(scene::Scene& sc, std::string_view key, const std::string& value, s
     return kSettings;
 }
 
-// The value a key press asks for (up or down by the setting's step); empty: nothing to do.
-std::string stepped(const scene::Setting& s, const scene::Scene& sc, bool up) {
-    const std::string now = scene::value_text(s, sc);
+// The value a key press asks for (up or down by the setting's step), from the field itself;
+// nullopt: nothing to do.
+std::optional<scene::SettingValue> stepped(const scene::Setting& s, scene::Scene& sc, bool up) {
+    const scene::SettingRef r = s.ref(sc);
     switch (s.keys.step) {
-    case scene::KeyStep::Toggle: return now == "on" ? "off" : "on";
+    case scene::KeyStep::Toggle: return !*std::get<bool*>(r);
     case scene::KeyStep::Cycle: {
+        const scene::EnumRef e = std::get<scene::EnumRef>(r);
+        const int now = e.get(e.field);
         for (std::size_t i = 0; i < s.choices.size(); ++i)
-            if (s.choices[i].name == now) return std::string(s.choices[(i + 1) % s.choices.size()].name);
-        return std::string(s.choices[0].name);
+            if (s.choices[i].value == now) return s.choices[(i + 1) % s.choices.size()];
+        return s.choices[0];
     }
     case scene::KeyStep::SquareSide: {
-        const int side = int(std::lround(std::sqrt(std::stod(now)))) + (up ? 1 : -1);
-        return side < 1 ? std::string() : std::to_string(side * side);
+        const long side = std::lround(std::sqrt(double(*std::get<uint32_t*>(r)))) + (up ? 1 : -1);
+        if (side < 1) return std::nullopt;
+        return uint32_t(side * side);
     }
     case scene::KeyStep::Double: {
-        if (s.type == scene::SettingType::Integer) {
-            const unsigned long v = std::stoul(now);
-            return std::to_string(up ? std::max(1ul, v * 2) : v / 2);
-        }
-        return number(std::stod(now) * (up ? 2.0 : 0.5));
+        if (auto u = std::get_if<uint32_t*>(&r)) return up ? std::max(1u, **u * 2u) : **u / 2u;
+        return *std::get<float*>(r) * (up ? 2.0f : 0.5f);
     }
     case scene::KeyStep::None: break;
     }
-    return {};
+    return std::nullopt;
 }
 
 } // namespace
@@ -129,8 +125,8 @@ unsigned handle_key(int key, int mods, scene::Scene& sc, ViewControls& controls,
         const bool up = k.up.key == key && (k.up.shift == shift || (!k.down.key && !k.up.shift));
         const bool down = k.down.key && k.down.key == key && k.down.shift == shift;
         if (!up && !down) continue;
-        const std::string value = stepped(s, sc, up);
-        return value.empty() ? kNothing : set(sc, s.flag, value, note);
+        const std::optional<scene::SettingValue> value = stepped(s, sc, up);
+        return value ? set(sc, s, *value, note) : kNothing;
     }
     switch (key) {
     case GLFW_KEY_R: return kResetCamera | kCamera;

@@ -1,8 +1,9 @@
 #pragma once
 // What the viewer's keys do. The real GLFW key callback and a --script's `key` action both call
 // handle_key, so a scripted run exercises the same code as a person at the keyboard. Render
-// settings change the scene (scene::apply_override, the same checks as the command line), so
-// what the viewer renders is what `furgather render` with those overrides renders.
+// settings change the scene (a step of the field itself, set by scene::set_setting with the
+// command line's checks), so what the viewer renders is what `furgather render` of the scene
+// JSON it prints renders.
 #include "scene/scene.h"
 
 #include <cstdint>

@@ -85,6 +85,34 @@ TEST(Overrides, BadValuesAreInputErrorsNamingTheFlag) {
     EXPECT_TRUE(s.occlusion.density_auto);
 }
 
+// A value given as itself (the viewer's keys) meets the text's checks, in the same words.
+TEST(Overrides, DirectValuesHaveTheCommandLinesChecks) {
+    Scene s;
+    const Setting& spp = *find_flag("spp");
+    const Setting& density = *find_flag("diffuse-density");
+    auto bad = [&](const Setting& setting, SettingValue v, std::initializer_list<std::string> parts) {
+        return throws_input_error([&] { set_setting(s, setting, v); }, parts);
+    };
+    EXPECT_TRUE(bad(spp, 289u, {"--spp: must be an integer in [1, 256], got '289'"}));
+    EXPECT_TRUE(bad(spp, 3u, {"--spp: must be a square number"}));
+    EXPECT_TRUE(bad(density, 0.0f, {"--diffuse-density: must be a number in (0, 100000], got '0'"}));
+    EXPECT_EQ(s.render.spp, 4u);
+    EXPECT_EQ(s.render.diffuse_density, 2.0f);
+    set_setting(s, spp, 9u);
+    set_setting(s, density, 1.0f / 3.0f);
+    set_setting(s, *find_flag("cache"), false);
+    set_setting(s, *find_flag("lobes"), ChoiceName{"kajiya-kay", int(LobeModel::KajiyaKay)});
+    EXPECT_EQ(s.render.spp, 9u);
+    EXPECT_EQ(s.render.diffuse_density, 1.0f / 3.0f); // exactly: no text in between
+    EXPECT_FALSE(s.render.cache);
+    EXPECT_EQ(s.hair.model, LobeModel::KajiyaKay);
+    set_setting(s, *find_flag("density-scale"), 2.0f); // the density is auto: allowed
+    EXPECT_EQ(s.occlusion.density_scale, 2.0f);
+    apply_override(s, "density", "1.5");
+    EXPECT_TRUE(bad(*find_flag("density-scale"), 3.0f, {"--density-scale: scales the auto density"}));
+    EXPECT_EQ(s.occlusion.density_scale, 2.0f);
+}
+
 // `furgather render` and `furgather view` read these flags in one place (session/command_flags.h):
 // the mode options and every setting of the table with a flag, a switch without a value.
 TEST(Overrides, TheCommandsShareEverySettingsFlag) {

@@ -26,18 +26,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Spp 4 so the viewer goes through all three of its progressive levels.
+// Spp 4 so the viewer goes through all three of its progressive levels; a specular density
+// that printf's %g does not hold (1.33333337 as a float) for the keys' steps.
 const char* kBallScene = R"({
   "furgather_scene": 1,
   "camera": {"eye": [0, 0.8, 3.2], "target": [0, 0, 0], "fov": 40, "resolution": [64, 48]},
   "skins": [{"name": "ball", "sphere": {"radius": 1, "subdivisions": 2}}],
   "grooms": [{"name": "fuzz", "procedural": {"count": 300, "length": 0.3, "points": 4}}],
-  "render": {"spp": 4, "diffuse_rays": 8, "specular_rays": 8}
+  "render": {"spp": 4, "diffuse_rays": 8, "specular_rays": 8, "specular_density": 1.3333333}
 })";
 
 // Shot 1: the scene's own camera. Then an orbit and a pan (the mouse handlers), the lobe model
-// and the occlusion mode switched (the key handler), the depth channel shown, a resize (a new
-// swapchain), iconify and restore, the cache heat map shown, and shot 2.
+// and the occlusion mode switched and three settings stepped (the key handler), the depth
+// channel shown, a resize (a new swapchain), iconify and restore, the cache heat map shown, and
+// shot 2.
 const char* kScript = R"(
 refined
 key P
@@ -45,6 +47,9 @@ drag 40 -15
 drag 5 3 right
 key L
 key O
+key ]
+key shift+]
+key shift+D
 key 4
 resize 80 60
 refined
@@ -129,6 +134,10 @@ TEST(ViewCli, ScriptedSessionMatchesTheBatchRender) {
     EXPECT_NE(views[1]["camera"]["eye"], views[0]["camera"]["eye"]);
     EXPECT_EQ(views[1]["hair_material"]["model"], "kajiya-kay");
     EXPECT_EQ(views[1]["occlusion"]["mode"], "raytraced");
+    // The keys step the fields themselves: x2 of the float, not of its printed "1.33333".
+    EXPECT_EQ(views[1]["render"]["diffuse_density"].get<float>(), 4.0f);
+    EXPECT_EQ(views[1]["render"]["specular_density"].get<float>(), 2.0f * 1.3333333f);
+    EXPECT_EQ(views[1]["render"]["diffuse_rays"], 4);
 
     for (std::size_t i = 0; i < views.size(); ++i) {
         SCOPED_TRACE("screenshot " + std::to_string(i + 1));
