@@ -111,18 +111,26 @@ uint sample_index(uvec2 pixel, uint k) {
     return (pixel.y * frame.resolution.x + pixel.x) * frame.spp + k;
 }
 
+// divmod_small's range holds every sample index (and so every pixel index) of the frame.
+bool frame_fits_divmod_small() { return frame.resolution.x * frame.resolution.y < 1048576u; }
+
+// The pixel of row-major pixel index `pixel_index`.
+uvec2 pixel_of(uint pixel_index) {
+    if (frame_fits_divmod_small())
+        return divmod_small(pixel_index, frame.resolution.x, 1.0 / float(frame.resolution.x)).yx;
+    return uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+}
+
 // The inverse of sample_index: the pixel and the sample number k of camera sample `index`.
 void sample_of(uint index, out uvec2 pixel, out uint k) {
-    if (frame.resolution.x * frame.resolution.y < 1048576u) { // divmod_small's range
+    if (frame_fits_divmod_small()) {
         uvec2 qk = divmod_small(index, frame.spp, 1.0 / float(frame.spp));
-        uvec2 yx = divmod_small(qk.x, frame.resolution.x, 1.0 / float(frame.resolution.x));
         k = qk.y;
-        pixel = yx.yx;
+        pixel = pixel_of(qk.x);
         return;
     }
     k = index % frame.spp;
-    uint pixel_index = index / frame.spp;
-    pixel = uvec2(pixel_index % frame.resolution.x, pixel_index / frame.resolution.x);
+    pixel = pixel_of(index / frame.spp);
 }
 
 // ---- visibility records --------------------------------------------------------------------

@@ -34,15 +34,12 @@ vec3 cache_lookup(uint tile, float s, uint n, float f) {
 void main() {
     uint index = pass_item(push.pass_arg0);
     if (index >= push.item_count) return;
-    uvec2 yx = frame.resolution.x * frame.resolution.y < 1048576u // divmod_small's range
-        ? divmod_small(index, frame.resolution.x, 1.0 / float(frame.resolution.x))
-        : uvec2(index / frame.resolution.x, index % frame.resolution.x);
-    uvec2 pixel = yx.yx;
+    uvec2 pixel = pixel_of(index);
 
     vec3 beauty = vec3(0.0), diffuse = vec3(0.0), specular = vec3(0.0);
     float depth = uintBitsToFloat(0x7f800000u); // +inf: nothing hit
     uint covered = 0u, on_hair = 0u;
-    uint side = uint(sqrt(float(frame.spp)) + 0.5);
+    uint side = sample_grid_side();
     uint centre = (side / 2u) * side + side / 2u;
     uint strand_id = 0xffffffffu, centre_points = 0u;
 
