@@ -1,12 +1,14 @@
 // Declarations and helpers every render pass shares: the frame uniforms, the hair texel
-// buffers, the camera, the per-pixel sample pattern and the visibility record. Include after
-// #version and the extensions (GL_EXT_scalar_block_layout, GL_GOOGLE_include_directive,
+// buffers, the camera, the per-pixel sample pattern and the visibility record
+// (visibility_record.glsl). Include after #version and the extensions
+// (GL_EXT_scalar_block_layout, GL_GOOGLE_include_directive,
 // GL_EXT_shader_explicit_arithmetic_types_int64).
 #ifndef FG_RENDER_COMMON_GLSL
 #define FG_RENDER_COMMON_GLSL
 #include "render_layout.h"
 #include "dispatch.glsl"
 #include "lib/divide.glsl"
+#include "visibility_record.glsl"
 
 layout(constant_id = kSpecHasSkin) const bool HAS_SKIN = false;
 layout(constant_id = kSpecOcclusionMode) const uint OCCLUSION_MODE = kOcclusionVolumetric;
@@ -30,7 +32,6 @@ layout(set = 0, binding = kBindingStrandNormals) uniform samplerBuffer strand_no
 layout(set = 0, binding = kBindingStrandCache) uniform usamplerBuffer strand_cache;
 
 const float kPi = 3.14159265358979323846;
-const uint64_t kEmptyRecord = 0xffffffffffffffffUL;
 
 // One atomic per subgroup instead of one per lane: lanes of a subgroup would otherwise fight
 // over the counter's cache line (needs GL_KHR_shader_subgroup_arithmetic, GL_EXT_shader_atomic_int64).
@@ -132,16 +133,6 @@ void sample_of(uint index, out uvec2 pixel, out uint k) {
     k = index % frame.spp;
     pixel = pixel_of(index / frame.spp);
 }
-
-// ---- visibility records --------------------------------------------------------------------
-
-uint64_t make_record(float depth, uint primitive) {
-    return (uint64_t(floatBitsToUint(depth)) << 32) | uint64_t(primitive);
-}
-float record_depth(uvec2 r) { return uintBitsToFloat(r.y); } // r = (low, high) words
-uint record_primitive(uvec2 r) { return r.x; }
-bool primitive_is_hair(uint p) { return p != kPrimitiveNone && (p & kPrimitiveSkinBit) == 0u; }
-bool primitive_is_skin(uint p) { return p != kPrimitiveNone && (p & kPrimitiveSkinBit) != 0u; }
 
 // ---- hair ---------------------------------------------------------------------------------
 

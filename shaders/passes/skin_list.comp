@@ -9,6 +9,7 @@
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "render_layout.h"
 #include "dispatch.glsl"
+#include "visibility_record.glsl"
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
@@ -21,7 +22,7 @@ layout(push_constant, scalar) uniform Push { PassPush push; };
 void main() {
     uint index = pass_item(1u);
     if (index >= push.item_count) return;
-    uint primitive = texelFetch(sample_records, int(index)).x; // the record's low word
-    if (primitive == kPrimitiveNone || (primitive & kPrimitiveSkinBit) == 0u) return;
+    uint primitive = record_primitive(texelFetch(sample_records, int(index)).xy);
+    if (!primitive_is_skin(primitive)) return;
     skin_samples[atomicAdd(header.count, 1u)] = index;
 }
