@@ -4,6 +4,7 @@
 #include "session/render_flow.h"
 #include "cli/render_stats.h"
 #include "core/error.h"
+#include "core/ms_since.h"
 #include "image/atomic_file.h"
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
@@ -246,8 +247,7 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     const auto t_device = std::chrono::steady_clock::now();
     vk::Context ctx(options);
     run.device = ctx.info().name;
-    run.setup.device_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_device).count();
+    run.setup.device_ms = ms_since(t_device);
     render::Renderer renderer(ctx, setup->scene, setup->quality);
     run.setup.renderer = renderer.setup_stats();
     if (!args.quiet) {

@@ -5,6 +5,7 @@
 #include "bvh/segment_bvh.h"
 #include "bvh/triangle_bvh.h"
 #include "core/error.h"
+#include "core/ms_since.h"
 #include "image/gpu_environment.h"
 #include "render/fur_coverage.h"
 #include "render/layer_calibration.h"
@@ -19,14 +20,6 @@
 #include <limits>
 
 namespace fg::render {
-
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-} // namespace
 
 GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     : ctx_(ctx), pipelines_(ctx, default_pipeline_cache_file(ctx)) {

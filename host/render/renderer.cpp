@@ -2,6 +2,7 @@
 
 #include "bindings.h"
 #include "core/error.h"
+#include "core/ms_since.h"
 #include "image/gpu_environment.h"
 #include "vk/context.h"
 
@@ -29,10 +30,6 @@ struct Renderer::PerFrame {
 namespace {
 
 uint32_t as_bool(bool b) { return b ? 1u : 0u; }
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 uint32_t checked_u32(uint64_t v, const char* what) {
     if (v > 0xffffffffull) throw InputError(std::string(what) + " exceeds 2^32");
@@ -466,7 +463,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.gather_pass = gathers;
     s.specular = spec_[gpu::kSpecHasSpecular] != 0;
     s.plan_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    s.wall_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+    s.wall_ms = ms_since(t0);
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "viewer/viewer.h"
 
 #include "core/error.h"
+#include "core/ms_since.h"
 #include "viewer/display_image.h"
 #include "viewer/glfw_window.h"
 #include "viewer/orbit_camera.h"
@@ -310,10 +311,8 @@ void Viewer::run() {
                                                    swapchain_->bgra()))) {
                 needs_present_ = false;
                 if (key_time_) {
-                    const auto ms = std::chrono::duration<double, std::milli>(
-                        std::chrono::steady_clock::now() - *key_time_);
                     std::fprintf(err_, "furgather: script: first image %.1f ms after the key\n",
-                                 ms.count());
+                                 ms_since(*key_time_));
                     key_time_.reset();
                 }
             }
