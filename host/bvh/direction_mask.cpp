@@ -30,7 +30,6 @@ DirectionCone make_cone(const glm::dvec3& axis, double half_angle) {
     DirectionCone c;
     c.axis = glm::normalize(axis);
     c.half_angle = half_angle;
-    c.cos_half = std::cos(half_angle);
     c.sin_half = std::sin(half_angle);
     return c;
 }

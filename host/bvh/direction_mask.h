@@ -4,6 +4,7 @@
 // origins) and where it may point (a cone holding one octahedral direction bin). Every test
 // errs towards "may hit": a wrong "may hit" only costs a traversal, a wrong "cannot" would
 // change the image.
+#include "ray_cull_layout.h"
 #include "scene/mesh.h"
 
 #include <glm/glm.hpp>
@@ -18,11 +19,11 @@ namespace fg::bvh {
 // shaders/lib/ray_cull.glsl: row * side + col on a side x side grid.
 uint32_t direction_bin(const glm::vec3& w, uint32_t side);
 
-// Directions within half_angle (< pi/2) of the unit axis; cos/sin cached for the tests.
+// Directions within half_angle (< pi/2) of the unit axis; its sine cached for the plane test.
 struct DirectionCone {
     glm::dvec3 axis{0.0, 0.0, 1.0};
     double half_angle = 0.0;
-    double cos_half = 1.0, sin_half = 0.0;
+    double sin_half = 0.0;
 };
 DirectionCone make_cone(const glm::dvec3& axis, double half_angle);
 
@@ -32,7 +33,8 @@ DirectionCone cell_cone(uint32_t side, uint32_t col, uint32_t row);
 constexpr double kDirectionMargin = 1e-4; // radians
 
 // One bit per bin of a kRayCullSide^2 grid: set where a ray may hit.
-using DirectionMask = std::array<uint32_t, 8>;
+static_assert(gpu::kRayCullBins % 32 == 0);
+using DirectionMask = std::array<uint32_t, gpu::kRayCullBins / 32>;
 
 // The points a ray may start from: the convex hull of `points` grown by a cube of half-size
 // `grow` (the ray origin's offset and rounding).

@@ -52,9 +52,8 @@ public:
     GpuScene(const GpuScene&) = delete;
     GpuScene& operator=(const GpuScene&) = delete;
 
-    // The hair and skin as uploaded: relative to origin().
+    // The hair as uploaded: relative to origin().
     const HairArrays& hair() const { return *hair_; }
-    const scene::Mesh* skin() const { return skin_; }
     glm::vec3 origin() const { return origin_; }
     bool has_skin() const { return has_skin_; }
     bool has_hair() const { return has_hair_; }
