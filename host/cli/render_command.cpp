@@ -236,7 +236,6 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
     run.child_strands = setup->prep.child_strands;
     run.hair_points = setup->prep.points_out;
     for (const scene::ChildStats& c : sc.child_stats) run.children_seconds += c.seconds;
-    run.setup.load_ms = run.load_seconds * 1000.0;
 
     if (args.random_rays) setup->quality.random_rays_per_frame = true;
     std::vector<FrameRecord> records;
@@ -255,7 +254,7 @@ int render_command(const std::vector<std::string>& argv, std::FILE* out, std::FI
         const render::SetupStats& r = t.renderer;
         std::fprintf(err, "furgather: set up in %.0f ms: scene %.0f, device %.0f, skin BVH %.0f, "
                           "culling masks %.0f, hair BVH %.0f, auto layer %.0f, pipelines %.0f\n",
-                     t.load_ms + t.device_ms + r.total_ms, t.load_ms, t.device_ms, r.skin_ms,
+                     run.load_ms() + t.device_ms + r.total_ms, run.load_ms(), t.device_ms, r.skin_ms,
                      r.cull_masks_ms, r.hair_bvh_ms, r.auto_layer_ms, r.pipelines_ms);
     }
 

@@ -62,7 +62,7 @@ void write_render_stats(const std::filesystem::path& path, const scene::Scene& s
                                  {"load_seconds", run.load_seconds},
                                  {"children_seconds", run.children_seconds}};
     const render::SetupStats& r = run.setup.renderer;
-    const nlohmann::json setup = {{"load_ms", run.setup.load_ms},
+    const nlohmann::json setup = {{"load_ms", run.load_ms()},
                                   {"device_ms", run.setup.device_ms},
                                   {"renderer_ms", r.total_ms},
                                   {"skin_ms", r.skin_ms},

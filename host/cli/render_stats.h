@@ -10,9 +10,8 @@
 
 namespace fg::cli {
 
-// Host wall times before the first frame (ms).
+// Host wall times before the first frame (ms), after the scene's load (StatsRun::load_seconds).
 struct SetupTimes {
-    double load_ms = 0.0;   // scene files, groom growth and prep
     double device_ms = 0.0; // the Vulkan instance and device
     render::SetupStats renderer;
 };
@@ -26,7 +25,8 @@ struct StatsRun {
     // The hair as prepared: guides and generated children apart, and the host's time to load the
     // scene (children and strand preparation included) and to generate the children alone.
     std::size_t guide_strands = 0, child_strands = 0, hair_points = 0;
-    double load_seconds = 0, children_seconds = 0;
+    double load_seconds = 0, children_seconds = 0; // load: scene files, groom growth and prep
+    double load_ms() const { return load_seconds * 1000.0; }
 };
 
 struct FrameRecord {
