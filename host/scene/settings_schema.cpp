@@ -127,7 +127,8 @@ using T = SettingType;
 // in render/scene_to_render.cpp. Hand-written elsewhere, because they are structural (arrays,
 // objects of their own, references between them): camera, skins, grooms and their children
 // blocks (scene_json.cpp, children_json.cpp); the mode options of `render` and `view`
-// (--reference, --reference-rays, --skin-rays, --random-rays: session/render_flow.h).
+// (--reference, --reference-rays, --skin-rays: session/command_flags.h) and render's
+// --random-rays (cli/render_command.cpp).
 const Setting kSettings[] = {
     // hair_material
     {.section = "hair_material", .key = "kd", .type = T::Colour, .range = kUnit,
@@ -239,13 +240,13 @@ const Setting kSettings[] = {
 #undef FIELD
 #undef AUTO_FIELD
 
+} // namespace
+
 std::string number_text(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
 }
-
-} // namespace
 
 std::span<const Setting> settings() { return kSettings; }
 

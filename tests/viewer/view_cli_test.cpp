@@ -4,7 +4,9 @@
 // exit code 3. Each screenshot must equal `furgather render` of the scene JSON the viewer
 // printed for it: the viewer renders with the batch renderer's own passes at the same settings
 // and camera, and the renderer is deterministic, so the images must be identical (max error
-// 0 over every colour channel). Budget: about 25 s on 2 cores, most of it the validation layers.
+// 0 over every colour channel); the view also takes --cull-rays, which changes no pixel, and the
+// batch render without it still matches. Budget: about 25 s on 2 cores, most of it the
+// validation layers.
 #include "../cli_run.h"
 #include "../scene/scene_test_util.h"
 #include "image/compare.h"
@@ -24,18 +26,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Spp 4 so the viewer goes through all three of its progressive levels.
+// Spp 4 so the viewer goes through all three of its progressive levels; a specular density
+// that printf's %g does not hold (1.33333337 as a float) for the keys' steps.
 const char* kBallScene = R"({
   "furgather_scene": 1,
   "camera": {"eye": [0, 0.8, 3.2], "target": [0, 0, 0], "fov": 40, "resolution": [64, 48]},
   "skins": [{"name": "ball", "sphere": {"radius": 1, "subdivisions": 2}}],
   "grooms": [{"name": "fuzz", "procedural": {"count": 300, "length": 0.3, "points": 4}}],
-  "render": {"spp": 4, "diffuse_rays": 8, "specular_rays": 8}
+  "render": {"spp": 4, "diffuse_rays": 8, "specular_rays": 8, "specular_density": 1.3333333}
 })";
 
 // Shot 1: the scene's own camera. Then an orbit and a pan (the mouse handlers), the lobe model
-// and the occlusion mode switched (the key handler), the depth channel shown, a resize (a new
-// swapchain), iconify and restore, the cache heat map shown, and shot 2.
+// and the occlusion mode switched and three settings stepped (the key handler), the depth
+// channel shown, a resize (a new swapchain), iconify and restore, the cache heat map shown, and
+// shot 2.
 const char* kScript = R"(
 refined
 key P
@@ -43,6 +47,9 @@ drag 40 -15
 drag 5 3 right
 key L
 key O
+key ]
+key shift+]
+key shift+D
 key 4
 resize 80 60
 refined
@@ -75,11 +82,35 @@ TEST(ViewCli, WithoutADisplayPrintsOneLineAndExits2) {
     fs::remove_all(dir);
 }
 
+// The flags view shares with render are read by the same code (session/command_flags.h): a
+// switch (--cull-rays), a mode option and a setting get past the command line to the display.
+TEST(ViewCli, TakesRendersSharedFlags) {
+    const fs::path dir = test_temp_dir();
+    write_file(dir / "ball.json", kBallScene);
+    const std::string scene = (dir / "ball.json").string();
+    const RunResult r = run_furgather("view " + scene + " --cull-rays --skin-rays 4 --spp 1",
+                                      "env -u DISPLAY -u WAYLAND_DISPLAY");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+    for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+             {"--cul-rays", "view: unknown option '--cul-rays'; did you mean '--cull-rays'?"},
+             {"--sizes 64x48", "did you mean '--size'?"},
+             {"--spp", "--spp needs a value"},
+             {"--spp 3", "--spp: must be a square number"},
+             {"--skin-rays -1", "--skin-rays: must be an integer in [0, 65536]"}}) {
+        const RunResult bad = run_furgather("view " + scene + " " + args);
+        EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
+        EXPECT_NE(bad.output.find(message), std::string::npos) << args << "\n" << bad.output;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(ViewCli, HelpListsTheKeysAndOptions) {
     const RunResult r = run_furgather("view --help");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     for (const char* want : {"usage: furgather view", "--script FILE", "--screenshot BASE",
-                             "--validation", "P  screenshot", "cache on/off", "kajiya-kay"})
+                             "--validation", "--reference-rays,", "--cull-rays", "P  screenshot",
+                             "cache on/off", "kajiya-kay"})
         EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
 }
 
@@ -89,7 +120,7 @@ TEST(ViewCli, ScriptedSessionMatchesTheBatchRender) {
     write_file(dir / "ball.json", kBallScene);
     write_file(dir / "script.txt", kScript);
     const RunResult r = run_furgather("view " + (dir / "ball.json").string() +
-                                          " --validation --screenshot " + (dir / "shot").string() +
+                                          " --validation --cull-rays --screenshot " + (dir / "shot").string() +
                                           " --script " + (dir / "script.txt").string(),
                                       "timeout 180 xvfb-run -a");
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -103,6 +134,10 @@ TEST(ViewCli, ScriptedSessionMatchesTheBatchRender) {
     EXPECT_NE(views[1]["camera"]["eye"], views[0]["camera"]["eye"]);
     EXPECT_EQ(views[1]["hair_material"]["model"], "kajiya-kay");
     EXPECT_EQ(views[1]["occlusion"]["mode"], "raytraced");
+    // The keys step the fields themselves: x2 of the float, not of its printed "1.33333".
+    EXPECT_EQ(views[1]["render"]["diffuse_density"].get<float>(), 4.0f);
+    EXPECT_EQ(views[1]["render"]["specular_density"].get<float>(), 2.0f * 1.3333333f);
+    EXPECT_EQ(views[1]["render"]["diffuse_rays"], 4);
 
     for (std::size_t i = 0; i < views.size(); ++i) {
         SCOPED_TRACE("screenshot " + std::to_string(i + 1));
