@@ -121,6 +121,8 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     float voxel = float(std::clamp(0.25 * r, h / 24.0, h / 8.0));
     const float longest = std::max({box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z});
     voxel = std::max(voxel, longest / float(gpu::kLayerMaxVoxelsPerAxis));
+    // A box too large for floats (or a degenerate thickness): no grid, the layer is clear.
+    if (!(voxel > 0.0f) || !std::isfinite(voxel) || !std::isfinite(longest)) return out;
     std::vector<uint8_t> used;
     Layout g = layout_for(box, voxel);
     while (kept_bricks(hair, g, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
