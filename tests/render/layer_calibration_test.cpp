@@ -56,6 +56,24 @@ render::HairArrays strip_groom() {
     return hair;
 }
 
+// Prints the calibration's table (Omega, traced, layer, rays per bin) and calls check(k, j, b)
+// for each bin its rays decided; returns how many did.
+template <class F> uint32_t each_decided_bin(const render::LayerCalibration& cal, F&& check) {
+    uint32_t decided = 0;
+    for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
+        for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j) {
+            const uint32_t b = k * gpu::kCalibrationCosines + j;
+            std::printf(" %6.4f %.3f %.3f (%4u)", cal.omega[b], cal.traced_visible[b], cal.layer_visible[b],
+                        cal.rays[b]);
+            if (cal.rays[b] == 0) continue;
+            ++decided;
+            check(k, j, b);
+        }
+        std::printf("\n");
+    }
+    return decided;
+}
+
 TEST(LayerCalibration, LayerMatchesTracedVisibilityInEveryBinOfANarrowDenseStrip) {
     const render::HairArrays hair = strip_groom();
     const render::OcclusionDensity density = render::bake_occlusion_density(hair, nullptr);
@@ -65,19 +83,11 @@ TEST(LayerCalibration, LayerMatchesTracedVisibilityInEveryBinOfANarrowDenseStrip
     std::printf("strip: l d per unit area %.2f (median column); per bin: Omega, traced, layer (rays)\n",
                 density.median_depth);
     EXPECT_GT(density.median_depth, 15.0);
-    uint32_t decided = 0, below = 0;
-    for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
-        for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j) {
-            const uint32_t b = k * gpu::kCalibrationCosines + j;
-            std::printf(" %6.4f %.3f %.3f (%4u)", cal.omega[b], cal.traced_visible[b], cal.layer_visible[b],
-                        cal.rays[b]);
-            if (cal.rays[b] == 0) continue;
-            ++decided;
-            below += cal.omega[b] < 1.0f / 16.0f ? 1 : 0;
-            EXPECT_NEAR(cal.layer_visible[b], cal.traced_visible[b], 0.005) << "height bin " << k << " mu bin " << j;
-        }
-        std::printf("\n");
-    }
+    uint32_t below = 0;
+    const uint32_t decided = each_decided_bin(cal, [&](uint32_t k, uint32_t j, uint32_t b) {
+        below += cal.omega[b] < 1.0f / 16.0f ? 1 : 0;
+        EXPECT_NEAR(cal.layer_visible[b], cal.traced_visible[b], 0.005) << "height bin " << k << " mu bin " << j;
+    });
     EXPECT_GE(decided, 24u);  // most bins have their 200 rays
     EXPECT_GE(below, 2u);     // the strip needs Omega under 1/16 somewhere (else the test shows nothing)
 }
@@ -96,20 +106,11 @@ TEST(LayerCalibration, TheGridFollowsTheStripsSidesWithoutALargeCorrection) {
     options.grid = &grid;
     const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, {}, nullptr, nullptr, options);
     std::printf("strip, grid layer (voxel %.4f): per bin Omega, traced, layer (rays)\n", grid.voxel);
-    uint32_t decided = 0;
-    for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
-        for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j) {
-            const uint32_t b = k * gpu::kCalibrationCosines + j;
-            std::printf(" %6.4f %.3f %.3f (%4u)", cal.omega[b], cal.traced_visible[b], cal.layer_visible[b],
-                        cal.rays[b]);
-            if (cal.rays[b] == 0) continue;
-            ++decided;
-            EXPECT_GT(cal.omega[b], 1.0f / 3.0f) << "height bin " << k << " mu bin " << j;
-            EXPECT_LT(cal.omega[b], 3.0f) << "height bin " << k << " mu bin " << j;
-            EXPECT_NEAR(cal.layer_visible[b], cal.traced_visible[b], 0.005) << "height bin " << k << " mu bin " << j;
-        }
-        std::printf("\n");
-    }
+    const uint32_t decided = each_decided_bin(cal, [&](uint32_t k, uint32_t j, uint32_t b) {
+        EXPECT_GT(cal.omega[b], 1.0f / 3.0f) << "height bin " << k << " mu bin " << j;
+        EXPECT_LT(cal.omega[b], 3.0f) << "height bin " << k << " mu bin " << j;
+        EXPECT_NEAR(cal.layer_visible[b], cal.traced_visible[b], 0.005) << "height bin " << k << " mu bin " << j;
+    });
     EXPECT_GE(decided, 24u);
 }
 

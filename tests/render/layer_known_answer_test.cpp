@@ -126,31 +126,27 @@ double normal_quantile(double p) {
     return lo;
 }
 
-std::vector<float> eval_layer(vk::Context& c, const std::vector<glm::vec4>& table,
-                              const std::vector<gpu::LayerEvalIn>& in, float near = 0.0f) {
-    const char* program = "test_layer_eval";
-    vk::Buffer input(c, in.size() * sizeof(gpu::LayerEvalIn), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                     vk::MemoryUse::Device, "layer eval in");
+// One dispatch of a test shader: `in` to its input buffer, the texel views at their bindings,
+// one float out per input.
+template <class In, class Push>
+std::vector<float> run_eval(vk::Context& c, const char* program, const std::vector<In>& in, uint32_t in_binding,
+                            uint32_t out_binding, const std::vector<std::pair<uint32_t, const vk::TexelBuffer*>>& texels,
+                            const Push& push) {
+    vk::Buffer input(c, in.size() * sizeof(In), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Device,
+                     "eval in");
     vk::Buffer output(c, in.size() * sizeof(float),
                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      vk::MemoryUse::Device, "layer eval out");
-    input.upload(std::span<const gpu::LayerEvalIn>(in));
-    const vk::TexelBuffer texels = vk::TexelBuffer::create(c, std::span<const glm::vec4>(table),
-                                                           VK_FORMAT_R32G32B32A32_SFLOAT, "layer table");
-    vk::ComputePipeline pipeline(c, {program,
-                                     spirv_test::find(program),
-                                     {{gpu::kLayerEvalBindingInput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                      {gpu::kLayerEvalBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                      {gpu::kLayerEvalBindingTable, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}},
-                                     {},
-                                     sizeof(gpu::LayerEvalPush)});
+                      vk::MemoryUse::Device, "eval out");
+    input.upload(std::span<const In>(in));
+    std::vector<vk::Binding> bindings = {{in_binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                                         {out_binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}};
+    for (const auto& t : texels) bindings.push_back({t.first, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER});
+    vk::ComputePipeline pipeline(c, {program, spirv_test::find(program), bindings, {}, sizeof(Push)});
     vk::DescriptorSet set(c, pipeline);
-    set.bind(gpu::kLayerEvalBindingInput, input)
-        .bind(gpu::kLayerEvalBindingOutput, output)
-        .bind(gpu::kLayerEvalBindingTable, texels.view);
+    set.bind(in_binding, input).bind(out_binding, output);
+    for (const auto& t : texels) set.bind(t.first, t.second->view);
     vk::CommandBatch batch(c, program);
     batch.fill(output, 0xffffffffu);
-    const gpu::LayerEvalPush push{uint32_t(in.size()), 1.0f, near};
     batch.dispatch(set, push, vk::group_count(in.size(), gpu::kOcclusionEvalGroupSize));
     batch.submit_and_wait();
     std::vector<float> out(in.size());
@@ -158,40 +154,23 @@ std::vector<float> eval_layer(vk::Context& c, const std::vector<glm::vec4>& tabl
     return out;
 }
 
+std::vector<float> eval_layer(vk::Context& c, const std::vector<glm::vec4>& table,
+                              const std::vector<gpu::LayerEvalIn>& in, float near = 0.0f) {
+    const vk::TexelBuffer texels = vk::TexelBuffer::create(c, std::span<const glm::vec4>(table),
+                                                           VK_FORMAT_R32G32B32A32_SFLOAT, "layer table");
+    return run_eval(c, "test_layer_eval", in, gpu::kLayerEvalBindingInput, gpu::kLayerEvalBindingOutput,
+                    {{gpu::kLayerEvalBindingTable, &texels}}, gpu::LayerEvalPush{uint32_t(in.size()), 1.0f, near});
+}
+
 // The grid layer's optical depth per ray, by the GLSL march (shaders/tests/layer_grid_eval.comp).
 std::vector<float> eval_grid(vk::Context& c, const render::OcclusionGrid& grid, const std::vector<gpu::GridEvalIn>& in) {
-    const char* program = "test_layer_grid_eval";
-    vk::Buffer input(c, in.size() * sizeof(gpu::GridEvalIn), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                     vk::MemoryUse::Device, "grid eval in");
-    vk::Buffer output(c, in.size() * sizeof(float),
-                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      vk::MemoryUse::Device, "grid eval out");
-    input.upload(std::span<const gpu::GridEvalIn>(in));
     const vk::TexelBuffer bricks = vk::TexelBuffer::create(c, std::span<const uint32_t>(grid.brick_index),
                                                            VK_FORMAT_R32_UINT, "grid bricks");
     const vk::TexelBuffer voxels = vk::TexelBuffer::create(c, std::span<const glm::uvec4>(grid.texels),
                                                            VK_FORMAT_R32G32B32A32_UINT, "grid voxels");
-    vk::ComputePipeline pipeline(c, {program,
-                                     spirv_test::find(program),
-                                     {{gpu::kGridEvalBindingInput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                      {gpu::kGridEvalBindingOutput, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                                      {gpu::kGridEvalBindingBricks, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER},
-                                      {gpu::kGridEvalBindingVoxels, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}},
-                                     {},
-                                     sizeof(gpu::GridEvalPush)});
-    vk::DescriptorSet set(c, pipeline);
-    set.bind(gpu::kGridEvalBindingInput, input)
-        .bind(gpu::kGridEvalBindingOutput, output)
-        .bind(gpu::kGridEvalBindingBricks, bricks.view)
-        .bind(gpu::kGridEvalBindingVoxels, voxels.view);
-    vk::CommandBatch batch(c, program);
-    batch.fill(output, 0xffffffffu);
-    const gpu::GridEvalPush push{grid.origin, 1.0f / grid.voxel, grid.voxels, uint32_t(in.size())};
-    batch.dispatch(set, push, vk::group_count(in.size(), gpu::kOcclusionEvalGroupSize));
-    batch.submit_and_wait();
-    std::vector<float> out(in.size());
-    output.download(out.data(), out.size() * sizeof(float));
-    return out;
+    return run_eval(c, "test_layer_grid_eval", in, gpu::kGridEvalBindingInput, gpu::kGridEvalBindingOutput,
+                    {{gpu::kGridEvalBindingBricks, &bricks}, {gpu::kGridEvalBindingVoxels, &voxels}},
+                    gpu::GridEvalPush{grid.origin, 1.0f / grid.voxel, grid.voxels, uint32_t(in.size())});
 }
 
 struct Direction {
