@@ -1,5 +1,6 @@
 #include "render/occlusion_grid.h"
 
+#include "core/parallel_for.h"
 #include "render/occlusion_density.h"
 #include "render_layout.h"
 
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace fg::render {
 namespace {
@@ -19,20 +21,18 @@ constexpr uint32_t kSide = gpu::kLayerBrickSide, kBrickVoxels = kSide * kSide * 
 bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Calls f(point, weight l d, unit tangent) for points at most `spacing` apart along every
-// segment, each carrying its share of the segment's length times mean diameter.
-template <class F> void for_each_splat(const HairArrays& hair, float spacing, F&& f) {
-    for (std::size_t s = 0; s < hair.strand_count(); ++s) {
-        const uint32_t first = hair.strands[s].x, count = hair.strands[s].y;
-        for (uint32_t i = first; i + 1 < first + count; ++i) {
-            const glm::vec3 a(hair.points[i]), b(hair.points[i + 1]);
-            const float l = glm::length(b - a);
-            const float ld = l * (hair.points[i].w + hair.points[i + 1].w);
-            if (!(l > 0.0f) || !(ld > 0.0f) || !std::isfinite(ld) || !finite(a) || !finite(b)) continue;
-            const glm::vec3 t = (b - a) / l;
-            const uint32_t pieces = std::max(1u, uint32_t(std::ceil(std::min(l / spacing, 1e6f))));
-            for (uint32_t k = 0; k < pieces; ++k)
-                f(glm::mix(a, b, (float(k) + 0.5f) / float(pieces)), ld / float(pieces), t);
-        }
+// segment of `strand`, each carrying its share of the segment's length times mean diameter.
+template <class F> void splat_strand(const HairArrays& hair, std::size_t strand, float spacing, F&& f) {
+    const uint32_t first = hair.strands[strand].x, count = hair.strands[strand].y;
+    for (uint32_t i = first; i + 1 < first + count; ++i) {
+        const glm::vec3 a(hair.points[i]), b(hair.points[i + 1]);
+        const float l = glm::length(b - a);
+        const float ld = l * (hair.points[i].w + hair.points[i + 1].w);
+        if (!(l > 0.0f) || !(ld > 0.0f) || !std::isfinite(ld) || !finite(a) || !finite(b)) continue;
+        const glm::vec3 t = (b - a) / l;
+        const uint32_t pieces = std::max(1u, uint32_t(std::ceil(std::min(l / spacing, 1e6f))));
+        for (uint32_t k = 0; k < pieces; ++k)
+            f(glm::mix(a, b, (float(k) + 0.5f) / float(pieces)), ld / float(pieces), t);
     }
 }
 
@@ -89,18 +89,58 @@ Layout layout_for(const Box& box, float voxel) {
     return g;
 }
 
-std::size_t kept_bricks(const HairArrays& hair, const Layout& g, std::vector<uint8_t>& used) {
+// The splats of every strand into the bricks of rows [z0, z1) of g (z in bricks), in strand
+// order: f(voxel, weight, l d, tangent). Each voxel's splats come in the same order however
+// the rows are split, so a split over threads gives the same sums to the bit.
+template <class F>
+void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, uint32_t z0,
+                uint32_t z1, F&& f) {
+    const float lo = float(z0 * kSide), hi = float(z1 * kSide);
+    for (std::size_t s = 0; s < hair.strand_count(); ++s) {
+        if (strand_z[s].y < lo - 1.0f || strand_z[s].x >= hi + 1.0f) continue; // splats reach a voxel
+        splat_strand(hair, s, 0.25f * g.voxel, [&](const glm::vec3& p, float ld, const glm::vec3& t) {
+            trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
+                if (g.inside(c) && float(c.z) >= lo && float(c.z) < hi) f(c, w, ld, t);
+            });
+        });
+    }
+}
+
+// Each strand's points' z range in g's voxels.
+std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair, const Layout& g) {
+    std::vector<glm::vec2> z(hair.strand_count(), glm::vec2(std::numeric_limits<float>::infinity(),
+                                                            -std::numeric_limits<float>::infinity()));
+    for (std::size_t s = 0; s < z.size(); ++s)
+        for (uint32_t i = hair.strands[s].x; i < hair.strands[s].x + hair.strands[s].y; ++i) {
+            const float q = (hair.points[i].z - g.origin.z) / g.voxel;
+            if (std::isfinite(q)) z[s] = glm::vec2(std::min(z[s].x, q), std::max(z[s].y, q));
+        }
+    return z;
+}
+
+// The brick rows split into `parts` runs, body(part, first row, end row) on threads.
+template <class F> void for_row_parts(const Layout& g, unsigned threads, F&& body) {
+    const uint32_t rows = g.bricks.z;
+    const unsigned parts = std::max(1u, std::min<unsigned>(threads, rows));
+    parallel_for(parts, [&](std::size_t p) {
+        body(p, uint32_t(std::size_t(rows) * p / parts), uint32_t(std::size_t(rows) * (p + 1) / parts));
+    }, parts, 1);
+}
+
+std::size_t kept_bricks(const HairArrays& hair, const Layout& g, unsigned threads, std::vector<uint8_t>& used) {
     used.assign(std::size_t(g.bricks.x) * g.bricks.y * g.bricks.z, 0);
-    std::size_t kept = 0;
-    for_each_splat(hair, 0.25f * g.voxel, [&](const glm::vec3& p, float, const glm::vec3&) {
-        trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float) {
-            if (!g.inside(c)) return;
+    const std::vector<glm::vec2> strand_z = strand_z_ranges(hair, g);
+    std::vector<std::size_t> kept(std::max(1u, threads), 0);
+    for_row_parts(g, threads, [&](std::size_t part, uint32_t z0, uint32_t z1) {
+        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float, float, const glm::vec3&) {
             uint8_t& u = used[g.brick_of(c)];
-            kept += u ? 0 : 1;
+            kept[part] += u ? 0 : 1;
             u = 1;
         });
     });
-    return kept;
+    std::size_t total = 0;
+    for (std::size_t k : kept) total += k;
+    return total;
 }
 
 uint32_t pack(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
@@ -109,7 +149,9 @@ uint32_t pack(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
 
 glm::uvec3 OcclusionGrid::bricks() const { return voxels / kSide; }
 
-OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness) {
+OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness,
+                                  unsigned threads) {
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const auto start = std::chrono::steady_clock::now();
     OcclusionGrid out;
     const Box box = hair_box(hair);
@@ -125,7 +167,7 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     if (!(voxel > 0.0f) || !std::isfinite(voxel) || !std::isfinite(longest)) return out;
     std::vector<uint8_t> used;
     Layout g = layout_for(box, voxel);
-    while (kept_bricks(hair, g, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
+    while (kept_bricks(hair, g, threads, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
 
     out.origin = g.origin;
     out.voxel = g.voxel;
@@ -134,13 +176,14 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     uint32_t next = 0;
     for (std::size_t b = 0; b < used.size(); ++b)
         if (used[b]) out.brick_index[b] = ++next;
-    // L and S's six parts per voxel, summed in the strands' order (the same bits every run).
+    // L and S's six parts per voxel, summed in the strands' order (the same bits every run, on
+    // any number of threads: each takes whole brick rows).
     std::vector<std::array<float, 7>> sums(std::size_t(next) * kBrickVoxels, std::array<float, 7>{});
-    for_each_splat(hair, 0.25f * g.voxel, [&](const glm::vec3& p, float ld, const glm::vec3& t) {
-        const float s[7] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
-                            -t.x * t.y, -t.x * t.z, -t.y * t.z};
-        trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
-            if (!g.inside(c)) return;
+    const std::vector<glm::vec2> strand_z = strand_z_ranges(hair, g);
+    for_row_parts(g, threads, [&](std::size_t, uint32_t z0, uint32_t z1) {
+        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float w, float ld, const glm::vec3& t) {
+            const float s[7] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
+                                -t.x * t.y, -t.x * t.z, -t.y * t.z};
             const uint32_t b = out.brick_index[g.brick_of(c)];
             std::array<float, 7>& e = sums[std::size_t(b - 1) * kBrickVoxels + g.in_brick(c)];
             for (int k = 0; k < 7; ++k) e[k] += w * ld * s[k];

@@ -40,7 +40,9 @@ struct OcclusionGrid {
 
 // v = R / 4 (R: the column bake's neighbourhood radius) within [H / 24, H / 8] (H: the layer's
 // thickness), grown until the kept bricks fit kLayerMaxBricks. No strands: an empty grid.
-OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness);
+// threads: 0 for one per hardware thread; the grid is the same to the bit on any number.
+OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness,
+                                  unsigned threads = 0);
 
 // The optical depth sum sqrt(w^T M w) over the march from `start` (scene units along unit w),
 // in voxel lengths; stops early once it passes `stop`. The GLSL's twin, in float.

@@ -102,8 +102,11 @@ TEST(AutoLayerThreads, BakeAndCalibrationAreTheSameOnOneThreadAsOnSeveral) {
     EXPECT_GT(decided, 4u);
 
     // The grid layer's calibration (the march instead of the column) on threads too.
-    const render::OcclusionGrid grid = render::bake_occlusion_grid(hair, &skin, 0.4f);
+    const render::OcclusionGrid grid = render::bake_occlusion_grid(hair, &skin, 0.4f, 1);
     ASSERT_FALSE(grid.empty());
+    const render::OcclusionGrid grid3 = render::bake_occlusion_grid(hair, &skin, 0.4f, 3);
+    EXPECT_TRUE(same_bits(grid.brick_index, grid3.brick_index));
+    EXPECT_TRUE(same_bits(grid.texels, grid3.texels));
     o.grid = &grid;
     o.threads = 1;
     const render::LayerCalibration g1 = render::calibrate_layer(hair, groom, hair_bvh, {}, &skin, &skin_bvh, o);
