@@ -154,14 +154,16 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     times_.auto_layer_ms += ms_since(t0);
     if (std::getenv("FURGATHER_LAYER_DEBUG")) {
         if (grid)
-            std::fprintf(stderr, "grid layer: voxel %.4g, %u x %u x %u voxels, %zu bricks kept, bake %.2f s\n",
+            std::fprintf(stderr, "auto layer (grid): voxel %.4g, %u x %u x %u voxels, %zu bricks kept, bake %.2f s; ",
                          layer_grid_->voxel, layer_grid_->voxels.x, layer_grid_->voxels.y, layer_grid_->voxels.z,
                          layer_grid_->texels.size() / (gpu::kLayerBrickSide * gpu::kLayerBrickSide * gpu::kLayerBrickSide),
                          layer_grid_->seconds);
-        std::fprintf(stderr, "auto layer: R %.4g, median column l d per area %.4g, bake %.2f s; "
-                             "host hair BVH %.0f ms; calibration %llu rays, %.2f s (points %.2f s); Omega (rows: height, columns: mu -1..1):\n",
-                     d.radius, d.median_depth, d.seconds, bvh_ms, (unsigned long long)cal.traced, cal.seconds,
-                     cal.points_seconds);
+        else
+            std::fprintf(stderr, "auto layer (column): R %.4g, median column l d per area %.4g, bake %.2f s; ",
+                         d.radius, d.median_depth, d.seconds);
+        std::fprintf(stderr, "host hair BVH %.0f ms; calibration %llu rays, %.2f s (points %.2f s); Omega (rows: "
+                             "height, columns: mu -1..1):\n",
+                     bvh_ms, (unsigned long long)cal.traced, cal.seconds, cal.points_seconds);
         for (uint32_t k = 0; k < gpu::kCalibrationHeights; ++k) {
             for (uint32_t j = 0; j < gpu::kCalibrationCosines; ++j)
                 std::fprintf(stderr, " %5.2f(%u)", cal.omega[k * gpu::kCalibrationCosines + j],
