@@ -122,6 +122,7 @@ target_link_libraries(fg_image PRIVATE OpenEXR::OpenEXR PNG::PNG)
 
 furgather_layer(prep LINKS core scene bvh model SOURCES
     prep/strand_prep.cpp
+    prep/skin_clearance.cpp
     prep/skin_fit.cpp
     prep/child_strands.cpp
 )

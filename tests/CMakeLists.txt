@@ -42,6 +42,7 @@ add_executable(furgather_tests
     scene/camera_motion_test.cpp
     scene/strand_prep_test.cpp
     scene/skin_fit_test.cpp
+    scene/skin_clearance_test.cpp
     scene/child_strands_test.cpp
     scene/inspect_cli_test.cpp
     vk/runtime_test.cpp

@@ -164,10 +164,11 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
                  ps.strands, ps.guide_strands, ps.child_strands, ps.points_in, ps.points_out,
                  ps.refined_strands, prep_s);
     std::fprintf(out, "  layer thickness %.4g (%s), roots on skin %zu (distance mean %.3g, max %.3g), "
-                      "fitted to the skin: %zu strands moved, %zu points lifted\n",
+                      "fitted to the skin: %zu strands moved, %zu points lifted (%zu strands proved clear "
+                      "of it without per-point queries)\n",
                  double(hair.layer_thickness), hair.thickness_derived ? "derived: p95 height" : "scene",
                  ps.roots_on_skin, ps.mean_root_distance, ps.max_root_distance, ps.roots_moved,
-                 ps.points_lifted);
+                 ps.points_lifted, ps.strands_cleared);
     if (!hair.lengths.empty()) {
         double sum = 0;
         for (float l : hair.lengths) sum += l;

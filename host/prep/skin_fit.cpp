@@ -22,7 +22,7 @@ double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::Surfa
 
 SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const float> radii,
                            const bvh::SurfacePoint& root_on_skin, const Mesh& skin,
-                           const bvh::Bvh& skin_bvh) {
+                           const bvh::Bvh& skin_bvh, const SkinPlanes* planes) {
     SkinFit fit;
     if (points.empty() || root_on_skin.triangle == bvh::kNoHit) return fit;
     const glm::dvec3 shift = glm::dvec3(root_on_skin.position) - points[0];
@@ -30,6 +30,9 @@ SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const floa
         for (glm::dvec3& p : points) p += shift;
         points[0] = root_on_skin.position; // exactly, not root + (closest - root) rounded
         fit.moved = true;
+    } else if (planes && strand_clears_skin(points, root_on_skin.triangle, skin, skin_bvh, *planes)) {
+        fit.cleared = true;
+        return fit;
     }
     for (std::size_t i = 1; i < points.size(); ++i) {
         const glm::vec3 p(points[i]);

@@ -11,6 +11,7 @@
 //   from the surface, where any tilt of N_O against the local normal sends them into the skin).
 // A strand on the skin above it is returned unchanged to the bit.
 #include "bvh/closest_point.h"
+#include "prep/skin_clearance.h"
 #include "scene/mesh.h"
 
 #include <glm/glm.hpp>
@@ -27,6 +28,7 @@ namespace fg::scene {
 
 struct SkinFit {
     bool moved = false;         // the root was off the skin: the strand was translated
+    bool cleared = false;       // on the skin, proved clear of it: no per-point query ran
     std::size_t lifted = 0;     // points under the skin lifted onto it (after the translation)
 };
 
@@ -35,9 +37,10 @@ struct SkinFit {
 double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::SurfacePoint& sp);
 
 // `root_on_skin`: the closest skin point of points[0] (the caller has it already); `radii` one
-// per point.
+// per point. With `planes` (skin_planes(skin)), a strand whose root is on the skin and that
+// strand_clears_skin() proves clear skips the per-point queries (prep/skin_clearance.h).
 SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const float> radii,
                            const bvh::SurfacePoint& root_on_skin, const Mesh& skin,
-                           const bvh::Bvh& skin_bvh);
+                           const bvh::Bvh& skin_bvh, const SkinPlanes* planes = nullptr);
 
 } // namespace fg::scene

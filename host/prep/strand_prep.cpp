@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "model/frame_ref.h"
+#include "prep/skin_clearance.h"
 #include "prep/skin_fit.h"
 #include "prep/surface_frame.h"
 #include "scene/catmull_rom.h"
@@ -32,8 +33,7 @@ struct SkinAtRoot {
     double distance;
 };
 
-SkinAtRoot skin_at(const Mesh& skin, const bvh::Bvh& bvh, glm::vec3 root) {
-    const bvh::SurfacePoint sp = bvh::closest_point(bvh, skin, root);
+SkinAtRoot skin_at(const Mesh& skin, const bvh::SurfacePoint& sp) {
     const glm::uvec3 t = skin.triangles[sp.triangle];
     const glm::dvec3 p0 = skin.positions[t.x], p1 = skin.positions[t.y];
     const glm::dvec3 n = glm::normalize(skin_direction_at(skin, sp));
@@ -51,22 +51,32 @@ glm::dvec3 first_direction(const std::vector<glm::dvec3>& p, const glm::dvec3& f
 }
 
 // A groom's strands after refinement and the skin fit, every strand in a slot of its own
-// (the refined point counts), computed on all host threads: the closest skin point of every
-// point is the fit's cost (2.8 M points for the bear with its children).
-struct FittedStrands {
+// (the refined point counts), with its root's closest skin point, computed on all host threads:
+// the closest skin points are the cost (the root's of every strand; with the fit, every later
+// point's of a strand not proved clear of its skin, prep/skin_clearance.h).
+struct ShapedStrands {
     std::vector<glm::vec3> points;
+    std::vector<float> radii;
     std::vector<std::size_t> offsets;
-    std::size_t moved = 0, lifted = 0;
+    std::vector<bvh::SurfacePoint> roots; // with a skin: of each root as authored
+    std::size_t refined = 0, moved = 0, lifted = 0, cleared = 0;
 };
 
-FittedStrands fit_strands(const HairInput& in, const PrepOptions& options) {
+ShapedStrands shape_strands(const HairInput& in, const PrepOptions& options) {
     const Groom& g = *in.groom;
-    FittedStrands f;
+    const bool fit = in.skin && in.fit_to_skin;
+    const SkinPlanes planes = fit ? skin_planes(*in.skin) : SkinPlanes{};
+    ShapedStrands f;
     f.offsets.assign(g.strand_count() + 1, 0);
-    for (std::size_t s = 0; s < g.strand_count(); ++s)
-        f.offsets[s + 1] = f.offsets[s] + refined_point_count(g.point_count(s), options.min_points);
+    for (std::size_t s = 0; s < g.strand_count(); ++s) {
+        const std::size_t n = g.point_count(s), m = refined_point_count(n, options.min_points);
+        f.offsets[s + 1] = f.offsets[s] + m;
+        f.refined += m != n;
+    }
     f.points.resize(f.offsets.back());
-    std::vector<uint8_t> moved(g.strand_count(), 0);
+    f.radii.resize(f.offsets.back());
+    if (in.skin) f.roots.resize(g.strand_count());
+    std::vector<uint8_t> flags(g.strand_count(), 0); // 1: moved, 2: cleared
     std::vector<uint32_t> lifted(g.strand_count(), 0);
     parallel_for(g.strand_count(), [&](std::size_t s) {
         thread_local std::vector<glm::vec3> refined;
@@ -81,14 +91,20 @@ FittedStrands fit_strands(const HairInput& in, const PrepOptions& options) {
             pts = refined;
             rad = refined_radii;
         }
+        std::copy(rad.begin(), rad.end(), f.radii.begin() + static_cast<std::ptrdiff_t>(f.offsets[s]));
+        if (in.skin) f.roots[s] = bvh::closest_point(*in.skin_bvh, *in.skin, pts[0]);
+        if (!fit) {
+            std::copy(pts.begin(), pts.end(), f.points.begin() + static_cast<std::ptrdiff_t>(f.offsets[s]));
+            return;
+        }
         dpoints.assign(pts.begin(), pts.end());
-        const SkinFit fit = fit_strand_to_skin(dpoints, rad, bvh::closest_point(*in.skin_bvh, *in.skin, pts[0]),
-                                               *in.skin, *in.skin_bvh);
-        moved[s] = fit.moved;
-        lifted[s] = static_cast<uint32_t>(fit.lifted);
+        const SkinFit sf = fit_strand_to_skin(dpoints, rad, f.roots[s], *in.skin, *in.skin_bvh, &planes);
+        flags[s] = uint8_t((sf.moved ? 1 : 0) | (sf.cleared ? 2 : 0));
+        lifted[s] = static_cast<uint32_t>(sf.lifted);
         for (std::size_t i = 0; i < dpoints.size(); ++i) f.points[f.offsets[s] + i] = glm::vec3(dpoints[i]);
     }, 0);
-    for (std::size_t s = 0; s < g.strand_count(); ++s) f.moved += moved[s], f.lifted += lifted[s];
+    for (std::size_t s = 0; s < g.strand_count(); ++s)
+        f.moved += flags[s] & 1, f.cleared += flags[s] >> 1, f.lifted += lifted[s];
     return f;
 }
 
@@ -109,8 +125,6 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
     out.hair.strand_offsets.push_back(0);
     std::vector<double> raw_heights; // per point, unnormalized
     std::vector<double> strand_reach; // per strand: greatest height along N_O
-    std::vector<glm::vec3> refined;
-    std::vector<float> refined_radii;
     std::vector<glm::dvec3> dpoints;
     double root_distance_sum = 0;
 
@@ -119,33 +133,21 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
         const Groom& g = *in.groom;
         if (in.skin && !in.skin_bvh) throw std::invalid_argument("prepare_hair: a skin needs its BVH");
         out.stats.points_in += g.points.size();
-        const bool fit = in.skin && in.fit_to_skin;
-        const FittedStrands fitted = fit ? fit_strands(in, options) : FittedStrands{};
-        out.stats.roots_moved += fitted.moved;
-        out.stats.points_lifted += fitted.lifted;
+        const ShapedStrands shaped = shape_strands(in, options);
+        if (out.hair.points.size() + shaped.points.size() > std::numeric_limits<uint32_t>::max())
+            throw InputError("prepared hair: more than 2^32 points in the scene");
+        out.stats.refined_strands += shaped.refined;
+        out.stats.roots_moved += shaped.moved;
+        out.stats.points_lifted += shaped.lifted;
+        out.stats.strands_cleared += shaped.cleared;
         for (std::size_t s = 0; s < g.strand_count(); ++s) {
-            const uint32_t a = g.strand_offsets[s], b = g.strand_offsets[s + 1];
-            const std::size_t n = b - a;
-            std::span<const glm::vec3> pts(g.points.data() + a, n);
-            std::span<const float> rad(g.radii.data() + a, n);
-            if (refined_point_count(n, options.min_points) != n) {
-                const std::size_t pieces = (refined_point_count(n, options.min_points) - 1) / (n - 1);
-                catmull_rom_refine(pts, rad, pieces, refined, refined_radii);
-                pts = refined;
-                rad = refined_radii;
-                ++out.stats.refined_strands;
-            }
-            if (out.hair.points.size() + pts.size() > std::numeric_limits<uint32_t>::max())
-                throw InputError("prepared hair: more than 2^32 points in the scene");
-
-            if (fit) // the same count: refined alike
-                dpoints.assign(fitted.points.begin() + static_cast<std::ptrdiff_t>(fitted.offsets[s]),
-                               fitted.points.begin() + static_cast<std::ptrdiff_t>(fitted.offsets[s + 1]));
-            else
-                dpoints.assign(pts.begin(), pts.end());
+            const auto a = static_cast<std::ptrdiff_t>(shaped.offsets[s]);
+            const std::size_t n = shaped.offsets[s + 1] - shaped.offsets[s];
+            std::span<const float> rad(shaped.radii.data() + a, n);
+            dpoints.assign(shaped.points.begin() + a, shaped.points.begin() + a + static_cast<std::ptrdiff_t>(n));
             std::optional<SkinAtRoot> at;
             if (in.skin) {
-                at = skin_at(*in.skin, *in.skin_bvh, pts[0]); // the root as authored
+                at = skin_at(*in.skin, shaped.roots[s]); // the root as authored
                 root_distance_sum += at->distance;
                 out.stats.max_root_distance = std::max(out.stats.max_root_distance, at->distance);
                 ++out.stats.roots_on_skin;
@@ -167,12 +169,12 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
             const std::vector<model::Frame> frames = model::rotation_minimizing_frames(dpoints, x0);
 
             double length = 0;
-            std::vector<double> arc(pts.size(), 0.0);
-            for (std::size_t i = 1; i < pts.size(); ++i)
+            std::vector<double> arc(n, 0.0);
+            for (std::size_t i = 1; i < n; ++i)
                 arc[i] = length += glm::length(dpoints[i] - dpoints[i - 1]);
             double reach = 0;
-            for (std::size_t i = 0; i < pts.size(); ++i) {
-                out.hair.points.push_back(glm::vec3(dpoints[i])); // pts[i] unless moved by the fit
+            for (std::size_t i = 0; i < n; ++i) {
+                out.hair.points.push_back(glm::vec3(dpoints[i]));
                 out.hair.radii.push_back(rad[i]);
                 out.tangents.push_back(glm::vec3(frames[i].t));
                 out.frame_x.push_back(glm::vec3(frames[i].x));

@@ -1,0 +1,58 @@
+#pragma once
+// A cheap proof that the skin fit (prep/skin_fit.h) lifts no point of a strand whose root is on
+// its skin, so the fit can skip the closest-point query of every later point (the furball's 572k
+// of them cost 0.8 s of its 1.1 s load).
+//
+// The fit lifts point p when, q being its closest skin point, n the skin's direction there and
+// p - q longer than the on-skin tolerance (32 float ulps), angle(p - q, n) > 120 degrees.
+// Lemma: if q lies on a triangle T whose shading normals (every vertex normal, so every normal
+// interpolated on T) are within a tilt a of a normal n_T of T's plane, and p is on n_T's side of
+// that plane (or in it), then angle(p - q, n_T) <= 90 and angle(p - q, n) <= 90 + a: not
+// lifted. The margin to 120 must cover the float rounding of q (a few ulps): a tilt up to
+// kTightTilt leaves 20 degrees, enough at the tolerance's 32 ulps; a tilt up to kWideTilt leaves 5,
+// so the lemma is used there only for points at least kWideTiltUlps ulps above the plane.
+//
+// The closest triangle of p is not known without the query, but any triangle bounds its distance:
+// the query returns no triangle farther from p than the root's triangle is (the root is on it),
+// up to float rounding (a 2^-9 relative margin). So one traversal of the skin BVH per strand
+// visits every box within that bound of some point, and each triangle in them must pass the
+// lemma for every such point, or be farther from it than the bound (its distance computed as the
+// query computes it). A triangle that does neither fails the proof: the strand takes the exact
+// path. The proof never skips a point that the fit would lift; it may fail for strands that the
+// fit leaves alone (near a crease, on a mesh whose normals are tilted more than kWideTilt).
+#include "bvh/bvh.h"
+#include "scene/mesh.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace fg::scene {
+
+inline constexpr double kTightTilt = 10.0, kWideTilt = 25.0; // degrees
+inline constexpr float kWideTiltUlps = 256.0f;
+
+// Per triangle, for the lemma: n_T (unit; the side of the shading normals) and its plane's
+// offset dot(n_T, vertex 0); the least height above the plane at which the lemma holds, in
+// scene units (0: any; +inf: never, a tilt over kWideTilt or zero area).
+struct SkinPlane {
+    glm::dvec3 normal{0.0};
+    double offset = 0;
+    float min_height = 0;
+};
+
+struct SkinPlanes {
+    std::vector<SkinPlane> planes; // one per triangle
+};
+
+SkinPlanes skin_planes(const Mesh& skin);
+
+// True when the fit would lift no point of `points` after the first (float values, as the fit
+// queries them); `near_triangle` is any skin triangle near the strand (its root's closest, for
+// tight bounds). False decides nothing: run the fit.
+bool strand_clears_skin(std::span<const glm::dvec3> points, uint32_t near_triangle, const Mesh& skin,
+                        const bvh::Bvh& skin_bvh, const SkinPlanes& planes);
+
+} // namespace fg::scene

@@ -1,0 +1,138 @@
+// The skin fit's fast path (prep/skin_clearance.h): the proof that a strand on its skin needs no
+// point lifted never holds for a strand that the exact fit changes (a point under the skin, or
+// beside a crease), and holds for the plain cases it exists for, on meshes with exact and with
+// tilted shading normals.
+#include "bvh/closest_point.h"
+#include "prep/skin_clearance.h"
+#include "prep/skin_fit.h"
+#include "prep_test_util.h"
+#include "scene/procedural_groom.h"
+#include "scene/procedural_skin.h"
+#include "scene/stable_random.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fg::test {
+namespace {
+
+using namespace fg::scene;
+
+struct Verdict {
+    bool cleared = false;
+    SkinFit exact; // the fit without the fast path
+};
+
+// `pts` with points[0] on the skin; the proof's answer and the exact fit's.
+Verdict judge(const Skinned& skin, const SkinPlanes& planes, const std::vector<glm::dvec3>& pts) {
+    const bvh::SurfacePoint root = bvh::closest_point(skin.bvh, skin.mesh, glm::vec3(pts[0]));
+    Verdict v;
+    v.cleared = strand_clears_skin(pts, root.triangle, skin.mesh, skin.bvh, planes);
+    std::vector<glm::dvec3> copy = pts;
+    const std::vector<float> radii(pts.size(), 0.01f);
+    v.exact = fit_strand_to_skin(copy, radii, root, skin.mesh, skin.bvh);
+    return v;
+}
+
+TEST(SkinClearance, NeverClearsAStrandWithAPointUnderThePlane) {
+    const Skinned plane(make_plane({0, 0, 0}, {10, 10}, 4));
+    const SkinPlanes planes = skin_planes(plane.mesh);
+    // Rising: cleared. Dipping under by 0.2, by one ulp-scale amount, or ending under: never.
+    const Verdict up = judge(plane, planes, {{0.5, 0, 0.5}, {0.6, 0.3, 0.5}, {0.8, 0.6, 0.4}});
+    EXPECT_TRUE(up.cleared);
+    EXPECT_EQ(up.exact.lifted, 0u);
+    for (const double dip : {-0.2, -1e-3, -1e-5}) {
+        const Verdict d = judge(plane, planes, {{0.5, 0, 0.5}, {1, dip, 0.5}, {1.5, 0.4, 0.5}});
+        EXPECT_FALSE(d.cleared) << dip;
+        EXPECT_EQ(d.exact.lifted, 1u) << dip;
+    }
+    const Verdict end = judge(plane, planes, {{0.5, 0, 0.5}, {1, 0.2, 0.5}, {1.5, -0.1, 0.5}});
+    EXPECT_FALSE(end.cleared);
+    // Lying in the plane: on the skin, nothing to lift; the proof may hold (h = 0 is allowed).
+    const Verdict flat = judge(plane, planes, {{-2, 0, 0}, {-1, 0, 0}});
+    EXPECT_EQ(flat.exact.lifted, 0u);
+    EXPECT_TRUE(flat.cleared);
+}
+
+TEST(SkinClearance, AStrandOffItsSkinIsMovedNotCleared) {
+    const Skinned plane(make_plane({0, 0, 0}, {10, 10}, 4));
+    const SkinPlanes planes = skin_planes(plane.mesh);
+    std::vector<glm::dvec3> pts = {{1, 0.3, 1}, {1, 0.6, 1}, {1.2, 0.9, 1}};
+    const bvh::SurfacePoint root = bvh::closest_point(plane.bvh, plane.mesh, glm::vec3(pts[0]));
+    const std::vector<float> radii(3, 0.01f);
+    const SkinFit f = fit_strand_to_skin(pts, radii, root, plane.mesh, plane.bvh, &planes);
+    EXPECT_TRUE(f.moved);
+    EXPECT_FALSE(f.cleared);
+}
+
+// Random strands rooted on a sphere (points from random walks that often go under the skin), with
+// the mesh's exact normals and with its vertex normals tilted at random: whenever the proof
+// holds, the exact fit lifts nothing; and both answers occur.
+void check_random_strands(const Skinned& skin, uint64_t seed, std::size_t min_cleared) {
+    const SkinPlanes planes = skin_planes(skin.mesh);
+    std::size_t cleared = 0, lifted = 0;
+    for (uint64_t s = 0; s < 3000; ++s) {
+        auto u = [&](uint64_t k) { return 2 * unit_double(hash3(seed, s, k)) - 1; };
+        const glm::dvec3 dir = glm::normalize(glm::dvec3(u(0), u(1), u(2)) + glm::dvec3(0, 0, 1e-3));
+        const bvh::SurfacePoint on = bvh::closest_point(skin.bvh, skin.mesh, glm::vec3(1.5 * dir));
+        std::vector<glm::dvec3> pts = {glm::dvec3(on.position)};
+        // Steps along the outward direction (most strands), or random (some dive under).
+        const double out = s % 3 == 0 ? 0.0 : 0.05;
+        const double step = s % 5 == 0 ? 0.002 : 0.03;
+        for (uint64_t i = 1; i < 8; ++i)
+            pts.push_back(glm::dvec3(glm::vec3(
+                pts.back() + out * dir + step * glm::dvec3(u(3 * i + 3), u(3 * i + 4), u(3 * i + 5)))));
+        const Verdict v = judge(skin, planes, pts);
+        if (v.exact.moved) continue; // a root not on the skin within the tolerance: not the case here
+        if (v.cleared) {
+            ++cleared;
+            EXPECT_EQ(v.exact.lifted, 0u) << "strand " << s << ": cleared, but the fit lifts a point";
+        }
+        lifted += v.exact.lifted > 0;
+    }
+    EXPECT_GT(cleared, min_cleared);
+    EXPECT_GT(lifted, 300u);
+}
+
+TEST(SkinClearance, RandomStrandsOnASphereAreClearedOnlyWhenNothingIsLifted) {
+    check_random_strands(Skinned(make_sphere({0.5f, -1, 2}, 1.5f, 3)), 1, 1000);
+}
+
+TEST(SkinClearance, RandomStrandsOnASphereWithTiltedNormals) {
+    // Vertex normals tilted by up to about 35 degrees: triangles in all three classes of the
+    // lemma (tight, wide, not used).
+    Mesh m = make_sphere({0.5f, -1, 2}, 1.5f, 3);
+    for (std::size_t i = 0; i < m.normals.size(); ++i) {
+        auto u = [&](uint64_t k) { return 2 * unit_double(hash3(7, i, k)) - 1; };
+        m.normals[i] = glm::normalize(m.normals[i] + 0.4f * glm::vec3(float(u(0)), float(u(1)), float(u(2))));
+    }
+    const Skinned skin(std::move(m));
+    const SkinPlanes planes = skin_planes(skin.mesh);
+    std::size_t classes[3] = {0, 0, 0};
+    for (const SkinPlane& p : planes.planes)
+        ++classes[p.min_height == 0 ? 0 : std::isinf(p.min_height) ? 2 : 1];
+    EXPECT_GT(classes[0], 0u);
+    EXPECT_GT(classes[1], 0u);
+    EXPECT_GT(classes[2], 0u);
+    check_random_strands(skin, 2, 200);
+}
+
+TEST(SkinClearance, TheFurballOnItsSphereIsClearedAndUnchanged) {
+    // A procedural groom on a sphere, as the default scene: every strand cleared, to the bit.
+    const Skinned sphere(make_sphere({0.5f, -1, 2}, 1.5f, 4));
+    GrowParams p;
+    p.count = 400;
+    p.length = 0.4f;
+    p.points = 10;
+    p.curl_radius = 0.05f;
+    p.curl_turns = 2;
+    const Groom grown = grow_groom(sphere.mesh, p);
+    const PreparedHair h = sphere.prepare(grown);
+    EXPECT_EQ(h.stats.strands_cleared, grown.strand_count());
+    EXPECT_EQ(h.stats.points_lifted, 0u);
+    EXPECT_EQ(h.hair.points, grown.points);
+}
+
+} // namespace
+} // namespace fg::test
