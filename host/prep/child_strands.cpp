@@ -409,19 +409,23 @@ void check_hair_budget(const Scene& scene) {
                      std::to_string(fit) + " children per guide fit");
 }
 
-void generate_all_children(Scene& scene) {
+void generate_all_children(Scene& scene, const std::vector<bvh::Bvh>* given) {
     scene.child_data.assign(scene.grooms.size(), Groom{});
     scene.child_stats.assign(scene.grooms.size(), ChildStats{});
-    std::vector<std::optional<bvh::Bvh>> bvhs(scene.meshes.size());
+    std::vector<std::optional<bvh::Bvh>> built(scene.meshes.size()); // those not given
     for (std::size_t i = 0; i < scene.grooms.size(); ++i) {
         const GroomSpec& spec = scene.grooms[i];
         Groom& out = scene.child_data[i];
         out.strand_offsets.assign(1, 0);
         if (spec.children.count == 0) continue;
         const Mesh* skin = spec.skin ? &scene.meshes[*spec.skin] : nullptr;
-        if (skin && !bvhs[*spec.skin]) bvhs[*spec.skin] = bvh::build_triangle_bvh(*skin);
-        out = generate_children(scene.groom_data[i], spec.children, skin,
-                                skin ? &*bvhs[*spec.skin] : nullptr, 0, &scene.child_stats[i]);
+        const bvh::Bvh* skin_bvh = nullptr;
+        if (skin && given) skin_bvh = &given->at(*spec.skin);
+        else if (skin) {
+            if (!built[*spec.skin]) built[*spec.skin] = bvh::build_triangle_bvh(*skin);
+            skin_bvh = &*built[*spec.skin];
+        }
+        out = generate_children(scene.groom_data[i], spec.children, skin, skin_bvh, 0, &scene.child_stats[i]);
         out.source = spec.name + " children";
         if (scene.child_stats[i].dropped > 0)
             scene.warnings.push_back(spec.name + ": dropped " + std::to_string(scene.child_stats[i].dropped) +
@@ -431,10 +435,10 @@ void generate_all_children(Scene& scene) {
 
 } // namespace
 
-void add_children(Scene& scene) {
+void add_children(Scene& scene, const std::vector<bvh::Bvh>* skin_bvhs) {
     if (!scene.assets_loaded) throw std::logic_error("add_children: load_scene_assets first");
     check_hair_budget(scene);
-    generate_all_children(scene);
+    generate_all_children(scene, skin_bvhs);
 }
 
 } // namespace fg::scene

@@ -48,7 +48,9 @@ Groom generate_children(const Groom& guides, const ChildParams& p, const Mesh* s
 // The children of every groom with a children block, into scene.child_data / child_stats, after
 // load_scene_assets (scene_assets.h): first the hair budget (render_limits.h) is checked, so a
 // count too large is refused (InputError naming the block and the largest count that fits)
-// before any child is generated. Lives above the scene layer: it needs the skin's BVH.
-void add_children(Scene& scene);
+// before any child is generated. Lives above the scene layer: it needs the skin's BVH, which it
+// builds unless `skin_bvhs` (one per Scene::meshes entry, prep/strand_prep.h build_skin_bvhs')
+// is given.
+void add_children(Scene& scene, const std::vector<bvh::Bvh>* skin_bvhs = nullptr);
 
 } // namespace fg::scene

@@ -219,15 +219,19 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
     return out;
 }
 
+std::vector<bvh::Bvh> build_skin_bvhs(const Scene& scene) {
+    std::vector<bvh::Bvh> built(scene.meshes.size());
+    for (const GroomSpec& g : scene.grooms)
+        if (g.skin && built[*g.skin].empty()) built[*g.skin] = bvh::build_triangle_bvh(scene.meshes[*g.skin]);
+    return built;
+}
+
 PreparedHair prepare_hair(const Scene& scene, const PrepOptions& options,
                           const std::vector<bvh::Bvh>* skin_bvhs) {
     if (!scene.assets_loaded) throw std::logic_error("prepare_hair: load_scene_assets first");
     std::vector<bvh::Bvh> built;
     if (!skin_bvhs) {
-        built.resize(scene.meshes.size());
-        for (const GroomSpec& g : scene.grooms)
-            if (g.skin && built[*g.skin].empty())
-                built[*g.skin] = bvh::build_triangle_bvh(scene.meshes[*g.skin]);
+        built = build_skin_bvhs(scene);
         skin_bvhs = &built;
     }
     std::vector<HairInput> inputs;

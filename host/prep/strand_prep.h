@@ -91,8 +91,12 @@ inline std::size_t refined_point_count(std::size_t n, uint32_t min_points) {
 PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& occlusion,
                           const PrepOptions& options = {});
 
+// The BVH of every mesh that a groom grows on, one per Scene::meshes entry (empty for the
+// others): built once for the children (prep/child_strands.h) and the preparation both.
+std::vector<bvh::Bvh> build_skin_bvhs(const Scene& scene);
+
 // The scene's grooms on their skins; builds the skin BVHs it needs unless `skin_bvhs` (one per
-// Scene::meshes entry) is given. Needs load_scene_assets() first.
+// Scene::meshes entry, build_skin_bvhs') is given. Needs load_scene_assets() first.
 PreparedHair prepare_hair(const Scene& scene, const PrepOptions& options = {},
                           const std::vector<bvh::Bvh>* skin_bvhs = nullptr);
 

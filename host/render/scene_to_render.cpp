@@ -61,9 +61,9 @@ image::Environment environment_of(const scene::Environment& e) {
 
 } // namespace
 
-std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s) {
+std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s, const std::vector<bvh::Bvh>* skin_bvhs) {
     auto setup = std::make_unique<RenderSetup>();
-    const scene::PreparedHair prepared = scene::prepare_hair(s);
+    const scene::PreparedHair prepared = scene::prepare_hair(s, {}, skin_bvhs);
     setup->hair = hair_arrays(prepared);
     setup->prep = prepared.stats;
     setup->layer_thickness = prepared.layer_thickness;

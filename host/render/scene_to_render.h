@@ -22,7 +22,10 @@ struct RenderSetup {
 };
 
 // Needs scene::load_scene_assets() first. Returned by pointer: RenderScene points into it.
-std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& scene);
+// `skin_bvhs`: scene::build_skin_bvhs(scene) when the caller has them (the children's), else
+// the preparation builds its own.
+std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& scene,
+                                               const std::vector<bvh::Bvh>* skin_bvhs = nullptr);
 
 // The materials, occlusion and quality of `scene` into `setup`, leaving the loaded hair, skin
 // and environment alone: what the viewer re-runs when a key changes a setting.

@@ -3,7 +3,9 @@
 #include "core/error.h"
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
+#include "bvh/bvh.h"
 #include "prep/child_strands.h"
+#include "prep/strand_prep.h"
 #include "render/frame_image.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
@@ -102,11 +104,13 @@ void apply_settings(const scene::Scene& sc, const ModeOptions& mode, render::Ren
 std::unique_ptr<render::RenderSetup> prepare_render(scene::Scene& sc, const ModeOptions& mode,
                                                     std::FILE* err) {
     scene::load_scene_assets(sc);
-    scene::add_children(sc);
+    // One BVH per skin for the children's roots and the strands' closest skin points.
+    const std::vector<bvh::Bvh> skin_bvhs = scene::build_skin_bvhs(sc);
+    scene::add_children(sc, &skin_bvhs);
     for (const std::string& w : sc.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
     scene::check_cache_budget(sc, !mode.reference && sc.render.cache,
                               sc.render.specular_rays > 0 && glm::length(sc.hair.ks) > 0.0f);
-    std::unique_ptr<render::RenderSetup> setup = render::make_render_setup(sc);
+    std::unique_ptr<render::RenderSetup> setup = render::make_render_setup(sc, &skin_bvhs);
     apply_settings(sc, mode, *setup);
     return setup;
 }
