@@ -30,7 +30,9 @@ SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const floa
         for (glm::dvec3& p : points) p += shift;
         points[0] = root_on_skin.position; // exactly, not root + (closest - root) rounded
         fit.moved = true;
-    } else if (planes && strand_clears_skin(points, root_on_skin.triangle, skin, skin_bvh, *planes)) {
+    }
+    // On the skin now: the proof bounds every point's search by the root's triangle.
+    if (planes && strand_clears_skin(points, root_on_skin.triangle, skin, skin_bvh, *planes)) {
         fit.cleared = true;
         return fit;
     }

@@ -28,7 +28,8 @@ namespace fg::scene {
 
 struct SkinFit {
     bool moved = false;         // the root was off the skin: the strand was translated
-    bool cleared = false;       // on the skin, proved clear of it: no per-point query ran
+    bool cleared = false;       // on the skin (after the move), proved clear of it: no
+                                // per-point query ran (prep/skin_clearance.h)
     std::size_t lifted = 0;     // points under the skin lifted onto it (after the translation)
 };
 
@@ -37,8 +38,8 @@ struct SkinFit {
 double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::SurfacePoint& sp);
 
 // `root_on_skin`: the closest skin point of points[0] (the caller has it already); `radii` one
-// per point. With `planes` (skin_planes(skin)), a strand whose root is on the skin and that
-// strand_clears_skin() proves clear skips the per-point queries (prep/skin_clearance.h).
+// per point. With `planes` (skin_planes(skin)), a strand that strand_clears_skin() proves clear
+// once its root is on the skin skips the per-point queries (prep/skin_clearance.h).
 SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const float> radii,
                            const bvh::SurfacePoint& root_on_skin, const Mesh& skin,
                            const bvh::Bvh& skin_bvh, const SkinPlanes* planes = nullptr);

@@ -48,8 +48,8 @@ struct PrepStats {
     double max_root_distance = 0;
     std::size_t roots_moved = 0;        // strands translated onto their skin (prep/skin_fit.h)
     std::size_t points_lifted = 0;      // points under the skin lifted onto it
-    std::size_t strands_cleared = 0;    // on their skin, proved clear of it without per-point
-                                        // queries (prep/skin_clearance.h); the rest were queried
+    std::size_t strands_cleared = 0;    // on their skin (moved or not), proved clear of it without
+                                        // per-point queries (prep/skin_clearance.h)
     double seconds = 0;
 };
 

@@ -55,15 +55,25 @@ TEST(SkinClearance, NeverClearsAStrandWithAPointUnderThePlane) {
     EXPECT_TRUE(flat.cleared);
 }
 
-TEST(SkinClearance, AStrandOffItsSkinIsMovedNotCleared) {
+TEST(SkinClearance, AStrandOffItsSkinIsMovedThenProved) {
+    // Rooted above the plane: moved down onto it, then cleared (its points stay above), or, with
+    // a point that the move takes under the plane, lifted by the exact path: the same answers as
+    // the fit without the proof.
     const Skinned plane(make_plane({0, 0, 0}, {10, 10}, 4));
     const SkinPlanes planes = skin_planes(plane.mesh);
-    std::vector<glm::dvec3> pts = {{1, 0.3, 1}, {1, 0.6, 1}, {1.2, 0.9, 1}};
-    const bvh::SurfacePoint root = bvh::closest_point(plane.bvh, plane.mesh, glm::vec3(pts[0]));
     const std::vector<float> radii(3, 0.01f);
-    const SkinFit f = fit_strand_to_skin(pts, radii, root, plane.mesh, plane.bvh, &planes);
-    EXPECT_TRUE(f.moved);
-    EXPECT_FALSE(f.cleared);
+    for (const double low : {0.6, 0.1}) {
+        const std::vector<glm::dvec3> in = {{1, 0.3, 1}, {1, low, 1}, {1.2, 0.9, 1}};
+        const bvh::SurfacePoint root = bvh::closest_point(plane.bvh, plane.mesh, glm::vec3(in[0]));
+        std::vector<glm::dvec3> fast = in, exact = in;
+        const SkinFit f = fit_strand_to_skin(fast, radii, root, plane.mesh, plane.bvh, &planes);
+        const SkinFit e = fit_strand_to_skin(exact, radii, root, plane.mesh, plane.bvh);
+        EXPECT_TRUE(f.moved);
+        EXPECT_EQ(f.cleared, low > 0.3) << low;
+        EXPECT_EQ(f.lifted, e.lifted) << low;
+        EXPECT_EQ(e.lifted, low > 0.3 ? 0u : 1u) << low;
+        EXPECT_EQ(fast, exact) << low;
+    }
 }
 
 // Random strands rooted on a sphere (points from random walks that often go under the skin), with
