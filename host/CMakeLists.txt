@@ -159,7 +159,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
 find_package(Threads REQUIRED)
 target_link_libraries(fg_render PRIVATE Threads::Threads)
 
-furgather_layer(session LINKS core vk scene image prep render SOURCES
+furgather_layer(session LINKS core vk scene bvh image prep render SOURCES
     session/render_flow.cpp
 )
 
