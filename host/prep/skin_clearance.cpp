@@ -74,8 +74,8 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
                        std::span<const float> point_ulps, const Mesh& skin, const bvh::Bvh& skin_bvh,
                        const SkinPlanes& planes) {
     using Mask = uint64_t;
-    // The box of every point's ball: a node's box that holds it meets every ball (the top of the
-    // tree, without a test per point), one apart from it meets none.
+    // The box of every point's ball: a node's box that holds it meets every ball (no test per
+    // point; rare: the fur reaches out of the skin's boxes), one apart from it meets none.
     bvh::Aabb reach;
     for (std::size_t i = 0; i < pts.size(); ++i) {
         const float r = std::sqrt(bound[i]) * (1.0f + 0x1p-9f);

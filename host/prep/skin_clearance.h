@@ -1,7 +1,7 @@
 #pragma once
 // A cheap proof that the skin fit (prep/skin_fit.h) lifts no point of a strand whose root is on
-// its skin (as authored or after the fit's move), so the fit can skip the closest-point query of every later point (the furball's 572k
-// of them cost 0.8 s of its 1.1 s load).
+// its skin (as authored or after the fit's move), so the fit can skip the closest-point query of
+// every later point (the furball's 572k of them cost 0.8 s of its 1.1 s load).
 //
 // The fit lifts point p when, q being its closest skin point, n the skin's direction there and
 // p - q longer than the on-skin tolerance (32 float ulps), angle(p - q, n) > 120 degrees.
