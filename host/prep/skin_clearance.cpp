@@ -20,12 +20,14 @@ double max_abs(const glm::dvec3& v) { return std::max({std::fabs(v.x), std::fabs
 SkinPlanes skin_planes(const Mesh& skin) {
     SkinPlanes out;
     out.planes.assign(skin.triangles.size(), SkinPlane{});
-    const double tight = std::cos(kTightTilt * std::numbers::pi / 180.0);
-    const double wide = std::cos(kWideTilt * std::numbers::pi / 180.0);
+    // cos(limit - tilt), at most 90 degrees apart (h >= 0 is required anyway); 2: never.
+    auto least_ratio = [](double limit_degrees, double tilt) {
+        const double room = limit_degrees * std::numbers::pi / 180.0 - tilt;
+        return room < 0 ? 2.0 : room >= std::numbers::pi / 2 ? 0.0 : std::cos(room);
+    };
     const bool shading = skin.normals.size() == skin.positions.size();
     for (std::size_t i = 0; i < skin.triangles.size(); ++i) {
         SkinPlane& pl = out.planes[i];
-        pl.min_height = std::numeric_limits<float>::infinity();
         const glm::uvec3 t = skin.triangles[i];
         const glm::dvec3 p0 = skin.positions[t.x], p1 = skin.positions[t.y], p2 = skin.positions[t.z];
         const glm::dvec3 c = glm::cross(p1 - p0, p2 - p0);
@@ -48,10 +50,13 @@ SkinPlanes skin_planes(const Mesh& skin) {
         }
         pl.normal = n;
         pl.offset = glm::dot(n, p0);
-        if (least_cos >= tight) pl.min_height = 0;
-        else if (least_cos >= wide)
-            pl.min_height = static_cast<float>(kWideTiltUlps * FLT_EPSILON *
-                                               std::max({max_abs(p0), max_abs(p1), max_abs(p2)}));
+        // The normals' cone must stay convex, and their blend far from zero (the fallback), so
+        // a tilt over 75 degrees (or a normal too short) rules the triangle out.
+        if (least_cos < std::cos(kMaxTilt * std::numbers::pi / 180.0)) continue;
+        const double tilt = std::acos(std::min(1.0, least_cos));
+        pl.tight_cos = least_ratio(kTightAngle, tilt);
+        pl.wide_cos = least_ratio(kWideAngle, tilt);
+        pl.wide_height = kWideUlps * FLT_EPSILON * std::max({max_abs(p0), max_abs(p1), max_abs(p2)});
     }
     return out;
 }
@@ -71,7 +76,8 @@ float squared_distance(const Mesh& skin, uint32_t triangle, glm::vec3 p) {
 // query's answer for each lies. The traversal carries the set of points whose ball meets the
 // node's box (a child's box lies in its parent's).
 bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bound,
-                       std::span<const float> point_ulps, const Mesh& skin, const bvh::Bvh& skin_bvh,
+                       std::span<const double> inv_radius, std::span<const float> point_ulps,
+                       const Mesh& skin, const bvh::Bvh& skin_bvh,
                        const SkinPlanes& planes) {
     using Mask = uint64_t;
     // The box of every point's ball: a node's box that holds it meets every ball (no test per
@@ -99,9 +105,12 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
         const SkinPlane& pl = planes.planes[tri];
         for (; points; points &= points - 1) {
             const int i = std::countr_zero(points);
-            // min_height is the triangle's ulps; the point's own count too (its rounding of q).
+            // The wide margin counts the triangle's ulps and the point's (both round q).
             const double h = glm::dot(pl.normal, glm::dvec3(pts[i])) - pl.offset;
-            if (h >= pl.min_height && (pl.min_height == 0 || h >= point_ulps[i])) continue;
+            const double ratio = h * inv_radius[i];
+            if (h >= 0 && (ratio >= pl.tight_cos ||
+                           (ratio >= pl.wide_cos && h >= pl.wide_height && h >= point_ulps[i])))
+                continue;
             if (squared_distance(skin, tri, pts[i]) <= bound[i]) return false;
         }
         return true;
@@ -137,21 +146,25 @@ bool strand_clears_skin(std::span<const glm::dvec3> points, uint32_t near_triang
     if (skin_bvh.empty() || near_triangle >= skin.triangles.size()) return false;
     thread_local std::vector<glm::vec3> pts;
     thread_local std::vector<float> bound, ulps;
+    thread_local std::vector<double> inv_radius;
     pts.clear();
     bound.clear();
     ulps.clear();
+    inv_radius.clear();
     for (std::size_t i = 1; i < points.size(); ++i) {
         const glm::vec3 p(points[i]);
         const float b = squared_distance(skin, near_triangle, p) * (1.0f + 0x1p-9f) + FLT_MIN;
         if (!(b < std::numeric_limits<float>::infinity()) || !std::isfinite(p.x + p.y + p.z)) return false;
         pts.push_back(p);
         bound.push_back(b);
-        ulps.push_back(kWideTiltUlps * FLT_EPSILON * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}));
+        ulps.push_back(kWideUlps * FLT_EPSILON * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}));
+        inv_radius.push_back(1.0 / std::sqrt(double(b)));
     }
     for (std::size_t first = 0; first < pts.size(); first += 64) {
         const std::size_t n = std::min<std::size_t>(64, pts.size() - first);
         if (!points_clear_skin(std::span(pts).subspan(first, n), std::span(bound).subspan(first, n),
-                               std::span(ulps).subspan(first, n), skin, skin_bvh, planes))
+                               std::span(inv_radius).subspan(first, n), std::span(ulps).subspan(first, n), skin,
+                               skin_bvh, planes))
             return false;
     }
     return true;

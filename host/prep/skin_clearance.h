@@ -5,21 +5,22 @@
 //
 // The fit lifts point p when, q being its closest skin point, n the skin's direction there and
 // p - q longer than the on-skin tolerance (32 float ulps), angle(p - q, n) > 120 degrees.
-// Lemma: if q lies on a triangle T whose shading normals (every vertex normal, so every normal
-// interpolated on T) are within a tilt a of a normal n_T of T's plane, and p is on n_T's side of
-// that plane (or in it), then angle(p - q, n_T) <= 90 and angle(p - q, n) <= 90 + a: not
-// lifted. The margin to 120 must cover the float rounding of q (a few ulps): a tilt up to
-// kTightTilt leaves 20 degrees, enough at the tolerance's 32 ulps; a tilt up to kWideTilt leaves 5,
-// so the lemma is used there only for points at least kWideTiltUlps ulps above the plane.
+// Lemma: let q lie on a triangle T whose shading normals (every vertex normal, so every normal
+// interpolated on T) are within a tilt a of a normal n_T of T's plane, let p be at a height
+// h >= 0 above that plane on n_T's side, and |p - q| <= r. Then angle(p - q, n_T) <= acos(h / r)
+// and angle(p - q, n) <= acos(h / r) + a: not lifted while that is under 120 degrees. The margin
+// must cover the float rounding of q (a few ulps): kTightAngle leaves 20 degrees, enough at the
+// tolerance's 32 ulps; kWideAngle leaves 5, used only for points at least kWideUlps ulps above
+// the plane. A point on the normals' side of a triangle tilted at most 10 degrees always passes.
 //
 // The closest triangle of p is not known without the query, but any triangle bounds its distance:
 // the query returns no triangle farther from p than the root's triangle is (the root is on it),
-// up to float rounding (a 2^-9 relative margin). So one traversal of the skin BVH per strand
-// visits every box within that bound of some point, and each triangle in them must pass the
-// lemma for every such point, or be farther from it than the bound (its distance computed as the
+// up to float rounding (a 2^-9 relative margin); that bound is r. So one traversal of the skin
+// BVH per strand visits every box within r of some point, and each triangle in them must pass
+// the lemma for every such point, or be farther from it than r (its distance computed as the
 // query computes it). A triangle that does neither fails the proof: the strand takes the exact
 // path. The proof never skips a point that the fit would lift; it may fail for strands that the
-// fit leaves alone (near a crease, on a mesh whose normals are tilted more than kWideTilt).
+// fit leaves alone (near a crease, beside triangles whose normals are tilted far).
 #include "bvh/bvh.h"
 #include "scene/mesh.h"
 
@@ -31,16 +32,18 @@
 
 namespace fg::scene {
 
-inline constexpr double kTightTilt = 10.0, kWideTilt = 25.0; // degrees
-inline constexpr float kWideTiltUlps = 256.0f;
+inline constexpr double kTightAngle = 100.0, kWideAngle = 115.0, kMaxTilt = 75.0; // degrees
+inline constexpr float kWideUlps = 256.0f;
 
-// Per triangle, for the lemma: n_T (unit; the side of the shading normals) and its plane's
-// offset dot(n_T, vertex 0); the least height above the plane at which the lemma holds, in
-// scene units (0: any; +inf: never, a tilt over kWideTilt or zero area).
+// Per triangle, for the lemma: n_T (unit; the side of the shading normals), its plane's offset
+// dot(n_T, vertex 0), and the least h / r at which the lemma holds: cos(kTightAngle - a), or
+// cos(kWideAngle - a) for points also wide_height (the triangle's kWideUlps ulps) above the
+// plane; more than 1: never (zero area, a normal too short or tilted over kMaxTilt).
 struct SkinPlane {
     glm::dvec3 normal{0.0};
     double offset = 0;
-    float min_height = 0;
+    double tight_cos = 2, wide_cos = 2;
+    double wide_height = 0;
 };
 
 struct SkinPlanes {

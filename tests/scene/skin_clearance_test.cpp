@@ -110,18 +110,19 @@ TEST(SkinClearance, RandomStrandsOnASphereAreClearedOnlyWhenNothingIsLifted) {
 }
 
 TEST(SkinClearance, RandomStrandsOnASphereWithTiltedNormals) {
-    // Vertex normals tilted by up to about 35 degrees: triangles in all three classes of the
-    // lemma (tight, wide, not used).
+    // Vertex normals tilted at random: triangles on which the lemma holds at any height, only
+    // high enough above them, and never.
     Mesh m = make_sphere({0.5f, -1, 2}, 1.5f, 3);
     for (std::size_t i = 0; i < m.normals.size(); ++i) {
         auto u = [&](uint64_t k) { return 2 * unit_double(hash3(7, i, k)) - 1; };
-        m.normals[i] = glm::normalize(m.normals[i] + 0.4f * glm::vec3(float(u(0)), float(u(1)), float(u(2))));
+        const float amount = i % 7 == 0 ? 3.0f : 0.4f; // every 7th vertex's normal anywhere
+        m.normals[i] = glm::normalize(m.normals[i] + amount * glm::vec3(float(u(0)), float(u(1)), float(u(2))));
     }
     const Skinned skin(std::move(m));
     const SkinPlanes planes = skin_planes(skin.mesh);
     std::size_t classes[3] = {0, 0, 0};
     for (const SkinPlane& p : planes.planes)
-        ++classes[p.min_height == 0 ? 0 : std::isinf(p.min_height) ? 2 : 1];
+        ++classes[p.tight_cos <= 0 ? 0 : p.tight_cos > 1 && p.wide_cos > 1 ? 2 : 1];
     EXPECT_GT(classes[0], 0u);
     EXPECT_GT(classes[1], 0u);
     EXPECT_GT(classes[2], 0u);
