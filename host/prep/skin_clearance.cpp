@@ -20,9 +20,9 @@ double max_abs(const glm::dvec3& v) { return std::max({std::fabs(v.x), std::fabs
 SkinPlanes skin_planes(const Mesh& skin) {
     SkinPlanes out;
     out.planes.assign(skin.triangles.size(), SkinPlane{});
-    // cos(limit - tilt), at most 90 degrees apart (h >= 0 is required anyway); 2: never.
-    auto least_ratio = [](double limit_degrees, double tilt) {
-        const double room = limit_degrees * std::numbers::pi / 180.0 - tilt;
+    // cos(kAngleLimit - tilt), at most 90 degrees apart (h >= 0 is required anyway); 2: never.
+    auto least_ratio = [](double tilt) {
+        const double room = kAngleLimit * std::numbers::pi / 180.0 - tilt;
         return room < 0 ? 2.0 : room >= std::numbers::pi / 2 ? 0.0 : std::cos(room);
     };
     const bool shading = skin.normals.size() == skin.positions.size();
@@ -54,9 +54,8 @@ SkinPlanes skin_planes(const Mesh& skin) {
         // a tilt over 75 degrees (or a normal too short) rules the triangle out.
         if (least_cos < std::cos(kMaxTilt * std::numbers::pi / 180.0)) continue;
         const double tilt = std::acos(std::min(1.0, least_cos));
-        pl.tight_cos = least_ratio(kTightAngle, tilt);
-        pl.wide_cos = least_ratio(kWideAngle, tilt);
-        pl.wide_height = kWideUlps * FLT_EPSILON * std::max({max_abs(p0), max_abs(p1), max_abs(p2)});
+        pl.least_ratio = least_ratio(tilt);
+        pl.min_height = kHeightUlps * FLT_EPSILON * std::max({max_abs(p0), max_abs(p1), max_abs(p2)});
     }
     return out;
 }
@@ -76,7 +75,7 @@ float squared_distance(const Mesh& skin, uint32_t triangle, glm::vec3 p) {
 // query's answer for each lies. The traversal carries the set of points whose ball meets the
 // node's box (a child's box lies in its parent's).
 bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bound,
-                       std::span<const double> inv_radius, std::span<const float> point_ulps,
+                       std::span<const double> radius, std::span<const float> point_ulps,
                        const Mesh& skin, const bvh::Bvh& skin_bvh,
                        const SkinPlanes& planes) {
     using Mask = uint64_t;
@@ -105,11 +104,12 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
         const SkinPlane& pl = planes.planes[tri];
         for (; points; points &= points - 1) {
             const int i = std::countr_zero(points);
-            // The wide margin counts the triangle's ulps and the point's (both round q).
+            // Heights and rounding in ulps of the triangle's coordinates and of the point's.
             const double h = glm::dot(pl.normal, glm::dvec3(pts[i])) - pl.offset;
-            const double ratio = h * inv_radius[i];
-            if (h >= 0 && (ratio >= pl.tight_cos ||
-                           (ratio >= pl.wide_cos && h >= pl.wide_height && h >= point_ulps[i])))
+            const double least_h = std::max(pl.min_height, double(point_ulps[i]));
+            if (h >= least_h &&
+                (pl.least_ratio == 0 ||
+                 h >= pl.least_ratio * (radius[i] + least_h * (kRoundingUlps / kHeightUlps))))
                 continue;
             if (squared_distance(skin, tri, pts[i]) <= bound[i]) return false;
         }
@@ -146,24 +146,24 @@ bool strand_clears_skin(std::span<const glm::dvec3> points, uint32_t near_triang
     if (skin_bvh.empty() || near_triangle >= skin.triangles.size()) return false;
     thread_local std::vector<glm::vec3> pts;
     thread_local std::vector<float> bound, ulps;
-    thread_local std::vector<double> inv_radius;
+    thread_local std::vector<double> radius;
     pts.clear();
     bound.clear();
     ulps.clear();
-    inv_radius.clear();
+    radius.clear();
     for (std::size_t i = 1; i < points.size(); ++i) {
         const glm::vec3 p(points[i]);
         const float b = squared_distance(skin, near_triangle, p) * (1.0f + 0x1p-9f) + FLT_MIN;
         if (!(b < std::numeric_limits<float>::infinity()) || !std::isfinite(p.x + p.y + p.z)) return false;
         pts.push_back(p);
         bound.push_back(b);
-        ulps.push_back(kWideUlps * FLT_EPSILON * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}));
-        inv_radius.push_back(1.0 / std::sqrt(double(b)));
+        ulps.push_back(kHeightUlps * FLT_EPSILON * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}));
+        radius.push_back(std::sqrt(double(b)) * (1.0 + 0x1p-9));
     }
     for (std::size_t first = 0; first < pts.size(); first += 64) {
         const std::size_t n = std::min<std::size_t>(64, pts.size() - first);
         if (!points_clear_skin(std::span(pts).subspan(first, n), std::span(bound).subspan(first, n),
-                               std::span(inv_radius).subspan(first, n), std::span(ulps).subspan(first, n), skin,
+                               std::span(radius).subspan(first, n), std::span(ulps).subspan(first, n), skin,
                                skin_bvh, planes))
             return false;
     }

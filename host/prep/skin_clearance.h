@@ -8,10 +8,11 @@
 // Lemma: let q lie on a triangle T whose shading normals (every vertex normal, so every normal
 // interpolated on T) are within a tilt a of a normal n_T of T's plane, let p be at a height
 // h >= 0 above that plane on n_T's side, and |p - q| <= r. Then angle(p - q, n_T) <= acos(h / r)
-// and angle(p - q, n) <= acos(h / r) + a: not lifted while that is under 120 degrees. The margin
-// must cover the float rounding of q (a few ulps): kTightAngle leaves 20 degrees, enough at the
-// tolerance's 32 ulps; kWideAngle leaves 5, used only for points at least kWideUlps ulps above
-// the plane. A point on the normals' side of a triangle tilted at most 10 degrees always passes.
+// and angle(p - q, n) <= acos(h / r) + a: not lifted while that is under 120 degrees. The
+// float rounding of q (assumed under kRoundingUlps ulps of the largest coordinate of p and T)
+// is covered by using the lemma only for points at least kHeightUlps ulps above the plane, with
+// r grown by the rounding and a limit of kAngleLimit: then a lift would need a rounding of
+// over 20 ulps.
 //
 // The closest triangle of p is not known without the query, but any triangle bounds its distance:
 // the query returns no triangle farther from p than the root's triangle is (the root is on it),
@@ -32,18 +33,18 @@
 
 namespace fg::scene {
 
-inline constexpr double kTightAngle = 100.0, kWideAngle = 115.0, kMaxTilt = 75.0; // degrees
-inline constexpr float kWideUlps = 256.0f;
+inline constexpr double kAngleLimit = 110.0, kMaxTilt = 75.0; // degrees
+inline constexpr float kHeightUlps = 256.0f, kRoundingUlps = 16.0f;
 
 // Per triangle, for the lemma: n_T (unit; the side of the shading normals), its plane's offset
-// dot(n_T, vertex 0), and the least h / r at which the lemma holds: cos(kTightAngle - a), or
-// cos(kWideAngle - a) for points also wide_height (the triangle's kWideUlps ulps) above the
-// plane; more than 1: never (zero area, a normal too short or tilted over kMaxTilt).
+// dot(n_T, vertex 0), the least h / r at which the lemma holds (cos(kAngleLimit - a), 0 for
+// a tilt up to 20 degrees; more than 1: never, for zero area, a normal too short or tilted over
+// kMaxTilt), and the least height (the triangle's kHeightUlps ulps).
 struct SkinPlane {
     glm::dvec3 normal{0.0};
     double offset = 0;
-    double tight_cos = 2, wide_cos = 2;
-    double wide_height = 0;
+    double least_ratio = 2;
+    double min_height = 0;
 };
 
 struct SkinPlanes {

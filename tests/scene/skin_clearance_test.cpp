@@ -49,10 +49,31 @@ TEST(SkinClearance, NeverClearsAStrandWithAPointUnderThePlane) {
     }
     const Verdict end = judge(plane, planes, {{0.5, 0, 0.5}, {1, 0.2, 0.5}, {1.5, -0.1, 0.5}});
     EXPECT_FALSE(end.cleared);
-    // Lying in the plane: on the skin, nothing to lift; the proof may hold (h = 0 is allowed).
+    // Lying in the plane: nothing to lift, but too near the skin for the proof (it needs 256 ulps
+    // of height against the rounding of the closest point): the exact path.
     const Verdict flat = judge(plane, planes, {{-2, 0, 0}, {-1, 0, 0}});
     EXPECT_EQ(flat.exact.lifted, 0u);
-    EXPECT_TRUE(flat.cleared);
+    EXPECT_FALSE(flat.cleared);
+}
+
+TEST(SkinClearance, NeverClearsAPointBesideTheBorderOfTiltedNormals) {
+    // A plane whose shading normals lean 40 degrees toward -x; a strand rooted near its border
+    // (x = 5) whose next point is beyond the border, a little above the plane: the way from its
+    // closest point (on the border) points along +x, 130 degrees from the shading normal, so the
+    // fit lifts it, though it is above the plane. The lemma holds there only for points high
+    // enough for the tilt (h / r >= cos(110 - 40 degrees)).
+    Mesh m = make_plane({0, 0, 0}, {10, 10}, 4);
+    const float a = glm::radians(40.0f);
+    for (glm::vec3& n : m.normals) n = glm::vec3(-std::sin(a), std::cos(a), 0);
+    const Skinned plane(std::move(m));
+    const SkinPlanes planes = skin_planes(plane.mesh);
+    const Verdict beside = judge(plane, planes, {{4.5, 0, 0}, {5.5, 0.05, 0}, {5.6, 0.5, 0}});
+    EXPECT_EQ(beside.exact.lifted, 1u);
+    EXPECT_FALSE(beside.cleared);
+    // Rising straight up from the root: h / r = 1, cleared.
+    const Verdict up = judge(plane, planes, {{0.5, 0, 0.5}, {0.5, 0.3, 0.5}, {0.5, 0.6, 0.5}});
+    EXPECT_EQ(up.exact.lifted, 0u);
+    EXPECT_TRUE(up.cleared);
 }
 
 TEST(SkinClearance, AStrandOffItsSkinIsMovedThenProved) {
@@ -122,7 +143,7 @@ TEST(SkinClearance, RandomStrandsOnASphereWithTiltedNormals) {
     const SkinPlanes planes = skin_planes(skin.mesh);
     std::size_t classes[3] = {0, 0, 0};
     for (const SkinPlane& p : planes.planes)
-        ++classes[p.tight_cos <= 0 ? 0 : p.tight_cos > 1 && p.wide_cos > 1 ? 2 : 1];
+        ++classes[p.least_ratio == 0 ? 0 : p.least_ratio > 1 ? 2 : 1];
     EXPECT_GT(classes[0], 0u);
     EXPECT_GT(classes[1], 0u);
     EXPECT_GT(classes[2], 0u);
