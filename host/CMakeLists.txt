@@ -122,6 +122,7 @@ target_link_libraries(fg_image PRIVATE OpenEXR::OpenEXR PNG::PNG)
 
 furgather_layer(prep LINKS core scene bvh model SOURCES
     prep/strand_prep.cpp
+    prep/skin_clearance.cpp
     prep/skin_fit.cpp
     prep/child_strands.cpp
 )
@@ -159,7 +160,7 @@ furgather_layer(render LINKS core vk scene bvh image prep SOURCES
 find_package(Threads REQUIRED)
 target_link_libraries(fg_render PRIVATE Threads::Threads)
 
-furgather_layer(session LINKS core vk scene image prep render SOURCES
+furgather_layer(session LINKS core vk scene bvh image prep render SOURCES
     session/render_flow.cpp
     session/command_flags.cpp
 )

@@ -1,0 +1,62 @@
+#pragma once
+// A cheap proof that the skin fit (prep/skin_fit.h) lifts no point of a strand whose root is on
+// its skin (as authored or after the fit's move), so the fit can skip the closest-point query of
+// every later point (the furball's 572k of them cost 0.8 s of its 1.1 s load).
+//
+// The fit lifts point p when, q being its closest skin point, n the skin's direction there and
+// p - q longer than the on-skin tolerance (32 float ulps), angle(p - q, n) > 120 degrees.
+// Lemma: let q lie on a triangle T whose shading normals (every vertex normal, so every normal
+// interpolated on T) are within a tilt a of a normal n_T of T's plane, let p be at a height
+// h >= 0 above that plane on n_T's side, and |p - q| <= r. Then angle(p - q, n_T) <= acos(h / r)
+// and angle(p - q, n) <= acos(h / r) + a: not lifted while that is under 120 degrees. The
+// float rounding of q (assumed under kRoundingUlps ulps of the largest coordinate of p and T)
+// is covered by using the lemma only for points at least kHeightUlps ulps above the plane, with
+// r grown by the rounding and a limit of kAngleLimit: then a lift would need a rounding of
+// over 20 ulps.
+//
+// The closest triangle of p is not known without the query, but any triangle bounds its distance:
+// the query returns no triangle farther from p than the root's triangle is (the root is on it),
+// up to float rounding (a 2^-9 relative margin); that bound is r. So one traversal of the skin
+// BVH per strand visits every box within r of some point, and each triangle in them must pass
+// the lemma for every such point, or be farther from it than r (its distance computed as the
+// query computes it). A triangle that does neither fails the proof: the strand takes the exact
+// path. The proof never skips a point that the fit would lift; it may fail for strands that the
+// fit leaves alone (near a crease, beside triangles whose normals are tilted far).
+#include "bvh/bvh.h"
+#include "scene/mesh.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace fg::scene {
+
+inline constexpr double kAngleLimit = 110.0, kMaxTilt = 75.0; // degrees
+inline constexpr float kHeightUlps = 256.0f, kRoundingUlps = 16.0f;
+
+// Per triangle, for the lemma: n_T (unit; the side of the shading normals), its plane's offset
+// dot(n_T, vertex 0), the least h / r at which the lemma holds (cos(kAngleLimit - a), 0 for
+// a tilt up to 20 degrees; more than 1: never, for zero area, a normal too short or tilted over
+// kMaxTilt), and the least height (the triangle's kHeightUlps ulps).
+struct SkinPlane {
+    glm::dvec3 normal{0.0};
+    double offset = 0;
+    double least_ratio = 2;
+    double min_height = 0;
+};
+
+struct SkinPlanes {
+    std::vector<SkinPlane> planes; // one per triangle
+};
+
+SkinPlanes skin_planes(const Mesh& skin);
+
+// True when the fit would lift no point of `points` after the first (float values, as the fit
+// queries them); `near_triangle` is any skin triangle near the strand (its root's closest, for
+// tight bounds). False decides nothing: run the fit.
+bool strand_clears_skin(std::span<const glm::dvec3> points, uint32_t near_triangle, const Mesh& skin,
+                        const bvh::Bvh& skin_bvh, const SkinPlanes& planes);
+
+} // namespace fg::scene
