@@ -2,6 +2,7 @@
 // Helpers for the strand-preparation tests: grooms from point lists, a skin mesh with its BVH.
 #include "bvh/triangle_bvh.h"
 #include "prep/strand_prep.h"
+#include "scene/procedural_groom.h"
 #include "scene/groom.h"
 #include "scene/mesh.h"
 
@@ -24,6 +25,18 @@ inline scene::Groom groom_of(const std::vector<std::vector<glm::vec3>>& strands)
         g.strand_offsets.push_back(static_cast<uint32_t>(g.points.size()));
     }
     return g;
+}
+
+// Curly fur of `count` strands 0.4 long, 10 points each, as the default scene grows (root
+// tangents off the normal).
+inline scene::GrowParams curly_fur(uint32_t count) {
+    scene::GrowParams p;
+    p.count = count;
+    p.length = 0.4f;
+    p.points = 10;
+    p.curl_radius = 0.05f;
+    p.curl_turns = 2;
+    return p;
 }
 
 struct Skinned {

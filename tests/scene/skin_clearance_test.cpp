@@ -153,13 +153,7 @@ TEST(SkinClearance, RandomStrandsOnASphereWithTiltedNormals) {
 TEST(SkinClearance, TheFurballOnItsSphereIsClearedAndUnchanged) {
     // A procedural groom on a sphere, as the default scene: every strand cleared, to the bit.
     const Skinned sphere(make_sphere({0.5f, -1, 2}, 1.5f, 4));
-    GrowParams p;
-    p.count = 400;
-    p.length = 0.4f;
-    p.points = 10;
-    p.curl_radius = 0.05f;
-    p.curl_turns = 2;
-    const Groom grown = grow_groom(sphere.mesh, p);
+    const Groom grown = grow_groom(sphere.mesh, curly_fur(400));
     const PreparedHair h = sphere.prepare(grown);
     EXPECT_EQ(h.stats.strands_cleared, grown.strand_count());
     EXPECT_EQ(h.stats.points_lifted, 0u);

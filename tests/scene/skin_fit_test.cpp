@@ -106,13 +106,7 @@ TEST(SkinFit, StrandsOnTheSkinAndUnfittedGroomsAreUnchangedToTheBit) {
     EXPECT_EQ(a.hair.points, flat.points);
 
     const Skinned sphere(make_sphere({0.5f, -1, 2}, 1.5f, 4));
-    GrowParams p;
-    p.count = 500;
-    p.length = 0.4f;
-    p.points = 10;
-    p.curl_radius = 0.05f;
-    p.curl_turns = 2;
-    const Groom grown = grow_groom(sphere.mesh, p);
+    const Groom grown = grow_groom(sphere.mesh, curly_fur(500));
     const PreparedHair b = sphere.prepare(grown);
     EXPECT_EQ(b.stats.roots_moved, 0u);
     EXPECT_EQ(b.stats.points_lifted, 0u);

@@ -62,12 +62,7 @@ TEST(StrandPrep, DerivedThicknessIsThe95thPercentileOfStrandHeights) {
 
 TEST(StrandPrep, OcclusionNormalIsTheSphereNormalAtTheRoot) {
     const Skinned skin(make_sphere({0.5f, -1, 2}, 1.5f, 4));
-    GrowParams p;
-    p.count = 400;
-    p.length = 0.4f;
-    p.points = 10;
-    p.curl_radius = 0.05f; // the root tangent is not the normal
-    p.curl_turns = 2;
+    GrowParams p = curly_fur(400); // the root tangent is not the normal
     p.gravity = 0.8f;
     const Groom g = grow_groom(skin.mesh, p);
     const HairInput in = skin.input(g, 99);
