@@ -1,5 +1,7 @@
 #include "render/fur_coverage.h"
 
+#include "core/finite.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -10,7 +12,6 @@
 namespace fg::render {
 namespace {
 
-bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Roots hashed into cubes of side R: a root within R of a point is in one of its 27 cubes.
 class RootGrid {

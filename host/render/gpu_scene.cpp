@@ -136,8 +136,6 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
             skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
                                                   gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
     }
-    static const OcclusionDensity kNoColumns;
-    const OcclusionDensity& d = grid ? kNoColumns : *layer_density_;
     const auto t_bvh = std::chrono::steady_clock::now();
     const bvh::Bvh& hair_bvh = host_hair_bvh(); // builds hair_groom_ too
     const double bvh_ms = ms_since(t_bvh);
@@ -145,8 +143,8 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     options.near_height = near_height;
     options.near_distance = near_distance;
     options.grid = grid ? layer_grid_.get() : nullptr;
-    const LayerCalibration cal = calibrate_layer(*hair_, *hair_groom_, hair_bvh, d, skin,
-                                                 skin ? skin_host_bvh_.get() : nullptr, options);
+    const LayerCalibration cal = calibrate_layer(*hair_, *hair_groom_, hair_bvh, grid ? nullptr : layer_density_.get(),
+                                                 skin, skin ? skin_host_bvh_.get() : nullptr, options);
     const std::vector<glm::vec2> cal_texels = cal.texels();
     layer_calibrations_[{grid, near_height}] = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),
@@ -160,7 +158,7 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
                          layer_grid_->seconds);
         else
             std::fprintf(stderr, "auto layer (column): R %.4g, median column l d per area %.4g, bake %.2f s; ",
-                         d.radius, d.median_depth, d.seconds);
+                         layer_density_->radius, layer_density_->median_depth, layer_density_->seconds);
         std::fprintf(stderr, "host hair BVH %.0f ms; calibration %llu rays, %.2f s (points %.2f s); Omega (rows: "
                              "height, columns: mu -1..1):\n",
                      bvh_ms, (unsigned long long)cal.traced, cal.seconds, cal.points_seconds);

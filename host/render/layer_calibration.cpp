@@ -13,6 +13,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 namespace fg::render {
 namespace {
@@ -75,7 +76,7 @@ std::vector<glm::vec2> LayerCalibration::texels() const {
 }
 
 LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& groom,
-                                 const bvh::Bvh& hair_bvh, const OcclusionDensity& density,
+                                 const bvh::Bvh& hair_bvh, const OcclusionDensity* column,
                                  const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
                                  const CalibrationOptions& options) {
     const auto start = std::chrono::steady_clock::now();
@@ -85,8 +86,9 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     cal.traced_visible.assign(kH * kC, 0.0f);
     cal.layer_visible.assign(kH * kC, 0.0f);
     const uint32_t n = uint32_t(hair.strand_count());
-    if (n == 0 || (!options.grid && density.strand_texels.size() <
-                                         std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels))
+    if (!column == !options.grid) throw std::invalid_argument("calibrate_layer: the column or the grid");
+    if (n == 0 || (column && column->strand_texels.size() <
+                                 std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels))
         return cal;
     const std::vector<uint32_t> strand_of = bvh::strand_of_points(groom);
 
@@ -172,7 +174,7 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
         const double tau =
             near_blocked  ? std::numeric_limits<double>::infinity()
             : options.grid ? double(grid_depth(*options.grid, glm::vec3(o.pos), glm::vec3(w), options.near_distance))
-                           : layer_area_crossed(density, o.strand, o.h + mu * near, w, mu) /
+                           : layer_area_crossed(*column, o.strand, o.h + mu * near, w, mu) /
                                  std::max(std::abs(mu), 1e-6);
         traced[r] = {tau, height_bin(o.h) * kC + cosine_bin(mu), clear};
     }, options.threads, 64);

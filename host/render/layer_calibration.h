@@ -39,8 +39,7 @@ struct CalibrationOptions {
     // for the part of the path the layer stands for. 0: the whole path.
     float near_height = 0;
     float near_distance = 0;
-    // The grid layer (occlusion_grid.h): its marched depth instead of the column's, which is
-    // then not read (an empty OcclusionDensity will do).
+    // The grid layer (occlusion_grid.h): its marched depth instead of the column's.
     const OcclusionGrid* grid = nullptr;
     unsigned threads = 0;     // 0: one per hardware thread (the same bits on any number)
 };
@@ -62,8 +61,10 @@ struct LayerCalibration {
 // `groom` and `hair_bvh` are the hair as groom_of(hair) gives it and its segment BVH (the
 // GpuScene's, shared with the ray-traced mode). skin and skin_bvh may be null (no skin: no ray
 // is left out). Without strands: Omega = 1.
+// `column`: the column layer's tables, or null with options.grid (one of the two is the layer
+// calibrated).
 LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& groom,
-                                 const bvh::Bvh& hair_bvh, const OcclusionDensity& density,
+                                 const bvh::Bvh& hair_bvh, const OcclusionDensity* column,
                                  const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
                                  const CalibrationOptions& options = {});
 

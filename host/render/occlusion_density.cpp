@@ -1,5 +1,6 @@
 #include "render/occlusion_density.h"
 
+#include "core/finite.h"
 #include "core/parallel_for.h"
 #include "render_layout.h"
 #include "scene/mesh.h"
@@ -32,7 +33,6 @@ struct Column {
 };
 using OwnColumn = std::array<std::array<float, 7>, kHeights>;
 
-bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // A strand's own sums. Entry 0 holds all of it; entry k the parts above k / (kHeights - 1),
 // each segment's height taken linear between its points.

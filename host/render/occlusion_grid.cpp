@@ -1,5 +1,6 @@
 #include "render/occlusion_grid.h"
 
+#include "core/finite.h"
 #include "core/parallel_for.h"
 #include "render/occlusion_density.h"
 #include "render_layout.h"
@@ -18,7 +19,6 @@ namespace {
 
 constexpr uint32_t kSide = gpu::kLayerBrickSide, kBrickVoxels = kSide * kSide * kSide;
 
-bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Calls f(point, weight l d, unit tangent) for points at most `spacing` apart along every
 // segment of `strand`, each carrying its share of the segment's length times mean diameter.
@@ -60,17 +60,19 @@ template <class F> void trilinear(const glm::vec3& q, F&& f) {
                   (dx ? fr.x : 1.0f - fr.x) * (dy ? fr.y : 1.0f - fr.y) * (dz ? fr.z : 1.0f - fr.z));
 }
 
+// A grid's box and voxel addressing, for the bake and the march alike.
 struct Layout {
     glm::vec3 origin;
     float voxel;
-    glm::uvec3 voxels, bricks;
+    glm::uvec3 voxels; // a multiple of kSide per axis
+    glm::uvec3 bricks() const { return voxels / kSide; }
     bool inside(const glm::ivec3& c) const {
         return c.x >= 0 && c.y >= 0 && c.z >= 0 && uint32_t(c.x) < voxels.x && uint32_t(c.y) < voxels.y &&
                uint32_t(c.z) < voxels.z;
     }
     std::size_t brick_of(const glm::ivec3& c) const {
-        const glm::uvec3 b = glm::uvec3(c) / kSide;
-        return (std::size_t(b.z) * bricks.y + b.y) * bricks.x + b.x;
+        const glm::uvec3 b = glm::uvec3(c) / kSide, n = bricks();
+        return (std::size_t(b.z) * n.y + b.y) * n.x + b.x;
     }
     uint32_t in_brick(const glm::ivec3& c) const {
         const glm::uvec3 l = glm::uvec3(c) % kSide;
@@ -80,24 +82,22 @@ struct Layout {
 
 // The box around the hair with a voxel of margin, in whole bricks.
 Layout layout_for(const Box& box, float voxel) {
-    Layout g;
-    g.voxel = voxel;
-    g.origin = box.lo - glm::vec3(voxel);
     const glm::vec3 extent = (box.hi - box.lo) / voxel + 2.0f;
-    g.bricks = glm::uvec3(glm::max(glm::ceil(extent / float(kSide)), glm::vec3(1.0f)));
-    g.voxels = g.bricks * kSide;
-    return g;
+    const glm::uvec3 bricks(glm::max(glm::ceil(extent / float(kSide)), glm::vec3(1.0f)));
+    return {box.lo - glm::vec3(voxel), voxel, bricks * kSide};
 }
 
 // The splats of every strand into the bricks of rows [z0, z1) of g (z in bricks), in strand
 // order: f(voxel, weight, l d, tangent). Each voxel's splats come in the same order however
-// the rows are split, so a split over threads gives the same sums to the bit.
+// the rows are split, so a split over threads gives the same sums to the bit. strand_z: each
+// strand's points' z range (scene units), to pass over the strands that cannot reach the rows.
 template <class F>
 void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, uint32_t z0,
                 uint32_t z1, F&& f) {
     const float lo = float(z0 * kSide), hi = float(z1 * kSide);
     for (std::size_t s = 0; s < hair.strand_count(); ++s) {
-        if (strand_z[s].y < lo - 1.0f || strand_z[s].x >= hi + 1.0f) continue; // splats reach a voxel
+        const glm::vec2 z = (strand_z[s] - g.origin.z) / g.voxel;
+        if (z.y < lo - 1.0f || z.x >= hi + 1.0f) continue; // splats reach a voxel
         splat_strand(hair, s, 0.25f * g.voxel, [&](const glm::vec3& p, float ld, const glm::vec3& t) {
             trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
                 if (g.inside(c) && float(c.z) >= lo && float(c.z) < hi) f(c, w, ld, t);
@@ -106,13 +106,13 @@ void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::
     }
 }
 
-// Each strand's points' z range in g's voxels.
-std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair, const Layout& g) {
+// Each strand's points' z range, scene units.
+std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair) {
     std::vector<glm::vec2> z(hair.strand_count(), glm::vec2(std::numeric_limits<float>::infinity(),
                                                             -std::numeric_limits<float>::infinity()));
     for (std::size_t s = 0; s < z.size(); ++s)
         for (uint32_t i = hair.strands[s].x; i < hair.strands[s].x + hair.strands[s].y; ++i) {
-            const float q = (hair.points[i].z - g.origin.z) / g.voxel;
+            const float q = hair.points[i].z;
             if (std::isfinite(q)) z[s] = glm::vec2(std::min(z[s].x, q), std::max(z[s].y, q));
         }
     return z;
@@ -120,16 +120,17 @@ std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair, const Layout& g) 
 
 // The brick rows split into `parts` runs, body(part, first row, end row) on threads.
 template <class F> void for_row_parts(const Layout& g, unsigned threads, F&& body) {
-    const uint32_t rows = g.bricks.z;
+    const uint32_t rows = g.bricks().z;
     const unsigned parts = std::max(1u, std::min<unsigned>(threads, rows));
     parallel_for(parts, [&](std::size_t p) {
         body(p, uint32_t(std::size_t(rows) * p / parts), uint32_t(std::size_t(rows) * (p + 1) / parts));
     }, parts, 1);
 }
 
-std::size_t kept_bricks(const HairArrays& hair, const Layout& g, unsigned threads, std::vector<uint8_t>& used) {
-    used.assign(std::size_t(g.bricks.x) * g.bricks.y * g.bricks.z, 0);
-    const std::vector<glm::vec2> strand_z = strand_z_ranges(hair, g);
+std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z,
+                        unsigned threads, std::vector<uint8_t>& used) {
+    const glm::uvec3 n = g.bricks();
+    used.assign(std::size_t(n.x) * n.y * n.z, 0);
     std::vector<std::size_t> kept(std::max(1u, threads), 0);
     for_row_parts(g, threads, [&](std::size_t part, uint32_t z0, uint32_t z1) {
         splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float, float, const glm::vec3&) {
@@ -146,8 +147,6 @@ std::size_t kept_bricks(const HairArrays& hair, const Layout& g, unsigned thread
 uint32_t pack(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
 
 } // namespace
-
-glm::uvec3 OcclusionGrid::bricks() const { return voxels / kSide; }
 
 OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness,
                                   unsigned threads) {
@@ -166,8 +165,9 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     // A box too large for floats (or a degenerate thickness): no grid, the layer is clear.
     if (!(voxel > 0.0f) || !std::isfinite(voxel) || !std::isfinite(longest)) return out;
     std::vector<uint8_t> used;
+    const std::vector<glm::vec2> strand_z = strand_z_ranges(hair);
     Layout g = layout_for(box, voxel);
-    while (kept_bricks(hair, g, threads, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
+    while (kept_bricks(hair, g, strand_z, threads, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
 
     out.origin = g.origin;
     out.voxel = g.voxel;
@@ -179,7 +179,6 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     // L and S's six parts per voxel, summed in the strands' order (the same bits every run, on
     // any number of threads: each takes whole brick rows).
     std::vector<std::array<float, 7>> sums(std::size_t(next) * kBrickVoxels, std::array<float, 7>{});
-    const std::vector<glm::vec2> strand_z = strand_z_ranges(hair, g);
     for_row_parts(g, threads, [&](std::size_t, uint32_t z0, uint32_t z1) {
         splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float w, float ld, const glm::vec3& t) {
             const float s[7] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
@@ -216,17 +215,16 @@ float grid_depth(const OcclusionGrid& grid, const glm::vec3& origin, const glm::
         enter = std::max(enter, std::min(t0, t1));
         exit = std::min(exit, std::max(t0, t1));
     }
-    const glm::uvec3 bricks = grid.bricks();
+    const Layout g{grid.origin, grid.voxel, grid.voxels};
     float tau = 0.0f;
     float a = std::max(start / grid.voxel, enter), step = 1.0f;
     for (uint32_t i = 0; i < gpu::kLayerGridSteps && tau <= stop; ++i) {
         const float t = a + 0.5f * step;
         if (t >= exit) break;
         const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor(q + w * t)), glm::ivec3(0), glm::ivec3(grid.voxels) - 1);
-        const glm::uvec3 b = glm::uvec3(c) / kSide, l = glm::uvec3(c) % kSide;
-        const uint32_t brick = grid.brick_index[(std::size_t(b.z) * bricks.y + b.y) * bricks.x + b.x];
+        const uint32_t brick = grid.brick_index[g.brick_of(c)];
         if (brick != 0u) {
-            const glm::uvec4 v = grid.texels[std::size_t(brick - 1) * kBrickVoxels + (l.z * kSide + l.y) * kSide + l.x];
+            const glm::uvec4 v = grid.texels[std::size_t(brick - 1) * kBrickVoxels + g.in_brick(c)];
             const glm::vec2 xy = glm::unpackHalf2x16(v.x), zo = glm::unpackHalf2x16(v.y), oo = glm::unpackHalf2x16(v.z);
             const float m = xy.x * w.x * w.x + xy.y * w.y * w.y + zo.x * w.z * w.z +
                             2.0f * (zo.y * w.x * w.y + oo.x * w.x * w.z + oo.y * w.y * w.z);

@@ -34,7 +34,6 @@ struct OcclusionGrid {
     std::vector<glm::uvec4> texels;    // kLayerBrickSide^3 per kept brick: packHalf2x16 (Mxx, Myy),
                                        // (Mzz, Mxy), (Mxz, Myz), 0
     double seconds = 0.0;
-    glm::uvec3 bricks() const;
     bool empty() const { return texels.empty(); }
 };
 

@@ -1,6 +1,7 @@
 #include "scene/groom_builder.h"
 
 #include "core/error.h"
+#include "core/finite.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace fg::scene {
 namespace {
 
-bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 void append_count(std::string& out, std::size_t n, const char* why) {
     if (n == 0) return;

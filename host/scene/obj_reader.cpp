@@ -1,6 +1,7 @@
 #include "scene/obj_reader.h"
 
 #include "core/error.h"
+#include "core/finite.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -171,9 +172,6 @@ Mesh Parser::run(std::string_view text) {
     return assemble();
 }
 
-bool finite(const glm::vec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 Mesh Parser::assemble() {
     const glm::mat3 linear(transform_);

@@ -27,8 +27,8 @@ layout(set = 0, binding = kBindingLayerCalibration) uniform samplerBuffer layer_
 layout(set = 0, binding = kBindingLayerBricks) uniform usamplerBuffer layer_bricks;
 layout(set = 0, binding = kBindingLayerVoxels) uniform usamplerBuffer layer_voxels;
 
-// Optical depth above which a ray's transmittance is under kSkipTransmittance (-ln 1e-4).
-const float kSkipDepth = 9.2104;
+// Optical depth above which a ray's transmittance is under kSkipTransmittance.
+const float kSkipDepth = -log(kSkipTransmittance);
 
 // The grid layer's transmittance along w from origin, Omega and the scale in `scale`; the march
 // starts past the hybrid's near range.
