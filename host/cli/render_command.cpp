@@ -183,9 +183,10 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
     const auto& c = s.counters;
     std::fprintf(err, "  rays traced        %llu gather, %llu skin shading; gather rays not "
                       "traced: %llu skipped (transmittance < 1e-4), %llu skin tests culled "
-                      "(proved to miss)\n",
+                      "(proved to miss), %llu proved blocked by the skin (into its inner ball)\n",
                  (unsigned long long)c.gather_rays, (unsigned long long)c.skin_shading_rays,
-                 (unsigned long long)c.skipped_rays, (unsigned long long)c.culled_rays);
+                 (unsigned long long)c.skipped_rays, (unsigned long long)c.culled_rays,
+                 (unsigned long long)c.proved_rays);
     std::fprintf(err, "  samples            %llu on hair, %llu on skin\n",
                  (unsigned long long)c.hair_samples, (unsigned long long)c.skin_samples);
     std::fprintf(err, "  cache points       %u allocated (%u diffuse, %u specular), %u requested, "
@@ -202,6 +203,7 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
     if (s.culled_strands) skipped += "cache points of strands outside the frame; ";
     if (s.counters.skipped_rays) skipped += "rays through nearly opaque fur; ";
     if (s.counters.culled_rays) skipped += "skin tests of rays that cannot hit it; ";
+    if (s.counters.proved_rays) skipped += "skin tests of rays that must hit it; ";
     if (!skipped.empty()) skipped.resize(skipped.size() - 2); // the last "; "
     std::fprintf(err, "  skipped work       %s\n",
                  skipped.empty() ? "none: the scene uses every pass" : skipped.c_str());

@@ -29,6 +29,7 @@ nlohmann::json frame_json(const FrameRecord& f) {
             {"skin_shading_rays", c.skin_shading_rays},
             {"skipped_rays", c.skipped_rays},
             {"culled_rays", c.culled_rays},
+            {"proved_rays", c.proved_rays},
             {"hair_samples", c.hair_samples},
             {"skin_samples", c.skin_samples},
             {"diffuse_gathered", c.diffuse_gathered},

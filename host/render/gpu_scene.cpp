@@ -14,6 +14,7 @@
 #include "render/ray_cull.h"
 #include "render_layout.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -56,6 +57,19 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     }
     has_skin_ = skin_ && !skin_->triangles.empty();
     has_hair_ = hair_->strand_count() > 0;
+    if (has_skin_) {
+        skin_balls_ = scene.skin_balls;
+        std::sort(skin_balls_.begin(), skin_balls_.end(), [](const glm::vec4& a, const glm::vec4& b) { return a.w > b.w; });
+        if (skin_balls_.size() > gpu::kMaxSkinBalls) skin_balls_.resize(gpu::kMaxSkinBalls);
+        // The shift rounds every vertex and the centre by half an ulp of the world's magnitude:
+        // the radius gives up twice that (and more), so the ball stays inside the moved skin.
+        for (glm::vec4& b : skin_balls_) {
+            const float world = std::max({std::abs(b.x), std::abs(b.y), std::abs(b.z)}) + b.w +
+                                std::max({std::abs(origin_.x), std::abs(origin_.y), std::abs(origin_.z)});
+            b = glm::vec4(glm::vec3(b) - origin_, b.w - 4.0f * std::numeric_limits<float>::epsilon() * world);
+        }
+        std::erase_if(skin_balls_, [](const glm::vec4& b) { return !(b.w > 0.0f); });
+    }
 
     hair_texels_ = upload_hair(ctx, *hair_);
     // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.

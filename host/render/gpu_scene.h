@@ -58,6 +58,8 @@ public:
     glm::vec3 origin() const { return origin_; }
     bool has_skin() const { return has_skin_; }
     bool has_hair() const { return has_hair_; }
+    // RenderScene::skin_balls relative to origin(), the largest kMaxSkinBalls.
+    const std::vector<glm::vec4>& skin_balls() const { return skin_balls_; }
     const image::GpuEnvironment& environment() const { return *environment_; }
     // Builds and uploads the hair BVH unless it exists (ray-traced hair occlusion).
     void ensure_hair_bvh();
@@ -96,6 +98,7 @@ private:
     std::unique_ptr<HairArrays> local_hair_;
     std::unique_ptr<scene::Mesh> local_skin_;
     bool has_skin_ = false, has_hair_ = false;
+    std::vector<glm::vec4> skin_balls_;
     std::vector<BoundTexels> hair_texels_;
     std::unique_ptr<bvh::GpuBvh> skin_bvh_, hair_bvh_;
     std::unique_ptr<bvh::Bvh> skin_host_bvh_; // kept for the auto layer's calibration

@@ -93,6 +93,9 @@ struct RenderScene {
     const HairArrays* hair = nullptr;       // may be empty (no strands)
     const scene::Mesh* skin = nullptr;      // null or empty: no skin (its passes are skipped)
     const image::Environment* environment = nullptr; // required
+    // Balls inside the closed skins (bvh/interior_ball.h), world space: gather rays that enter
+    // one are blocked without a skin traversal (the same image). At most kMaxSkinBalls are used.
+    std::vector<glm::vec4> skin_balls;
     glm::vec3 skin_albedo = scene::SkinMaterial{}.albedo;
     HairMaterial hair_material;
     OcclusionSettings occlusion;

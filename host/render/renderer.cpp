@@ -246,6 +246,8 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
         u.near_height = occlusion_.near_distance;
         u.near_distance = occlusion_.near_distance * occlusion_.layer_thickness;
     }
+    u.skin_ball_count = uint32_t(gpu_->skin_balls().size());
+    std::copy(gpu_->skin_balls().begin(), gpu_->skin_balls().end(), u.skin_balls);
     if (const OcclusionGrid* g = layer_grid_ ? gpu_->layer_grid() : nullptr; g && !g->empty()) {
         u.grid_origin = g->origin;
         u.grid_inv_voxel = 1.0f / g->voxel;

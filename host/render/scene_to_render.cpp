@@ -1,5 +1,7 @@
 #include "render/scene_to_render.h"
 
+#include "bvh/interior_ball.h"
+
 #include "scene/camera_motion.h"
 
 #include <glm/gtc/constants.hpp>
@@ -68,6 +70,8 @@ std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s, const std:
     setup->prep = prepared.stats;
     setup->layer_thickness = prepared.layer_thickness;
     setup->skin = merge_skins(s.meshes);
+    for (const scene::Mesh& m : s.meshes)
+        if (const std::optional<glm::vec4> ball = bvh::interior_ball(m)) setup->scene.skin_balls.push_back(*ball);
     setup->environment = environment_of(s.environment);
 
     RenderScene& r = setup->scene;

@@ -36,19 +36,20 @@ void main() {
     uint tile = specular ? c.specular_tile : c.diffuse_tile;
     uint n = specular ? c.n_s : c.n_d;
     HairPoint hp = hair_point_at_s(strand, float(e - tile) / float(n));
-    uint traced = 0u, skipped = 0u, culled = 0u;
+    GatherCounts counts = gather_counts_none();
     uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
     vec4 acc = first_ray == 0u ? vec4(0.0) : cache_values[e];
     if (specular)
         gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
-                        acc, traced, skipped, culled);
+                        acc, counts);
     else
-        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped, culled);
+        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, counts);
     cache_values[e] = acc;
     // Subgroup operations act on the active lanes: those that returned above take no part.
-    FG_COUNT(counters.gather_rays, traced);
-    FG_COUNT(counters.skipped_rays, skipped);
-    FG_COUNT(counters.culled_rays, culled);
+    FG_COUNT(counters.gather_rays, counts.traced);
+    FG_COUNT(counters.skipped_rays, counts.skipped);
+    FG_COUNT(counters.culled_rays, counts.culled);
+    FG_COUNT(counters.proved_rays, counts.proved);
     FG_COUNT(counters.specular_gathered, specular && first_ray == 0u ? 1u : 0u);
     FG_COUNT(counters.diffuse_gathered, !specular && first_ray == 0u ? 1u : 0u);
     FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);

@@ -14,6 +14,7 @@
 #include "lib/bvh_skin.glsl"
 #include "lib/bvh_hair.glsl"
 #include "lib/ray_cull.glsl"
+#include "lib/skin_interior.glsl"
 
 // Below this volumetric transmittance a ray's contribution (at most T times the brightest
 // radiance) is negligible: it is not traced and counts as blocked. Bias < 1e-4 of the lobe.
@@ -26,6 +27,22 @@ layout(set = 0, binding = kBindingLayerCalibration) uniform samplerBuffer layer_
 // The grid layer's (occlusion.layer "grid"; lib/layer_grid.glsl).
 layout(set = 0, binding = kBindingLayerBricks) uniform usamplerBuffer layer_bricks;
 layout(set = 0, binding = kBindingLayerVoxels) uniform usamplerBuffer layer_voxels;
+
+// What a gather's rays cost: `traced` went through a BVH, `skipped` the layer made pointless,
+// `culled` the skin tests a point's mask proved to miss (lib/ray_cull.glsl), `proved` the skin
+// tests a ball inside the skin proved to hit (lib/skin_interior.glsl).
+struct GatherCounts {
+    uint traced, skipped, culled, proved;
+};
+
+GatherCounts gather_counts_none() { return GatherCounts(0u, 0u, 0u, 0u); }
+
+// Whether the ray enters a ball inside a closed skin: then the skin blocks it.
+bool skin_proved_hit(vec3 origin, vec3 w) {
+    for (uint i = 0u; i < frame.skin_ball_count; ++i)
+        if (ray_meets_ball(frame.skin_balls[i], origin, w)) return true;
+    return false;
+}
 
 // Optical depth above which a ray's transmittance is under kSkipTransmittance.
 const float kSkipDepth = -log(kSkipTransmittance);
@@ -55,14 +72,13 @@ LayerColumn hair_layer_column(HairPoint hp) {
 }
 
 // Radiance reaching a hair point from world direction w, with every occluder the scene asks
-// for. `traced` counts rays that went through a BVH, `skipped` those the layer made pointless,
-// `culled` the skin tests the point's mask `cull` proved to miss (lib/ray_cull.glsl).
+// for, counted in `counts`; `cull`: the point's skin culling mask.
 // `column`: the point's auto layer (hair_layer_column), read only with DENSITY_AUTO, where
 // frame.density is the density_scale and the calibration's Omega multiplies the depth.
 // NEAR_FIELD (the hybrid): the hair BVH is traced over [0, frame.near_distance] and the layer
 // covers only the path beyond (lib/layer_density.glsl, layer_transmittance_beyond).
 vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCullMask cull,
-                   inout uint traced, inout uint skipped, inout uint culled) {
+                   inout GatherCounts counts) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
         float mu = dot(w, hp.n_o);
@@ -77,14 +93,19 @@ vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCul
                    : layer_transmittance_beyond(strand_layer, hp.strand, column, hp.h, w, mu, near, scale))
             : volumetric_transmittance(hp.h + mu * near, mu, frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
-            ++skipped;
+            ++counts.skipped;
             return vec3(0.0);
         }
     }
+    // The cheapest proof first: a ray into the skin's inner ball is blocked, whatever else.
+    if (SKIN_OCCLUSION && skin_proved_hit(origin, w)) {
+        ++counts.proved;
+        return vec3(0.0);
+    }
     bool skin = SKIN_OCCLUSION && (!RAY_CULL || ray_cull_may_hit(cull, w));
-    if (SKIN_OCCLUSION && !skin) ++culled;
+    if (SKIN_OCCLUSION && !skin) ++counts.culled;
     bool near_field = NEAR_FIELD && OCCLUSION_MODE == kOcclusionVolumetric;
-    if (skin || OCCLUSION_MODE == kOcclusionRaytraced || near_field) ++traced;
+    if (skin || OCCLUSION_MODE == kOcclusionRaytraced || near_field) ++counts.traced;
     if (skin && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
     if (OCCLUSION_MODE == kOcclusionRaytraced && hair_any_hit(origin, w, kRayInfinity, hp.strand))
         return vec3(0.0);
@@ -104,7 +125,7 @@ HairFrame hair_frame(HairPoint hp) {
 // sums acc = (sum q L V T, sum q): a gather split over dispatches (kGatherRaysPerDispatch) adds
 // in the order one loop would, so the result is the same to the bit. Value: acc.rgb / acc.a.
 void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first, uint count,
-                 inout vec4 acc, inout uint traced, inout uint skipped, inout uint culled) {
+                 inout vec4 acc, inout GatherCounts counts) {
     uint end = min(rays, first + count);
     if (first >= end) return;
     HairFrame f = hair_frame(hp);
@@ -130,8 +151,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
                                            : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
             sum_q += q;
             if (q > 0.0)
-                sum += q * hair_incident(hp, column, origin, frame_to_world(f, d), cull, traced,
-                                         skipped, culled);
+                sum += q * hair_incident(hp, column, origin, frame_to_world(f, d), cull, counts);
             ++i;
         }
     } else {
@@ -144,8 +164,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
             sum_q += ls.weight;
             if (ls.weight > 0.0)
-                sum += ls.weight * hair_incident(hp, column, origin, frame_to_world(f, ls.dir), cull,
-                                                 traced, skipped, culled);
+                sum += ls.weight * hair_incident(hp, column, origin, frame_to_world(f, ls.dir), cull, counts);
             ++i;
         }
     }
@@ -153,16 +172,15 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
 }
 
 void gather_diffuse(HairPoint hp, uint rays, uint first, uint count, inout vec4 acc,
-                    inout uint traced, inout uint skipped, inout uint culled) {
-    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, traced, skipped,
-                culled);
+                    inout GatherCounts counts) {
+    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, counts);
 }
 
 // to_eye: unit direction from the point to the camera (world).
 void gather_specular(HairPoint hp, vec3 to_eye, uint rays, uint first, uint count, inout vec4 acc,
-                     inout uint traced, inout uint skipped, inout uint culled) {
+                     inout GatherCounts counts) {
     gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, first, count, acc,
-                traced, skipped, culled);
+                counts);
 }
 
 #endif

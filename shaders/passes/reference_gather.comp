@@ -35,17 +35,18 @@ void main() {
     vec4 hit;
     if (!hair_sample_hit(primitive, sample_position(pixel, k), hit)) return;
     HairPoint hp = hair_point_at(texelFetch(point_strand, int(primitive)).x, primitive, hit.x);
-    uint traced = 0u, skipped = 0u, culled = 0u;
+    GatherCounts counts = gather_counts_none();
     uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
     vec4 acc = first_ray == 0u ? vec4(0.0) : reference_values[pair];
     if (!specular)
-        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, traced, skipped, culled);
+        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, counts);
     else if (HAS_SPECULAR)
         gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
-                        acc, traced, skipped, culled);
+                        acc, counts);
     reference_values[pair] = acc;
-    FG_COUNT(counters.gather_rays, traced);
-    FG_COUNT(counters.skipped_rays, skipped);
-    FG_COUNT(counters.culled_rays, culled);
+    FG_COUNT(counters.gather_rays, counts.traced);
+    FG_COUNT(counters.skipped_rays, counts.skipped);
+    FG_COUNT(counters.culled_rays, counts.culled);
+    FG_COUNT(counters.proved_rays, counts.proved);
     FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

@@ -85,6 +85,9 @@ FG_CONST uint kSpecCount = 13;
 
 // Everything the passes read that a frame fixes: camera, material, counts. Uniform buffer,
 // scalar layout; vec3 + scalar pairs keep it naturally packed.
+// At most this many balls inside closed skins (FrameUniforms::skin_balls): the largest are kept.
+FG_CONST uint kMaxSkinBalls = 4;
+
 struct FrameUniforms {
     vec3 eye;
     float tan_half_fov;     // tan(vertical fov / 2)
@@ -129,9 +132,12 @@ struct FrameUniforms {
     vec3 grid_origin;
     float grid_inv_voxel;
     uvec3 grid_voxels;
-    uint pad_grid;
+    // Balls inside closed skins (host/bvh/interior_ball.h, lib/skin_interior.glsl): a gather ray
+    // that enters one is blocked by the skin without a traversal. xyz centre, w radius.
+    uint skin_ball_count;
+    vec4 skin_balls[kMaxSkinBalls];
 };
-FG_CHECK_SIZE(FrameUniforms, 288);
+FG_CHECK_SIZE(FrameUniforms, 352);
 FG_CHECK_OFFSET(FrameUniforms, environment, 160);
 FG_CHECK_OFFSET(FrameUniforms, kd, 80);
 
@@ -178,8 +184,10 @@ struct RenderCounters {
     uint64_t truncated_invocations;  // invocations whose loops the device cut short: must be 0
     uint64_t culled_rays;       // gather rays whose skin test the culling masks proved a miss
                                 // (ray_cull_layout.h): not traced through the skin BVH
+    uint64_t proved_rays;       // gather rays a ball inside the skin proved blocked
+                                // (lib/skin_interior.glsl): not traced either
 };
-FG_CHECK_SIZE(RenderCounters, 80);
+FG_CHECK_SIZE(RenderCounters, 88);
 
 // Rays per lobe that one gather invocation traces in one dispatch; more rays take more
 // dispatches, each adding its share to the entry's running sums. Why: lavapipe (gallivm) has a

@@ -51,8 +51,8 @@ TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
         const gpu::RenderCounters& c = f.stats.counters;
         const uint64_t lobes = cache ? c.diffuse_gathered + c.specular_gathered : 2 * c.hair_samples;
         ASSERT_GT(lobes, 1000u);
-        const uint64_t expected = lobes * 1024, got = c.gather_rays + c.skipped_rays + c.culled_rays;
-        // Every ray is traced, skipped (too opaque) or culled (proved to miss the skin) unless its lobe weight is exactly 0: a
+        const uint64_t expected = lobes * 1024, got = c.gather_rays + c.skipped_rays + c.culled_rays + c.proved_rays;
+        // Every ray is traced, skipped (too opaque), culled (proved to miss the skin) or proved to hit it unless its lobe weight is exactly 0: a
         // sample on the lobe's edge, a few in ten million. In one dispatch, 1024 rays per lobe
         // ran out of the budget: 61-71% of the rays were traced and the rest silently dropped.
         EXPECT_LE(got, expected);
