@@ -110,6 +110,9 @@ furgather_embed_shaders(furgather_bench_bvh TEST)
 # Strand points under their skin, fit_to_skin off and on (docs/benchmarks.md).
 add_executable(furgather_bench_skin_fit bench/bench_skin_fit.cpp)
 target_link_libraries(furgather_bench_skin_fit PRIVATE furgather_core furgather_warnings)
+# The default furball's auto layer on the host: bake, hair BVH, calibration (docs/benchmarks.md).
+add_executable(furgather_bench_auto_layer bench/bench_auto_layer.cpp)
+target_link_libraries(furgather_bench_auto_layer PRIVATE furgather_core furgather_warnings)
 # The bar to measure against, only where Debian's libembree-dev is installed.
 find_package(embree 3 QUIET)
 if(embree_FOUND)

@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <thread>
 
@@ -19,22 +21,6 @@ namespace {
 
 constexpr uint32_t kSide = gpu::kLayerBrickSide, kBrickVoxels = kSide * kSide * kSide;
 
-
-// Calls f(point, weight l d, unit tangent) for points at most `spacing` apart along every
-// segment of `strand`, each carrying its share of the segment's length times mean diameter.
-template <class F> void splat_strand(const HairArrays& hair, std::size_t strand, float spacing, F&& f) {
-    const uint32_t first = hair.strands[strand].x, count = hair.strands[strand].y;
-    for (uint32_t i = first; i + 1 < first + count; ++i) {
-        const glm::vec3 a(hair.points[i]), b(hair.points[i + 1]);
-        const float l = glm::length(b - a);
-        const float ld = l * (hair.points[i].w + hair.points[i + 1].w);
-        if (!(l > 0.0f) || !(ld > 0.0f) || !std::isfinite(ld) || !finite(a) || !finite(b)) continue;
-        const glm::vec3 t = (b - a) / l;
-        const uint32_t pieces = std::max(1u, uint32_t(std::ceil(std::min(l / spacing, 1e6f))));
-        for (uint32_t k = 0; k < pieces; ++k)
-            f(glm::mix(a, b, (float(k) + 0.5f) / float(pieces)), ld / float(pieces), t);
-    }
-}
 
 struct Box {
     glm::vec3 lo{std::numeric_limits<float>::infinity()}, hi{-std::numeric_limits<float>::infinity()};
@@ -87,22 +73,43 @@ Layout layout_for(const Box& box, float voxel) {
     return {box.lo - glm::vec3(voxel), voxel, bricks * kSide};
 }
 
-// The splats of every strand into the bricks of rows [z0, z1) of g (z in bricks), in strand
-// order: f(voxel, weight, l d, tangent). Each voxel's splats come in the same order however
-// the rows are split, so a split over threads gives the same sums to the bit. strand_z: each
-// strand's points' z range (scene units), to pass over the strands that cannot reach the rows.
-template <class F>
+// The splats of every strand into the voxels of brick rows [z0, z1) of g (z in bricks), in
+// strand order: f(voxel, weight, l d, the segment's seven parts of L and S per unit l d). Points
+// at most v / 4 apart along every segment, each carrying its share of the segment's length times
+// mean diameter, splatted trilinearly. Each voxel's splats come in the same order however the
+// rows are split, so a split over threads gives the same sums to the bit. strand_z: each strand's
+// points' z range (scene units), to pass over the strands (and segments) that cannot reach the
+// rows. stop(): checked per strand, true to give up.
+template <class F, class Stop>
 void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, uint32_t z0,
-                uint32_t z1, F&& f) {
-    const float lo = float(z0 * kSide), hi = float(z1 * kSide);
+                uint32_t z1, F&& f, Stop&& stop) {
+    const float lo = float(z0 * kSide), hi = float(z1 * kSide), spacing = 0.25f * g.voxel;
+    auto misses = [&](float za, float zb) { // in voxels; a splat reaches half a voxel past its point
+        return std::max(za, zb) < lo - 1.0f || std::min(za, zb) >= hi + 1.0f;
+    };
     for (std::size_t s = 0; s < hair.strand_count(); ++s) {
         const glm::vec2 z = (strand_z[s] - g.origin.z) / g.voxel;
-        if (z.y < lo - 1.0f || z.x >= hi + 1.0f) continue; // splats reach a voxel
-        splat_strand(hair, s, 0.25f * g.voxel, [&](const glm::vec3& p, float ld, const glm::vec3& t) {
-            trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
-                if (g.inside(c) && float(c.z) >= lo && float(c.z) < hi) f(c, w, ld, t);
-            });
-        });
+        if (z.y < lo - 1.0f || z.x >= hi + 1.0f) continue;
+        if (stop()) return;
+        const uint32_t first = hair.strands[s].x, count = hair.strands[s].y;
+        for (uint32_t i = first; i + 1 < first + count; ++i) {
+            const glm::vec3 a(hair.points[i]), b(hair.points[i + 1]);
+            if (misses((a.z - g.origin.z) / g.voxel, (b.z - g.origin.z) / g.voxel)) continue;
+            const float l = glm::length(b - a);
+            const float ld = l * (hair.points[i].w + hair.points[i + 1].w);
+            if (!(l > 0.0f) || !(ld > 0.0f) || !std::isfinite(ld) || !finite(a) || !finite(b)) continue;
+            const glm::vec3 t = (b - a) / l;
+            const float parts[8] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
+                                    -t.x * t.y, -t.x * t.z, -t.y * t.z, 0.0f};
+            const uint32_t pieces = std::max(1u, uint32_t(std::ceil(std::min(l / spacing, 1e6f))));
+            const float piece_ld = ld / float(pieces);
+            for (uint32_t k = 0; k < pieces; ++k) {
+                const glm::vec3 p = glm::mix(a, b, (float(k) + 0.5f) / float(pieces));
+                trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
+                    if (g.inside(c) && float(c.z) >= lo && float(c.z) < hi) f(c, w, piece_ld, parts);
+                });
+            }
+        }
     }
 }
 
@@ -118,30 +125,81 @@ std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair) {
     return z;
 }
 
-// The brick rows split into `parts` runs, body(part, first row, end row) on threads.
-template <class F> void for_row_parts(const Layout& g, unsigned threads, F&& body) {
-    const uint32_t rows = g.bricks().z;
-    const unsigned parts = std::max(1u, std::min<unsigned>(threads, rows));
-    parallel_for(parts, [&](std::size_t p) {
-        body(p, uint32_t(std::size_t(rows) * p / parts), uint32_t(std::size_t(rows) * (p + 1) / parts));
-    }, parts, 1);
+// Rows [first, end) of the brick rows' p-th of `parts` runs.
+glm::uvec2 run_rows(const Layout& g, unsigned parts, std::size_t p) {
+    const std::size_t rows = g.bricks().z;
+    return {uint32_t(rows * p / parts), uint32_t(rows * (p + 1) / parts)};
 }
 
+// More runs than threads, so a thread the shared machine slows leaves its next run to the others.
+unsigned run_count(const Layout& g, unsigned threads) { (void)threads; return g.bricks().z; }
+
+// body(run, first row, end row) for every run of brick rows, on threads.
+template <class F> void for_row_runs(const Layout& g, unsigned threads, F&& body) {
+    const unsigned parts = run_count(g, threads);
+    parallel_for(parts, [&](std::size_t p) {
+        const glm::uvec2 rows = run_rows(g, parts, p);
+        body(p, rows.x, rows.y);
+    }, threads, 1);
+}
+
+// How many bricks a splat reaches (used: per brick, 1 where one does).
 std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z,
                         unsigned threads, std::vector<uint8_t>& used) {
     const glm::uvec3 n = g.bricks();
     used.assign(std::size_t(n.x) * n.y * n.z, 0);
-    std::vector<std::size_t> kept(std::max(1u, threads), 0);
-    for_row_parts(g, threads, [&](std::size_t part, uint32_t z0, uint32_t z1) {
-        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float, float, const glm::vec3&) {
+    std::vector<std::size_t> kept(run_count(g, threads), 0);
+    for_row_runs(g, threads, [&](std::size_t run, uint32_t z0, uint32_t z1) {
+        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float, float, const float*) {
             uint8_t& u = used[g.brick_of(c)];
-            kept[part] += u ? 0 : 1;
+            kept[run] += u ? 0 : 1;
             u = 1;
-        });
+        }, [] { return false; });
     });
     std::size_t total = 0;
     for (std::size_t k : kept) total += k;
     return total;
+}
+
+// L and S's six parts per voxel of one brick, and a zero: eight floats, so a voxel's sums are
+// loaded and stored as two whole vectors (with seven the compiler mixed widths, and a load that
+// spans two smaller stores waits for both: the bake measured ~10% slower).
+using VoxelSums = std::array<float, 8>;
+using BrickSums = std::array<VoxelSums, kBrickVoxels>;
+
+// Every brick a splat reaches with its sums, in one pass: per run of rows its bricks in the
+// order the splats first reach them (slot: per brick, 0 or 1 + its place in its run's), each
+// voxel's sum in the strands' order (the same bits on any number of threads and runs). Gives
+// up (false) once more than max_bricks are kept.
+bool sum_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, unsigned threads,
+                std::size_t max_bricks, std::vector<uint32_t>& slot, std::vector<std::deque<BrickSums>>& runs) {
+    const glm::uvec3 n = g.bricks();
+    slot.assign(std::size_t(n.x) * n.y * n.z, 0u);
+    runs.assign(run_count(g, threads), {});
+    std::atomic<std::size_t> kept{0};
+    std::atomic<bool> over{false};
+    for_row_runs(g, threads, [&](std::size_t r, uint32_t z0, uint32_t z1) {
+        std::deque<BrickSums>& run = runs[r];
+        std::size_t last = std::numeric_limits<std::size_t>::max(); // a splat's corners share bricks
+        BrickSums* sums = nullptr;
+        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float w, float ld, const float* parts) {
+            const std::size_t brick = g.brick_of(c);
+            if (brick != last) {
+                uint32_t& place = slot[brick]; // the run's own rows: no other thread's
+                if (place == 0) {
+                    run.emplace_back(); // zeros
+                    place = uint32_t(run.size());
+                    if (kept.fetch_add(1, std::memory_order_relaxed) + 1 > max_bricks)
+                        over.store(true, std::memory_order_relaxed);
+                }
+                last = brick;
+                sums = &run[place - 1];
+            }
+            VoxelSums& e = (*sums)[g.in_brick(c)];
+            for (int k = 0; k < 8; ++k) e[k] += w * ld * parts[k];
+        }, [&] { return over.load(std::memory_order_relaxed); });
+    });
+    return !over.load();
 }
 
 uint32_t pack(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
@@ -149,7 +207,7 @@ uint32_t pack(float a, float b) { return glm::packHalf2x16(glm::vec2(a, b)); }
 } // namespace
 
 OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness,
-                                  unsigned threads) {
+                                  unsigned threads, std::size_t max_bricks) {
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     const auto start = std::chrono::steady_clock::now();
     OcclusionGrid out;
@@ -164,38 +222,44 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     voxel = std::max(voxel, longest / float(gpu::kLayerMaxVoxelsPerAxis));
     // A box too large for floats (or a degenerate thickness): no grid, the layer is clear.
     if (!(voxel > 0.0f) || !std::isfinite(voxel) || !std::isfinite(longest)) return out;
-    std::vector<uint8_t> used;
     const std::vector<glm::vec2> strand_z = strand_z_ranges(hair);
     Layout g = layout_for(box, voxel);
-    while (kept_bricks(hair, g, strand_z, threads, used) > gpu::kLayerMaxBricks) g = layout_for(box, g.voxel * 1.25f);
+    std::vector<uint32_t> slot;
+    std::vector<std::deque<BrickSums>> runs;
+    if (!sum_bricks(hair, g, strand_z, threads, max_bricks, slot, runs)) {
+        // Over the cap: the voxel grows, and the layouts tried are only counted (cheaper than summed).
+        runs.clear();
+        std::vector<uint8_t> used;
+        do g = layout_for(box, g.voxel * 1.25f);
+        while (kept_bricks(hair, g, strand_z, threads, used) > max_bricks);
+        sum_bricks(hair, g, strand_z, threads, max_bricks, slot, runs);
+    }
 
     out.origin = g.origin;
     out.voxel = g.voxel;
     out.voxels = g.voxels;
-    out.brick_index.assign(used.size(), 0u);
+    out.brick_index.assign(slot.size(), 0u);
     uint32_t next = 0;
-    for (std::size_t b = 0; b < used.size(); ++b)
-        if (used[b]) out.brick_index[b] = ++next;
-    // L and S's six parts per voxel, summed in the strands' order (the same bits every run, on
-    // any number of threads: each takes whole brick rows).
-    std::vector<std::array<float, 7>> sums(std::size_t(next) * kBrickVoxels, std::array<float, 7>{});
-    for_row_parts(g, threads, [&](std::size_t, uint32_t z0, uint32_t z1) {
-        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float w, float ld, const glm::vec3& t) {
-            const float s[7] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
-                                -t.x * t.y, -t.x * t.z, -t.y * t.z};
-            const uint32_t b = out.brick_index[g.brick_of(c)];
-            std::array<float, 7>& e = sums[std::size_t(b - 1) * kBrickVoxels + g.in_brick(c)];
-            for (int k = 0; k < 7; ++k) e[k] += w * ld * s[k];
-        });
-    });
-    const double inv_v4 = 1.0 / std::pow(double(g.voxel), 4.0);
-    out.texels.resize(sums.size());
-    for (std::size_t i = 0; i < sums.size(); ++i) {
-        const std::array<float, 7>& e = sums[i];
-        const double m = double(e[0]) * inv_v4; // M = L S / v^4
-        auto c = [&](int k) { return float(m * double(e[std::size_t(k)])); };
-        out.texels[i] = glm::uvec4(pack(c(1), c(2)), pack(c(3), c(4)), pack(c(5), c(6)), 0u);
+    for (std::size_t b = 0; b < slot.size(); ++b)
+        if (slot[b]) out.brick_index[b] = ++next;
+    // Each kept brick's sums, found in the run of its row (a run's rows: a range of bricks).
+    std::vector<const BrickSums*> sums(next);
+    const std::size_t per_row = std::size_t(g.bricks().x) * g.bricks().y;
+    for (std::size_t run = 0; run < runs.size(); ++run) {
+        const glm::uvec2 rows = run_rows(g, unsigned(runs.size()), run);
+        for (std::size_t b = rows.x * per_row; b < rows.y * per_row; ++b)
+            if (slot[b]) sums[out.brick_index[b] - 1] = &runs[run][slot[b] - 1];
     }
+    const double inv_v4 = 1.0 / std::pow(double(g.voxel), 4.0);
+    out.texels.resize(std::size_t(next) * kBrickVoxels);
+    parallel_for(next, [&](std::size_t b) {
+        for (uint32_t v = 0; v < kBrickVoxels; ++v) {
+            const VoxelSums& e = (*sums[b])[v];
+            const double m = double(e[0]) * inv_v4; // M = L S / v^4
+            auto c = [&](int k) { return float(m * double(e[std::size_t(k)])); };
+            out.texels[b * kBrickVoxels + v] = glm::uvec4(pack(c(1), c(2)), pack(c(3), c(4)), pack(c(5), c(6)), 0u);
+        }
+    }, threads, 64);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
 }

@@ -14,9 +14,11 @@
 // the ray's start, one voxel and then growing by kLayerGridGrowth, each sampled at its centre
 // (nearest voxel), until the grid's box ends (lib/layer_grid.glsl; the C++ twin below).
 #include "render/render_input.h"
+#include "render_layout.h"
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -40,8 +42,9 @@ struct OcclusionGrid {
 // v = R / 4 (R: the column bake's neighbourhood radius) within [H / 24, H / 8] (H: the layer's
 // thickness), grown until the kept bricks fit kLayerMaxBricks. No strands: an empty grid.
 // threads: 0 for one per hardware thread; the grid is the same to the bit on any number.
+// max_bricks: the cap (tests try a smaller one).
 OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness,
-                                  unsigned threads = 0);
+                                  unsigned threads = 0, std::size_t max_bricks = gpu::kLayerMaxBricks);
 
 // The optical depth sum sqrt(w^T M w) over the march from `start` (scene units along unit w),
 // in voxel lengths; stops early once it passes `stop`. The GLSL's twin, in float.

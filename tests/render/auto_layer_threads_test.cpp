@@ -9,12 +9,18 @@
 #include "render/occlusion_density.h"
 #include "render/occlusion_grid.h"
 #include "render/scene_upload.h"
+#include "render_layout.h"
 #include "scene/mesh.h"
 
+#include <glm/gtc/packing.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -72,6 +78,71 @@ template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>&
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
+
+// The grid from its definition (occlusion_grid.h), serially and without the bake's single pass
+// or runs of rows: every strand's splats in order into a map of voxels, the voxel grown by 1.25
+// until the bricks the splats reach fit max_bricks.
+render::OcclusionGrid reference_grid(const render::HairArrays& hair, const scene::Mesh& skin, float thickness,
+                                     std::size_t max_bricks) {
+    constexpr uint32_t kSide = gpu::kLayerBrickSide;
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (const glm::vec4& p : hair.points) lo = glm::min(lo, glm::vec3(p)), hi = glm::max(hi, glm::vec3(p));
+    const double r = render::layer_neighbourhood_radius(hair, &skin), h = thickness;
+    const float longest = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    float voxel = std::max(float(std::clamp(0.25 * r, h / 24.0, h / 8.0)), longest / float(gpu::kLayerMaxVoxelsPerAxis));
+    for (;; voxel *= 1.25f) {
+        render::OcclusionGrid g;
+        g.origin = lo - glm::vec3(voxel);
+        g.voxel = voxel;
+        const glm::uvec3 bricks(glm::max(glm::ceil(((hi - lo) / voxel + 2.0f) / float(kSide)), glm::vec3(1.0f)));
+        g.voxels = bricks * kSide;
+        std::map<std::size_t, std::array<float, 7>> sums; // by brick, then voxel in the brick (x fastest)
+        for (std::size_t s = 0; s < hair.strand_count(); ++s)
+            for (uint32_t i = hair.strands[s].x; i + 1 < hair.strands[s].x + hair.strands[s].y; ++i) {
+                const glm::vec3 a(hair.points[i]), b(hair.points[i + 1]);
+                const float l = glm::length(b - a), ld = l * (hair.points[i].w + hair.points[i + 1].w);
+                const glm::vec3 t = (b - a) / l;
+                const float parts[7] = {1.0f, 1.0f - t.x * t.x, 1.0f - t.y * t.y, 1.0f - t.z * t.z,
+                                        -t.x * t.y, -t.x * t.z, -t.y * t.z};
+                const uint32_t pieces = std::max(1u, uint32_t(std::ceil(l / (0.25f * voxel))));
+                for (uint32_t k = 0; k < pieces; ++k) {
+                    const glm::vec3 c = (glm::mix(a, b, (float(k) + 0.5f) / float(pieces)) - g.origin) / voxel - 0.5f;
+                    const glm::ivec3 i0(glm::floor(c));
+                    const glm::vec3 f = c - glm::vec3(i0);
+                    for (int dz = 0; dz < 2; ++dz)
+                        for (int dy = 0; dy < 2; ++dy)
+                            for (int dx = 0; dx < 2; ++dx) {
+                                const glm::ivec3 v = i0 + glm::ivec3(dx, dy, dz);
+                                if (glm::any(glm::lessThan(v, glm::ivec3(0))) ||
+                                    glm::any(glm::greaterThanEqual(glm::uvec3(v), g.voxels)))
+                                    continue;
+                                const float w = (dx ? f.x : 1.0f - f.x) * (dy ? f.y : 1.0f - f.y) * (dz ? f.z : 1.0f - f.z);
+                                const glm::uvec3 bv = glm::uvec3(v) / kSide, in = glm::uvec3(v) % kSide;
+                                const std::size_t key = ((std::size_t(bv.z) * bricks.y + bv.y) * bricks.x + bv.x) * 64 +
+                                                        (in.z * kSide + in.y) * kSide + in.x;
+                                std::array<float, 7>& e = sums[key];
+                                for (int q = 0; q < 7; ++q) e[q] += w * (ld / float(pieces)) * parts[q];
+                            }
+                }
+            }
+        g.brick_index.assign(std::size_t(bricks.x) * bricks.y * bricks.z, 0u);
+        uint32_t kept = 0;
+        for (const auto& [key, e] : sums)
+            if (g.brick_index[key / 64] == 0) g.brick_index[key / 64] = ++kept;
+        if (kept > max_bricks) continue;
+        g.texels.assign(std::size_t(kept) * 64, glm::uvec4(0u));
+        const double inv_v4 = 1.0 / std::pow(double(voxel), 4.0);
+        for (const auto& [key, e] : sums) {
+            const double m = double(e[0]) * inv_v4;
+            auto c = [&](int q) { return float(m * double(e[std::size_t(q)])); };
+            auto pack = [](float x, float y) { return glm::packHalf2x16(glm::vec2(x, y)); };
+            g.texels[std::size_t(g.brick_index[key / 64] - 1) * 64 + key % 64] =
+                glm::uvec4(pack(c(1), c(2)), pack(c(3), c(4)), pack(c(5), c(6)), 0u);
+        }
+        return g;
+    }
+}
+
 TEST(AutoLayerThreads, BakeAndCalibrationAreTheSameOnOneThreadAsOnSeveral) {
     const render::HairArrays hair = make_hair(6000, 7);
     const scene::Mesh skin = make_skin();
@@ -116,6 +187,32 @@ TEST(AutoLayerThreads, BakeAndCalibrationAreTheSameOnOneThreadAsOnSeveral) {
     EXPECT_EQ(g1.rays, g3.rays);
     EXPECT_TRUE(same_bits(g1.omega, g3.omega));
     EXPECT_FALSE(same_bits(g1.omega, c1.omega)); // the grid's depths, not the column's
+}
+
+// The grid's single pass over runs of rows (and its counting passes where the voxel has to grow)
+// gives the definition's grid to the bit, on any number of threads.
+TEST(AutoLayerThreads, GridBakeIsItsDefinitionToTheBit) {
+    static_assert(gpu::kLayerBrickSide * gpu::kLayerBrickSide * gpu::kLayerBrickSide == 64);
+    const render::HairArrays hair = make_hair(3000, 11);
+    const scene::Mesh skin = make_skin();
+    const render::OcclusionGrid fine = reference_grid(hair, skin, 0.4f, gpu::kLayerMaxBricks);
+    const std::size_t fine_bricks = fine.texels.size() / 64;
+    ASSERT_GT(fine_bricks, 16u);
+    // Half the bricks as the cap: the voxel grows at least once.
+    const render::OcclusionGrid coarse = reference_grid(hair, skin, 0.4f, fine_bricks / 2);
+    ASSERT_GT(coarse.voxel, fine.voxel);
+    for (unsigned threads : {1u, 3u}) {
+        SCOPED_TRACE(threads);
+        for (const render::OcclusionGrid* want : {&fine, &coarse}) {
+            const std::size_t cap = want == &fine ? std::size_t(gpu::kLayerMaxBricks) : fine_bricks / 2;
+            const render::OcclusionGrid got = render::bake_occlusion_grid(hair, &skin, 0.4f, threads, cap);
+            EXPECT_EQ(got.voxel, want->voxel);
+            EXPECT_EQ(got.origin, want->origin);
+            EXPECT_EQ(got.voxels, want->voxels);
+            EXPECT_TRUE(same_bits(got.brick_index, want->brick_index));
+            EXPECT_TRUE(same_bits(got.texels, want->texels));
+        }
+    }
 }
 
 } // namespace
