@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <future>
 #include <limits>
 
 namespace fg::render {
@@ -117,6 +118,13 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     if (layer_calibrations_.count({grid, near_height})) return;
     const auto t0 = std::chrono::steady_clock::now();
     const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
+    // The host hair BVH (the calibration traces it) is built beside the bake: neither reads the
+    // other, and the build's serial top levels leave a core to the bake's threads.
+    std::future<double> hair_bvh_ms = std::async(std::launch::async, [this] {
+        const auto t_bvh = std::chrono::steady_clock::now();
+        host_hair_bvh(); // builds hair_groom_ too
+        return ms_since(t_bvh);
+    });
     if (grid && !layer_grid_) {
         layer_grid_ = std::make_unique<OcclusionGrid>(bake_occlusion_grid(*hair_, skin, layer_thickness));
         const OcclusionGrid& g = *layer_grid_;
@@ -136,9 +144,8 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
             skin_layer_ = vk::TexelBuffer::create(ctx_, std::span<const glm::vec4>(d.skin_texels),
                                                   gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
     }
-    const auto t_bvh = std::chrono::steady_clock::now();
-    const bvh::Bvh& hair_bvh = host_hair_bvh(); // builds hair_groom_ too
-    const double bvh_ms = ms_since(t_bvh);
+    const double bvh_ms = hair_bvh_ms.get();
+    const bvh::Bvh& hair_bvh = *hair_host_bvh_;
     CalibrationOptions options;
     options.near_height = near_height;
     options.near_distance = near_distance;

@@ -131,12 +131,14 @@ glm::uvec2 run_rows(const Layout& g, unsigned parts, std::size_t p) {
     return {uint32_t(rows * p / parts), uint32_t(rows * (p + 1) / parts)};
 }
 
-// More runs than threads, so a thread the shared machine slows leaves its next run to the others.
-unsigned run_count(const Layout& g, unsigned threads) { (void)threads; return g.bricks().z; }
+// One run per brick row: a run's sums stay in the caches (a 136^3 furball grid's 15k bricks
+// are 27 MiB; a row is under 1 MiB), and a thread the shared machine slows leaves the rows
+// after its run to the others.
+unsigned run_count(const Layout& g) { return g.bricks().z; }
 
 // body(run, first row, end row) for every run of brick rows, on threads.
 template <class F> void for_row_runs(const Layout& g, unsigned threads, F&& body) {
-    const unsigned parts = run_count(g, threads);
+    const unsigned parts = run_count(g);
     parallel_for(parts, [&](std::size_t p) {
         const glm::uvec2 rows = run_rows(g, parts, p);
         body(p, rows.x, rows.y);
@@ -148,7 +150,7 @@ std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vect
                         unsigned threads, std::vector<uint8_t>& used) {
     const glm::uvec3 n = g.bricks();
     used.assign(std::size_t(n.x) * n.y * n.z, 0);
-    std::vector<std::size_t> kept(run_count(g, threads), 0);
+    std::vector<std::size_t> kept(run_count(g), 0);
     for_row_runs(g, threads, [&](std::size_t run, uint32_t z0, uint32_t z1) {
         splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float, float, const float*) {
             uint8_t& u = used[g.brick_of(c)];
@@ -175,7 +177,7 @@ bool sum_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::
                 std::size_t max_bricks, std::vector<uint32_t>& slot, std::vector<std::deque<BrickSums>>& runs) {
     const glm::uvec3 n = g.bricks();
     slot.assign(std::size_t(n.x) * n.y * n.z, 0u);
-    runs.assign(run_count(g, threads), {});
+    runs.assign(run_count(g), {});
     std::atomic<std::size_t> kept{0};
     std::atomic<bool> over{false};
     for_row_runs(g, threads, [&](std::size_t r, uint32_t z0, uint32_t z1) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <optional>
 
 namespace fg::render {
@@ -87,37 +88,44 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
     layer_grid_ = spec_[gpu::kSpecDensityAuto] && occlusion_.layer_grid;
     spec_[gpu::kSpecLayerGrid] = as_bool(layer_grid_);
 
+    // Culling tests gather rays against the skin: only where they trace it.
+    const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && has_hair_ && has_skin_;
+    spec_[gpu::kSpecRayCull] = as_bool(cull);
+
+    // The specialization is complete: the passes' pipelines (a shader compile each on lavapipe,
+    // on one thread) are built on a thread of their own while this one builds the scene's tables,
+    // whose serial parts leave a core free. Only that thread uses the pipeline library meanwhile;
+    // the tables' uploads use the queue, the pipelines do not.
+    std::future<double> passes = std::async(std::launch::async, [this, &quality] {
+        const auto t_pipelines = std::chrono::steady_clock::now();
+        visibility_ = std::make_unique<VisibilityPass>(gpu_->pipelines(), spec_, has_skin_, has_hair_);
+        if (has_hair_ && quality.use_cache) {
+            request_ = std::make_unique<RequestPass>(gpu_->pipelines(), spec_);
+            compact_ = std::make_unique<CompactPass>(gpu_->pipelines());
+            gather_ = std::make_unique<GatherPass>(gpu_->pipelines(), spec_);
+        }
+        if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(gpu_->pipelines(), spec_);
+        if (has_skin_) {
+            skin_list_ = std::make_unique<SkinListPass>(gpu_->pipelines());
+            skin_shade_ = std::make_unique<SkinShadePass>(gpu_->pipelines(), spec_);
+        }
+        resolve_ = std::make_unique<ResolvePass>(gpu_->pipelines(), spec_);
+        return ms_since(t_pipelines);
+    });
     const GpuSceneTimes before = gpu_->times();
     if (raytraced_ || near_field_) gpu_->ensure_hair_bvh();
     if (spec_[gpu::kSpecDensityAuto]) {
         const float near = near_field_ ? occlusion_.near_distance : 0.0f;
         gpu_->ensure_auto_layer(near, near * occlusion_.layer_thickness, layer_grid_, occlusion_.layer_thickness);
     }
-    // Culling tests gather rays against the skin: only where they trace it.
-    const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && has_hair_ &&
-                      gpu_->ensure_ray_cull();
-    spec_[gpu::kSpecRayCull] = as_bool(cull);
+    if (cull) gpu_->ensure_ray_cull();
     gpu_->bind(table_, raytraced_ || near_field_, spec_[gpu::kSpecDensityAuto] != 0, cull,
                near_field_ ? occlusion_.near_distance : 0.0f, layer_grid_);
     const GpuSceneTimes& after = gpu_->times();
     setup_.hair_bvh_ms = after.hair_bvh_ms - before.hair_bvh_ms;
     setup_.auto_layer_ms = after.auto_layer_ms - before.auto_layer_ms;
     setup_.cull_masks_ms = after.ray_cull_ms - before.ray_cull_ms;
-
-    const auto t_pipelines = std::chrono::steady_clock::now();
-    visibility_ = std::make_unique<VisibilityPass>(gpu_->pipelines(), spec_, has_skin_, has_hair_);
-    if (has_hair_ && quality.use_cache) {
-        request_ = std::make_unique<RequestPass>(gpu_->pipelines(), spec_);
-        compact_ = std::make_unique<CompactPass>(gpu_->pipelines());
-        gather_ = std::make_unique<GatherPass>(gpu_->pipelines(), spec_);
-    }
-    if (!quality.use_cache) reference_ = std::make_unique<ReferencePass>(gpu_->pipelines(), spec_);
-    if (has_skin_) {
-        skin_list_ = std::make_unique<SkinListPass>(gpu_->pipelines());
-        skin_shade_ = std::make_unique<SkinShadePass>(gpu_->pipelines(), spec_);
-    }
-    resolve_ = std::make_unique<ResolvePass>(gpu_->pipelines(), spec_);
-    setup_.pipelines_ms = ms_since(t_pipelines);
+    setup_.pipelines_ms = passes.get(); // (an exception of that thread's rethrown here)
     setup_.total_ms = ms_since(t_start);
 }
 

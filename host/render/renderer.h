@@ -42,7 +42,8 @@ struct SetupStats {
     double cull_masks_ms = 0.0; // the gather rays' skin culling masks (ray_cull.h)
     double hair_bvh_ms = 0.0;   // ray-traced occlusion only
     double auto_layer_ms = 0.0; // density "auto": the layer's tables and calibration
-    double pipelines_ms = 0.0;  // the passes' pipelines (shader compiles on lavapipe)
+    double pipelines_ms = 0.0;  // the passes' pipelines (shader compiles on lavapipe), on a thread
+                                // of their own beside the tables above (so not part of their sum)
     double total_ms = 0.0;      // the whole constructor
 };
 
