@@ -34,16 +34,21 @@ Box hair_box(const HairArrays& hair) {
     return b;
 }
 
-// The 8 voxels a trilinear splat at p (voxel units) touches, with their weights.
-template <class F> void trilinear(const glm::vec3& q, F&& f) {
+// A trilinear splat at q (voxel units): its low corner voxel i0 and q's place past it.
+struct Splat {
+    glm::ivec3 i0;
+    glm::vec3 fr;
+};
+Splat splat_at(const glm::vec3& q) {
     const glm::vec3 c = q - 0.5f;
     const glm::ivec3 i0 = glm::ivec3(glm::floor(c));
-    const glm::vec3 fr = c - glm::vec3(i0);
-    for (int dz = 0; dz < 2; ++dz)
-        for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx)
-                f(i0 + glm::ivec3(dx, dy, dz),
-                  (dx ? fr.x : 1.0f - fr.x) * (dy ? fr.y : 1.0f - fr.y) * (dz ? fr.z : 1.0f - fr.z));
+    return {i0, c - glm::vec3(i0)};
+}
+// Corner j = (dz * 2 + dy) * 2 + dx of the 8 voxels a splat touches, and its weight.
+glm::ivec3 corner(const Splat& s, int j) { return s.i0 + glm::ivec3(j & 1, (j >> 1) & 1, j >> 2); }
+float corner_weight(const Splat& s, int j) {
+    const int dx = j & 1, dy = (j >> 1) & 1, dz = j >> 2;
+    return (dx ? s.fr.x : 1.0f - s.fr.x) * (dy ? s.fr.y : 1.0f - s.fr.y) * (dz ? s.fr.z : 1.0f - s.fr.z);
 }
 
 // A grid's box and voxel addressing, for the bake and the march alike.
@@ -60,6 +65,10 @@ struct Layout {
         const glm::uvec3 b = glm::uvec3(c) / kSide, n = bricks();
         return (std::size_t(b.z) * n.y + b.y) * n.x + b.x;
     }
+    // Voxel c in the box, in brick rows [z0, z1).
+    bool in_rows(const glm::ivec3& c, uint32_t z0, uint32_t z1) const {
+        return inside(c) && float(c.z) >= float(z0 * kSide) && float(c.z) < float(z1 * kSide);
+    }
     uint32_t in_brick(const glm::ivec3& c) const {
         const glm::uvec3 l = glm::uvec3(c) % kSide;
         return (l.z * kSide + l.y) * kSide + l.x;
@@ -73,8 +82,9 @@ Layout layout_for(const Box& box, float voxel) {
     return {box.lo - glm::vec3(voxel), voxel, bricks * kSide};
 }
 
-// The splats of every strand into the voxels of brick rows [z0, z1) of g (z in bricks), in
-// strand order: f(voxel, weight, l d, the segment's seven parts of L and S per unit l d). Points
+// The splats of every strand that may reach brick rows [z0, z1) of g (z in bricks), in strand
+// order: f(splat, l d, the segment's seven parts of L and S per unit l d), the corners left to
+// f (in_rows). Points
 // at most v / 4 apart along every segment, each carrying its share of the segment's length times
 // mean diameter, splatted trilinearly. Each voxel's splats come in the same order however the
 // rows are split, so a split over threads gives the same sums to the bit. strand_z: each strand's
@@ -105,9 +115,7 @@ void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::
             const float piece_ld = ld / float(pieces);
             for (uint32_t k = 0; k < pieces; ++k) {
                 const glm::vec3 p = glm::mix(a, b, (float(k) + 0.5f) / float(pieces));
-                trilinear((p - g.origin) / g.voxel, [&](const glm::ivec3& c, float w) {
-                    if (g.inside(c) && float(c.z) >= lo && float(c.z) < hi) f(c, w, piece_ld, parts);
-                });
+                f(splat_at((p - g.origin) / g.voxel), piece_ld, parts);
             }
         }
     }
@@ -152,10 +160,14 @@ std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vect
     used.assign(std::size_t(n.x) * n.y * n.z, 0);
     std::vector<std::size_t> kept(run_count(g), 0);
     for_row_runs(g, threads, [&](std::size_t run, uint32_t z0, uint32_t z1) {
-        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float, float, const float*) {
-            uint8_t& u = used[g.brick_of(c)];
-            kept[run] += u ? 0 : 1;
-            u = 1;
+        splat_rows(hair, g, strand_z, z0, z1, [&](const Splat& sp, float, const float*) {
+            for (int j = 0; j < 8; ++j) {
+                const glm::ivec3 c = corner(sp, j);
+                if (!g.in_rows(c, z0, z1)) continue;
+                uint8_t& u = used[g.brick_of(c)];
+                kept[run] += u ? 0 : 1;
+                u = 1;
+            }
         }, [] { return false; });
     });
     std::size_t total = 0;
@@ -182,23 +194,32 @@ bool sum_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::
     std::atomic<bool> over{false};
     for_row_runs(g, threads, [&](std::size_t r, uint32_t z0, uint32_t z1) {
         std::deque<BrickSums>& run = runs[r];
-        std::size_t last = std::numeric_limits<std::size_t>::max(); // a splat's corners share bricks
-        BrickSums* sums = nullptr;
-        splat_rows(hair, g, strand_z, z0, z1, [&](const glm::ivec3& c, float w, float ld, const float* parts) {
-            const std::size_t brick = g.brick_of(c);
-            if (brick != last) {
-                uint32_t& place = slot[brick]; // the run's own rows: no other thread's
-                if (place == 0) {
-                    run.emplace_back(); // zeros
-                    place = uint32_t(run.size());
-                    if (kept.fetch_add(1, std::memory_order_relaxed) + 1 > max_bricks)
-                        over.store(true, std::memory_order_relaxed);
+        // Consecutive splats mostly share their corners (v / 4 apart): their sums' places are
+        // found again only when the low corner moves (null: outside the box or the run's rows).
+        glm::ivec3 last(std::numeric_limits<int>::min());
+        VoxelSums* at[8] = {};
+        splat_rows(hair, g, strand_z, z0, z1, [&](const Splat& sp, float ld, const float* parts) {
+            if (sp.i0 != last) {
+                last = sp.i0;
+                for (int j = 0; j < 8; ++j) {
+                    const glm::ivec3 c = corner(sp, j);
+                    at[j] = nullptr;
+                    if (!g.in_rows(c, z0, z1)) continue;
+                    uint32_t& place = slot[g.brick_of(c)]; // the run's own rows: no other thread's
+                    if (place == 0) {
+                        run.emplace_back(); // zeros
+                        place = uint32_t(run.size());
+                        if (kept.fetch_add(1, std::memory_order_relaxed) + 1 > max_bricks)
+                            over.store(true, std::memory_order_relaxed);
+                    }
+                    at[j] = &run[place - 1][g.in_brick(c)];
                 }
-                last = brick;
-                sums = &run[place - 1];
             }
-            VoxelSums& e = (*sums)[g.in_brick(c)];
-            for (int k = 0; k < 8; ++k) e[k] += w * ld * parts[k];
+            for (int j = 0; j < 8; ++j) {
+                if (!at[j]) continue;
+                const float w = corner_weight(sp, j);
+                for (int k = 0; k < 8; ++k) (*at[j])[k] += w * ld * parts[k];
+            }
         }, [&] { return over.load(std::memory_order_relaxed); });
     });
     return !over.load();
