@@ -29,6 +29,7 @@ VisibilityPass::VisibilityPass(PipelineLibrary& pipelines, const Specialization&
     if (has_hair) {
         auto b = hair_bindings();
         b.push_back(binding(gpu::kBindingSamples));
+        b.push_back(binding(gpu::kBindingSamplesTexel));
         b.push_back(binding(gpu::kBindingSkinTiles));
         b.push_back(binding(gpu::kBindingCounters));
         b.push_back(binding(gpu::kBindingBigSegments));

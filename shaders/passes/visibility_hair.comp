@@ -15,10 +15,11 @@
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingSamples) buffer Samples { uint64_t samples[]; };
-// The same records as 32-bit words (low, high: render_common.glsl, record_depth): a sample whose
-// kept depth word is already below a hit's needs no atomic. A word read cannot tear, and a
-// stale one is only larger (records only fall), so the test never drops a nearer hit.
-layout(scalar, set = 0, binding = kBindingSamples) readonly buffer SampleWords { uint sample_words[]; };
+// The same records as texels (low, high word: visibility_record.glsl, record_depth): a sample
+// whose kept depth word is already below a hit's needs no atomic. A word read cannot tear, and
+// a stale one is only larger (records only fall), so the test never drops a nearer hit. A
+// texel fetch, not a storage buffer read: lavapipe reads a storage buffer one lane at a time.
+layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
 layout(scalar, set = 0, binding = kBindingSkinTiles) readonly buffer Tiles { float skin_tiles[]; };
 layout(scalar, set = 0, binding = kBindingCounters) buffer Counters { RenderCounters counters; };
 // Segments too large for one invocation (render_layout.h, BigSegmentHeader).
@@ -118,34 +119,52 @@ void draw_piece(uint i, SegmentRaster r, uint piece) {
     float inv_len2 = dot(d, d) > 0.0 ? 1.0 / dot(d, d) : 0.0;
     float reach = r.r_max + 0.70711; // half a pixel diagonal
     uint side = sample_grid_side();
-    for (int m = m_first; m <= m_last; ++m) {
-        float t = r.dd.x != 0.0 ? clamp((float(m) + 0.5 - r.a.x) / r.dd.x, 0.0, 1.0) : 0.0;
-        float c = r.a.y + t * r.dd.y;
-        int n0 = int(clamp(floor(c - r.half_minor), 0.0, float(r.res_minor))) +
-                 int(row_block * r.rows_per_piece);
-        int n1 = min(int(clamp(floor(c + r.half_minor), -1.0, float(r.res_minor - 1))),
-                     n0 + int(r.rows_per_piece) - 1);
-        for (int n = n0; n <= n1; ++n) {
-            uvec2 pixel = r.x_major ? uvec2(m, n) : uvec2(n, m);
+    // One loop over the piece's samples, not one per column, row and sample: lavapipe runs a
+    // subgroup's loop for as long as its busiest lane and executes every branch under a mask,
+    // so nested loops pay each level's longest lane (a column's tallest span, then spp for a
+    // pixel whose centre missed). One iteration per tested sample, per pixel whose centre
+    // misses and per empty column.
+    int m = m_first, n = 1, n1 = 0; // n > n1: column m's span not yet set up
+    uint k = 0u, cx = 0u, cy = 0u;  // sample k of the pixel and its cell, (k % side, k / side)
+    while (m <= m_last) {
+        if (n > n1) {
+            float t = r.dd.x != 0.0 ? clamp((float(m) + 0.5 - r.a.x) / r.dd.x, 0.0, 1.0) : 0.0;
+            float c = r.a.y + t * r.dd.y;
+            n = int(clamp(floor(c - r.half_minor), 0.0, float(r.res_minor))) +
+                int(row_block * r.rows_per_piece);
+            n1 = min(int(clamp(floor(c + r.half_minor), -1.0, float(r.res_minor - 1))),
+                     n + int(r.rows_per_piece) - 1);
+        }
+        bool live = n <= n1;
+        uvec2 pixel = r.x_major ? uvec2(m, n) : uvec2(n, m);
+        if (live && k == 0u) {
             vec2 centre = vec2(pixel) + 0.5;
             vec2 off = centre - (seg.pa.xy + clamp(dot(centre - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
-            if (dot(off, off) > reach * reach) continue;
-            uint cx = 0u, cy = 0u; // sample k's cell, (k % side, k / side)
-            for (uint k = 0u; k < frame.spp; ++k) {
-                vec2 sp = sample_position_in_cell(pixel, k, uvec2(cx, cy), side);
-                if (++cx == side) {
-                    cx = 0u;
-                    ++cy;
-                }
-                vec2 o = sp - (seg.pa.xy + clamp(dot(sp - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
-                if (dot(o, o) > r.r_max * r.r_max) continue;
-                vec4 hit = segment_sample(seg, sp);
-                if (hit.y > hit.z * hit.z) continue;
-                uint index = sample_index(pixel, k);
-                if (sample_words[2u * index + 1u] < floatBitsToUint(hit.w)) continue;
-                atomicMin(samples[index], make_record(hit.w, i));
+            if (dot(off, off) > reach * reach) {
+                live = false;
+                ++n;
             }
         }
+        if (live) {
+            vec2 sp = sample_position_in_cell(pixel, k, uvec2(cx, cy), side);
+            vec2 o = sp - (seg.pa.xy + clamp(dot(sp - seg.pa.xy, d) * inv_len2, 0.0, 1.0) * d);
+            if (dot(o, o) <= r.r_max * r.r_max) {
+                vec4 hit = segment_sample(seg, sp);
+                uint index = sample_index(pixel, k);
+                bool nearer = texelFetch(sample_records, int(index)).y >= floatBitsToUint(hit.w);
+                if (hit.y <= hit.z * hit.z && nearer)
+                    atomicMin(samples[index], make_record(hit.w, i));
+            }
+            if (++cx == side) {
+                cx = 0u;
+                ++cy;
+            }
+            if (++k == frame.spp) {
+                k = cx = cy = 0u;
+                ++n;
+            }
+        }
+        if (n > n1) ++m;
     }
 }
 
