@@ -151,7 +151,9 @@ TEST_F(InteriorBallRender, ImagesAreTheSameToTheBitWithAndWithoutTheBall) {
         EXPECT_EQ(b.proved_rays, 0u) << c.name;
         EXPECT_GT(a.proved_rays, 0u) << c.name;
         // Where no layer skips the rays into deep fur first, the ball proves a large share.
-        if (c.mode == render::OcclusionMode::Raytraced) EXPECT_GT(a.proved_rays, a.gather_rays / 5) << c.name;
+        if (c.mode == render::OcclusionMode::Raytraced) {
+            EXPECT_GT(a.proved_rays, a.gather_rays / 5) << c.name;
+        }
         EXPECT_EQ(a.skipped_rays, b.skipped_rays) << c.name;
         EXPECT_EQ(a.gather_rays + a.proved_rays, b.gather_rays) << c.name;
         std::printf("%s: %llu gather rays traced, %llu proved blocked (%llu traced without the ball)\n", c.name,
