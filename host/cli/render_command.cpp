@@ -183,7 +183,8 @@ void print_summary(std::FILE* err, const render::FrameStats& s, const vk::Contex
     const auto& c = s.counters;
     std::fprintf(err, "  rays traced        %llu gather, %llu skin shading; gather rays not "
                       "traced: %llu skipped (transmittance < 1e-4), %llu skin tests culled "
-                      "(proved to miss), %llu proved blocked by the skin (into its inner ball)\n",
+                      "(proved to miss); %llu gather and skin shading rays proved blocked by the skin "
+                      "(into its inner ball)\n",
                  (unsigned long long)c.gather_rays, (unsigned long long)c.skin_shading_rays,
                  (unsigned long long)c.skipped_rays, (unsigned long long)c.culled_rays,
                  (unsigned long long)c.proved_rays);

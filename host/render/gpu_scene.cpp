@@ -14,6 +14,8 @@
 #include "render/ray_cull.h"
 #include "render_layout.h"
 
+#include "bvh/interior_ball.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,6 +25,50 @@
 #include <limits>
 
 namespace fg::render {
+
+namespace {
+
+// The finite bounds of the hair's points and the skin's vertices (lo > hi: none).
+void finite_bounds(const HairArrays& hair, const scene::Mesh* skin, glm::dvec3& lo, glm::dvec3& hi) {
+    lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    auto grow = [&](const glm::vec3& p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    };
+    for (const glm::vec4& p : hair.points) grow(glm::vec3(p));
+    if (skin)
+        for (const glm::vec3& p : skin->positions) grow(p);
+}
+
+// The balls inside the closed parts of the skin as the device traces it (shifted, in float),
+// the largest kMaxSkinBalls, for ray origins on the hair and the skin (a box around both, grown
+// by a thousandth for the rays' offsets off the surfaces).
+std::vector<glm::vec4> inner_balls(const scene::Mesh& skin, const std::vector<uint32_t>& parts,
+                                   const HairArrays& hair) {
+    glm::dvec3 lo, hi;
+    finite_bounds(hair, &skin, lo, hi);
+    if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return {};
+    const glm::dvec3 pad = 1e-3 * (hi - lo) + 1e-6 * glm::max(glm::abs(lo), glm::abs(hi));
+    std::vector<glm::vec4> balls;
+    uint32_t first = 0;
+    for (uint32_t count : parts) {
+        if (const auto b = bvh::interior_ball(skin, {first, count}, lo - pad, hi + pad)) balls.push_back(*b);
+        first += count;
+    }
+    std::sort(balls.begin(), balls.end(), [](const glm::vec4& a, const glm::vec4& b) { return a.w > b.w; });
+    if (balls.size() > gpu::kMaxSkinBalls) balls.resize(gpu::kMaxSkinBalls);
+    return balls;
+}
+
+} // namespace
+
+glm::vec3 render_origin(const HairArrays& hair, const scene::Mesh* skin) {
+    glm::dvec3 lo, hi;
+    finite_bounds(hair, skin, lo, hi);
+    return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z ? glm::vec3(0.5 * (lo + hi)) : glm::vec3(0.0f);
+}
 
 GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     : ctx_(ctx), pipelines_(ctx, default_pipeline_cache_file(ctx)) {
@@ -36,16 +82,7 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     // more than a furball's fur. Rendering relative to the centre of the scene's bounds keeps
     // every position as precise as the scene's size allows, wherever it sits in the world; the
     // camera moves with it (Renderer::render).
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    auto grow = [&](glm::vec3 p) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-        lo = glm::min(lo, glm::dvec3(p));
-        hi = glm::max(hi, glm::dvec3(p));
-    };
-    for (const glm::vec4& p : hair_->points) grow(glm::vec3(p));
-    if (skin_)
-        for (const glm::vec3& p : skin_->positions) grow(p);
-    if (lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z) origin_ = glm::vec3(0.5 * (lo + hi));
+    origin_ = render_origin(*hair_, skin_);
     if (origin_ != glm::vec3(0.0f)) {
         local_hair_ = std::make_unique<HairArrays>(*hair_);
         for (glm::vec4& p : local_hair_->points) p -= glm::vec4(origin_, 0.0f);
@@ -58,19 +95,7 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     }
     has_skin_ = skin_ && !skin_->triangles.empty();
     has_hair_ = hair_->strand_count() > 0;
-    if (has_skin_) {
-        skin_balls_ = scene.skin_balls;
-        std::sort(skin_balls_.begin(), skin_balls_.end(), [](const glm::vec4& a, const glm::vec4& b) { return a.w > b.w; });
-        if (skin_balls_.size() > gpu::kMaxSkinBalls) skin_balls_.resize(gpu::kMaxSkinBalls);
-        // The shift rounds every vertex and the centre by half an ulp of the world's magnitude:
-        // the radius gives up twice that (and more), so the ball stays inside the moved skin.
-        for (glm::vec4& b : skin_balls_) {
-            const float world = std::max({std::abs(b.x), std::abs(b.y), std::abs(b.z)}) + b.w +
-                                std::max({std::abs(origin_.x), std::abs(origin_.y), std::abs(origin_.z)});
-            b = glm::vec4(glm::vec3(b) - origin_, b.w - 4.0f * std::numeric_limits<float>::epsilon() * world);
-        }
-        std::erase_if(skin_balls_, [](const glm::vec4& b) { return !(b.w > 0.0f); });
-    }
+    if (has_skin_) skin_balls_ = inner_balls(*skin_, scene.skin_parts, *hair_);
 
     hair_texels_ = upload_hair(ctx, *hair_);
     // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.
@@ -121,7 +146,7 @@ void GpuScene::ensure_hair_bvh() {
 
 bool GpuScene::ensure_ray_cull() {
     if (ray_cull_.view.handle() != VK_NULL_HANDLE) return true;
-    if (!has_skin_ || !has_hair_) return false;
+    if (!can_cull_rays()) return false;
     const auto t0 = std::chrono::steady_clock::now();
     ray_cull_ = upload_ray_cull(ctx_, skin_cull_masks(*hair_, *skin_));
     times_.ray_cull_ms += ms_since(t0);

@@ -45,6 +45,10 @@ struct GpuSceneTimes {
     double ray_cull_ms = 0.0;   // ensure_ray_cull
 };
 
+// The centre of the scene's finite bounds (hair points and skin vertices; zero when there are
+// none): the GpuScene renders relative to it.
+glm::vec3 render_origin(const HairArrays& hair, const scene::Mesh* skin);
+
 class GpuScene {
 public:
     // Uses scene.hair, scene.skin and scene.environment (required); copies what it moves.
@@ -58,7 +62,8 @@ public:
     glm::vec3 origin() const { return origin_; }
     bool has_skin() const { return has_skin_; }
     bool has_hair() const { return has_hair_; }
-    // RenderScene::skin_balls relative to origin(), the largest kMaxSkinBalls.
+    // Balls inside the closed skins (RenderScene::skin_parts) relative to origin(), the largest
+    // kMaxSkinBalls first.
     const std::vector<glm::vec4>& skin_balls() const { return skin_balls_; }
     const image::GpuEnvironment& environment() const { return *environment_; }
     // Builds and uploads the hair BVH unless it exists (ray-traced hair occlusion).
@@ -72,8 +77,10 @@ public:
     void ensure_auto_layer(float near_height, float near_distance, bool grid, float layer_thickness);
     // The grid layer once ensure_auto_layer built it (else null).
     const OcclusionGrid* layer_grid() const { return layer_grid_.get(); }
+    // Whether culling masks can exist: gather rays from hair points tested against a skin.
+    bool can_cull_rays() const { return has_skin_ && has_hair_; }
     // Builds and uploads the gather rays' skin culling masks (render/ray_cull.h) unless they
-    // exist; none without skin or hair. True when they exist.
+    // exist; none unless can_cull_rays(). True when they exist.
     bool ensure_ray_cull();
     // Every binding of the scene's data into `table`: the hair BVH's when it exists and
     // `raytraced`, the auto layer's when it exists and `auto_layer`, the culling masks when

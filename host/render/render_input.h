@@ -93,9 +93,10 @@ struct RenderScene {
     const HairArrays* hair = nullptr;       // may be empty (no strands)
     const scene::Mesh* skin = nullptr;      // null or empty: no skin (its passes are skipped)
     const image::Environment* environment = nullptr; // required
-    // Balls inside the closed skins (bvh/interior_ball.h), world space: gather rays that enter
-    // one are blocked without a skin traversal (the same image). At most kMaxSkinBalls are used.
-    std::vector<glm::vec4> skin_balls;
+    // The triangle count of each scene skin merged into `skin`, in order: each closed one gets a
+    // ball inside it (bvh/interior_ball.h), and gather rays that enter a ball are blocked without
+    // a skin traversal (the same image). Empty: no balls. At most kMaxSkinBalls are used.
+    std::vector<uint32_t> skin_parts;
     glm::vec3 skin_albedo = scene::SkinMaterial{}.albedo;
     HairMaterial hair_material;
     OcclusionSettings occlusion;

@@ -89,7 +89,7 @@ Renderer::Renderer(vk::Context& ctx, std::shared_ptr<GpuScene> gpu_scene,
     spec_[gpu::kSpecLayerGrid] = as_bool(layer_grid_);
 
     // Culling tests gather rays against the skin: only where they trace it.
-    const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && has_hair_ && has_skin_;
+    const bool cull = quality.cull_rays && spec_[gpu::kSpecSkinOcclusion] && gpu_->can_cull_rays();
     spec_[gpu::kSpecRayCull] = as_bool(cull);
 
     // The specialization is complete: the passes' pipelines (a shader compile each on lavapipe,

@@ -1,7 +1,5 @@
 #include "render/scene_to_render.h"
 
-#include "bvh/interior_ball.h"
-
 #include "scene/camera_motion.h"
 
 #include <glm/gtc/constants.hpp>
@@ -70,8 +68,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const scene::Scene& s, const std:
     setup->prep = prepared.stats;
     setup->layer_thickness = prepared.layer_thickness;
     setup->skin = merge_skins(s.meshes);
-    for (const scene::Mesh& m : s.meshes)
-        if (const std::optional<glm::vec4> ball = bvh::interior_ball(m)) setup->scene.skin_balls.push_back(*ball);
+    for (const scene::Mesh& m : s.meshes) setup->scene.skin_parts.push_back(uint32_t(m.triangles.size()));
     setup->environment = environment_of(s.environment);
 
     RenderScene& r = setup->scene;

@@ -31,7 +31,7 @@ void main() {
     uint index = skin_samples[push.first_item + item];
     uvec2 record = texelFetch(sample_records, int(index)).xy;
     uint primitive = record_primitive(record); // a skin sample: the list holds no other
-    uint64_t rays = 0ul;
+    GatherCounts counts = gather_counts_none();
     uint first_ray = push.pass_arg1;
     uvec2 pixel;
     uint k;
@@ -39,9 +39,10 @@ void main() {
     vec3 dir = camera_ray(sample_position(pixel, k));
     vec3 sum = first_ray == 0u ? vec3(0.0) : skin_values[index].rgb;
     shade_skin(primitive & ~kPrimitiveSkinBit, dir, record_depth(record), pixel, k, first_ray,
-               sum, rays);
+               sum, counts);
     skin_values[index] = vec4(sum, 1.0);
     FG_COUNT(counters.skin_samples, first_ray == 0u ? 1u : 0u);
-    FG_COUNT(counters.skin_shading_rays, rays);
+    FG_COUNT(counters.skin_shading_rays, counts.traced);
+    FG_COUNT(counters.proved_rays, counts.proved); // with the gathers': one count of proofs
     FG_COUNT(counters.truncated_invocations, fg_loop_budget_left() ? 0u : 1u);
 }

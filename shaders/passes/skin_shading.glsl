@@ -24,7 +24,7 @@ void basis_around(vec3 n, out vec3 b1, out vec3 b2) {
 // brings (render_common.glsl's skin_radiance turns it into radiance). Split over dispatches
 // like the hair gathers (render_layout.h), continuing the sum in the order one loop would.
 void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint first,
-                inout vec3 sum, inout uint64_t rays) {
+                inout vec3 sum, inout GatherCounts counts) {
     if (!HAS_SKIN) return;
     // The record keeps depth and triangle only: re-intersect for the hit point's barycentrics.
     vec3 p; // from the triangle's vertices, not eye + t dir: no acne far from the camera
@@ -76,7 +76,6 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     }
     uint count = skin_rays_per_sample();
     uint end = min(count, first + kGatherRaysPerDispatch);
-    GatherCounts counts = gather_counts_none();
     RayCullMask no_cull = RayCullMask(uvec4(0xffffffffu), uvec4(0xffffffffu)); // no masks for skin points
     uint j = first;
     while (j < end) {
@@ -90,7 +89,6 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
             sum += hair_incident(root, column, origin, w, no_cull, counts);
         ++j;
     }
-    rays += uint64_t(counts.traced);
 }
 
 #endif

@@ -184,7 +184,7 @@ struct RenderCounters {
     uint64_t truncated_invocations;  // invocations whose loops the device cut short: must be 0
     uint64_t culled_rays;       // gather rays whose skin test the culling masks proved a miss
                                 // (ray_cull_layout.h): not traced through the skin BVH
-    uint64_t proved_rays;       // gather rays a ball inside the skin proved blocked
+    uint64_t proved_rays;       // gather and skin shading rays a ball inside the skin proved blocked
                                 // (lib/skin_interior.glsl): not traced either
 };
 FG_CHECK_SIZE(RenderCounters, 88);

@@ -7,6 +7,7 @@
 // alone; threads: the bake's and calibration's, 0 one per hardware thread)
 #include "bvh/segment_bvh.h"
 #include "bvh/triangle_bvh.h"
+#include "render/gpu_scene.h"
 #include "render/layer_calibration.h"
 #include "render/occlusion_grid.h"
 #include "render/scene_to_render.h"
@@ -66,10 +67,7 @@ int main(int argc, char** argv) {
     const std::unique_ptr<render::RenderSetup> setup = session::prepare_render(sc, {}, stderr);
     render::HairArrays hair = setup->hair;
     scene::Mesh skin = setup->skin;
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (const glm::vec4& p : hair.points) lo = glm::min(lo, glm::dvec3(glm::vec3(p))), hi = glm::max(hi, glm::dvec3(glm::vec3(p)));
-    for (const glm::vec3& p : skin.positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
-    const glm::vec3 origin(0.5 * (lo + hi));
+    const glm::vec3 origin = render::render_origin(hair, &skin); // as GpuScene shifts them
     for (glm::vec4& p : hair.points) p -= glm::vec4(origin, 0.0f);
     for (glm::vec3& p : skin.positions) p -= origin;
     const bvh::Bvh skin_bvh = bvh::build_triangle_bvh(skin);
