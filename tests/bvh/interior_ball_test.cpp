@@ -7,6 +7,7 @@
 #include "bvh/traverse.h"
 #include "bvh/triangle_bvh.h"
 #include "gpu.h"
+#include "render/render_fixture.h"
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
 #include "scene/default_scene.h"
@@ -220,49 +221,27 @@ class InteriorBallRender : public GpuTest {};
 // without it, in the cache, reference and ray-traced modes, and the rays it proves are the ones
 // no longer traced.
 void check_renders_match(vk::Context& ctx, const scene::Scene& sc, const char* where) {
+    SCOPED_TRACE(where);
     const auto setup = render::make_render_setup(sc);
     ASSERT_EQ(setup->scene.skin_parts.size(), 1u);
-    const render::CameraDesc cam = render::camera_for_frame(sc, sc.camera.first_frame);
-    struct Case {
-        const char* name;
-        render::OcclusionMode mode;
-        bool cache;
-    } cases[] = {{"volumetric", render::OcclusionMode::Volumetric, true},
-                 {"reference", render::OcclusionMode::Volumetric, false},
-                 {"raytraced", render::OcclusionMode::Raytraced, true}};
-    for (const Case& c : cases) {
-        SCOPED_TRACE(std::string(where) + ", " + c.name);
-        render::RenderScene scene = setup->scene;
-        scene.occlusion.mode = c.mode;
-        render::Quality q = setup->quality;
-        q.use_cache = c.cache;
-        if (!c.cache) q.diffuse_rays = q.specular_rays = 16;
-        render::Frame with, without;
-        {
-            render::Renderer r(ctx, scene, q);
-            with = r.render(cam);
-        }
-        scene.skin_parts.clear();
-        {
-            render::Renderer r(ctx, scene, q);
-            without = r.render(cam);
-        }
-        ASSERT_EQ(with.pixels.size(), without.pixels.size());
-        EXPECT_EQ(std::memcmp(with.pixels.data(), without.pixels.data(),
-                              with.pixels.size() * sizeof(gpu::PixelOut)), 0);
-        const gpu::RenderCounters &a = with.stats.counters, &b = without.stats.counters;
-        EXPECT_EQ(b.proved_rays, 0u);
-        EXPECT_GT(a.proved_rays, 0u);
-        // Where no layer skips the rays into deep fur first, the ball proves a large share.
-        if (c.mode == render::OcclusionMode::Raytraced) {
-            EXPECT_GT(a.proved_rays, a.gather_rays / 5);
-        }
-        EXPECT_EQ(a.skipped_rays, b.skipped_rays);
-        EXPECT_EQ(a.gather_rays + a.skin_shading_rays + a.proved_rays, b.gather_rays + b.skin_shading_rays);
-        std::printf("%s, %s: %llu gather rays traced, %llu proved blocked (%llu traced without the ball)\n", where,
-                    c.name, (unsigned long long)a.gather_rays, (unsigned long long)a.proved_rays,
-                    (unsigned long long)b.gather_rays);
-    }
+    check_shortcut_is_exact(
+        ctx, *setup, render::camera_for_frame(sc, sc.camera.first_frame),
+        [](render::RenderScene& scene, render::Quality&, bool on) {
+            if (!on) scene.skin_parts.clear();
+        },
+        [&](const char* name, render::OcclusionMode mode, const gpu::RenderCounters& a, const gpu::RenderCounters& b) {
+            EXPECT_EQ(b.proved_rays, 0u);
+            EXPECT_GT(a.proved_rays, 0u);
+            // Where no layer skips the rays into deep fur first, the ball proves a large share.
+            if (mode == render::OcclusionMode::Raytraced) {
+                EXPECT_GT(a.proved_rays, a.gather_rays / 5);
+            }
+            EXPECT_EQ(a.skipped_rays, b.skipped_rays);
+            EXPECT_EQ(a.gather_rays + a.skin_shading_rays + a.proved_rays, b.gather_rays + b.skin_shading_rays);
+            std::printf("%s, %s: %llu gather rays traced, %llu proved blocked (%llu traced without the ball)\n",
+                        where, name, (unsigned long long)a.gather_rays, (unsigned long long)a.proved_rays,
+                        (unsigned long long)b.gather_rays);
+        });
 }
 
 TEST_F(InteriorBallRender, ImagesAreTheSameToTheBitWithAndWithoutTheBall) {

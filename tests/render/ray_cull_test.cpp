@@ -9,6 +9,7 @@
 #include "bvh/triangle_bvh.h"
 #include "ray_cull_layout.h"
 #include "gpu.h"
+#include "render/render_fixture.h"
 #include "render/ray_cull.h"
 #include "render/renderer.h"
 #include "render/scene_to_render.h"
@@ -236,46 +237,22 @@ TEST_F(RayCullRender, ImagesAreTheSameToTheBitWithAndWithoutCulling) {
     scene::apply_override(sc, "spp", "1");
     scene::apply_override(sc, "resolution", "64x48");
     const auto setup = render::make_render_setup(sc);
-    const render::CameraDesc cam = render::camera_for_frame(sc, sc.camera.first_frame);
-    struct Case {
-        const char* name;
-        render::OcclusionMode mode;
-        bool cache;
-    } cases[] = {{"volumetric", render::OcclusionMode::Volumetric, true},
-                 {"reference", render::OcclusionMode::Volumetric, false},
-                 {"raytraced", render::OcclusionMode::Raytraced, true}};
-    for (const Case& c : cases) {
-        render::RenderScene scene = setup->scene;
-        scene.occlusion.mode = c.mode;
-        render::Quality q = setup->quality;
-        q.use_cache = c.cache;
-        if (!c.cache) q.diffuse_rays = q.specular_rays = 16;
-        render::Frame with, without;
-        q.cull_rays = true;
-        {
-            render::Renderer r(ctx(), scene, q);
-            with = r.render(cam);
-        }
-        q.cull_rays = false;
-        {
-            render::Renderer r(ctx(), scene, q);
-            without = r.render(cam);
-        }
-        ASSERT_EQ(with.pixels.size(), without.pixels.size());
-        EXPECT_EQ(std::memcmp(with.pixels.data(), without.pixels.data(),
-                              with.pixels.size() * sizeof(gpu::PixelOut)), 0) << c.name;
-        const gpu::RenderCounters &a = with.stats.counters, &b = without.stats.counters;
-        EXPECT_EQ(b.culled_rays, 0u) << c.name;
-        EXPECT_GT(a.culled_rays, a.gather_rays / 10) << c.name; // it culls a fair share
-        EXPECT_EQ(a.skipped_rays, b.skipped_rays) << c.name;
-        if (c.mode == render::OcclusionMode::Raytraced) // the hair is still traced
-            EXPECT_EQ(a.gather_rays, b.gather_rays) << c.name;
-        else
-            EXPECT_EQ(a.gather_rays + a.culled_rays, b.gather_rays) << c.name;
-        std::printf("%s: %llu gather rays traced, %llu culled (%llu traced without culling)\n", c.name,
-                    (unsigned long long)a.gather_rays, (unsigned long long)a.culled_rays,
-                    (unsigned long long)b.gather_rays);
-    }
+    check_shortcut_is_exact(
+        ctx(), *setup, render::camera_for_frame(sc, sc.camera.first_frame),
+        [](render::RenderScene&, render::Quality& q, bool on) { q.cull_rays = on; },
+        [](const char* name, render::OcclusionMode mode, const gpu::RenderCounters& a, const gpu::RenderCounters& b) {
+            EXPECT_EQ(b.culled_rays, 0u);
+            EXPECT_GT(a.culled_rays, a.gather_rays / 10); // it culls a fair share
+            EXPECT_EQ(a.skipped_rays, b.skipped_rays);
+            if (mode == render::OcclusionMode::Raytraced) { // the hair is still traced
+                EXPECT_EQ(a.gather_rays, b.gather_rays);
+            } else {
+                EXPECT_EQ(a.gather_rays + a.culled_rays, b.gather_rays);
+            }
+            std::printf("%s: %llu gather rays traced, %llu culled (%llu traced without culling)\n", name,
+                        (unsigned long long)a.gather_rays, (unsigned long long)a.culled_rays,
+                        (unsigned long long)b.gather_rays);
+        });
 }
 
 } // namespace

@@ -3,7 +3,10 @@
 #include "bvh/triangle_bvh.h"
 #include "prep/strand_prep.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <cstring>
 
 namespace fg::test {
 
@@ -97,6 +100,36 @@ double relative_rmse_on_hair(const render::Frame& a, const render::Frame& b) {
         }
     }
     return den > 0.0 ? std::sqrt(num / den) : std::nan("");
+}
+
+void check_shortcut_is_exact(vk::Context& ctx, const render::RenderSetup& setup, const render::CameraDesc& cam,
+                             const ShortcutSwitch& set, const ShortcutCheck& check) {
+    struct Case {
+        const char* name;
+        render::OcclusionMode mode;
+        bool cache;
+    } cases[] = {{"volumetric", render::OcclusionMode::Volumetric, true},
+                 {"reference", render::OcclusionMode::Volumetric, false},
+                 {"raytraced", render::OcclusionMode::Raytraced, true}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        render::Frame frames[2];
+        for (int on = 1; on >= 0; --on) {
+            render::RenderScene scene = setup.scene;
+            scene.occlusion.mode = c.mode;
+            render::Quality q = setup.quality;
+            q.use_cache = c.cache;
+            if (!c.cache) q.diffuse_rays = q.specular_rays = 16;
+            set(scene, q, on != 0);
+            render::Renderer r(ctx, scene, q);
+            frames[on] = r.render(cam);
+        }
+        const render::Frame &with = frames[1], &without = frames[0];
+        ASSERT_EQ(with.pixels.size(), without.pixels.size());
+        EXPECT_EQ(std::memcmp(with.pixels.data(), without.pixels.data(), with.pixels.size() * sizeof(gpu::PixelOut)),
+                  0);
+        check(c.name, c.mode, with.stats.counters, without.stats.counters);
+    }
 }
 
 } // namespace fg::test

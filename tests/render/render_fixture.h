@@ -47,4 +47,14 @@ double mean_over_hair(const render::Frame& f, const std::function<double(const g
 // sqrt(sum (a - b)^2 / sum b^2).
 double relative_rmse_on_hair(const render::Frame& a, const render::Frame& b);
 
+// An exact shortcut's check: `setup`'s scene rendered in the cache, reference (16 rays a lobe)
+// and ray-traced modes, each twice, with the shortcut on and off (`set(scene, quality, on)`
+// switches it); every pixel must be the same to the bit. `check(mode name, mode, on, off)` then
+// checks the counters.
+using ShortcutSwitch = std::function<void(render::RenderScene&, render::Quality&, bool on)>;
+using ShortcutCheck = std::function<void(const char* mode_name, render::OcclusionMode mode,
+                                         const gpu::RenderCounters& on, const gpu::RenderCounters& off)>;
+void check_shortcut_is_exact(vk::Context& ctx, const render::RenderSetup& setup, const render::CameraDesc& cam,
+                             const ShortcutSwitch& set, const ShortcutCheck& check);
+
 } // namespace fg::test
