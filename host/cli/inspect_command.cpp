@@ -2,6 +2,7 @@
 
 #include "bvh/bvh_pack.h"
 #include "bvh/bvh_stats.h"
+#include "bvh/interior_ball.h"
 #include "bvh/segment_bvh.h"
 #include "bvh/triangle_bvh.h"
 #include "prep/child_strands.h"
@@ -103,7 +104,17 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
                      : s.skins[i].shape == scene::SkinShape::Sphere ? "sphere"
                                                                     : "plane",
                      m.positions.size(), m.triangles.size(), m.dropped_triangles);
-        print_bounds(out, bounds_of(m.positions));
+        const Bounds box = bounds_of(m.positions);
+        print_bounds(out, box);
+        // As the renderer will find it, for ray origins within a skin's size of it (the renderer
+        // takes the hair's and skins' own box, so its margin differs in the last digits).
+        const glm::dvec3 lo(box.lo), hi(box.hi);
+        const auto ball = bvh::interior_ball(m, {0, uint32_t(m.triangles.size())}, lo - (hi - lo), hi + (hi - lo));
+        if (ball)
+            std::fprintf(out, "    closed: inner ball of radius %.4g about [%.4g %.4g %.4g] (rays into it are not traced)\n",
+                         ball->w, ball->x, ball->y, ball->z);
+        else
+            std::fprintf(out, "    no inner ball (open, not star-shaped about its vertex mean, or degenerate)\n");
     }
     for (std::size_t i = 0; i < s.groom_data.size(); ++i) {
         const scene::Groom& g = s.groom_data[i];

@@ -38,7 +38,8 @@ TEST(InspectCli, PrintsCountsBoundsPrepBvhAndMemory) {
          {"counts: 1 meshes, 162 vertices, 320 triangles, 2 grooms, 301 strands, 1203 points",
           "skin 'ball' (sphere): 162 vertices, 320 triangles", "groom 'fuzz' (procedural) on 'ball': 300 strands",
           "groom 'file' (hair ", "on no skin: 1 strands", "bounds [", "strand preprocessing: 301 strands",
-          "layer thickness", "skin BVH 'ball':", "hair BVH", "GPU memory", "hair points", "total",
+          "closed: inner ball of radius", "layer thickness", "skin BVH 'ball':", "hair BVH", "GPU memory",
+          "hair points", "total",
           "warning: g.hair: dropped 1 strand (single point), 1 strand (zero length)"})
         EXPECT_NE(r.output.find(want), std::string::npos) << "missing '" << want << "' in:\n" << r.output;
     std::filesystem::remove_all(dir);
