@@ -20,7 +20,8 @@ struct Renderer::PerFrame {
     vk::Buffer uniforms;
     vk::TexelBuffer strand_cache, entry_owner;
     vk::TexelBuffer samples_buffer;   // written as storage u64, read as RG32UI texels
-    vk::Buffer requests, gather_list, pixel_buffer, counters, skin_tiles;
+    vk::TexelBuffer requests;         // uint per cache entry, set by atomics, read as texels
+    vk::Buffer gather_list, pixel_buffer, counters, skin_tiles;
     vk::Buffer big_segments;          // hair visibility's segments drawn in pieces
     vk::TexelBuffer cache_values;     // vec4 per cache entry
     vk::TexelBuffer reference_values; // reference mode: vec4 per sample and lobe
@@ -180,9 +181,10 @@ void Renderer::ensure_frame_buffers(uint32_t samples, uint32_t pixels, uint32_t 
         f.pixels = pixels;
     }
     entries = std::max(entries, 1u);
-    if (entries > f.entries || !f.requests.valid()) {
-        f.requests = vk::Buffer(ctx_, uint64_t(entries) * 4, storage, vk::MemoryUse::Device,
-                                "cache requests");
+    if (entries > f.entries || !f.requests.buffer.valid()) {
+        f.requests = {};
+        f.requests = vk::TexelBuffer::allocate(ctx_, uint64_t(entries) * 4, gpu::texel_format(gpu::kBindingRequestsTexel),
+                                               "cache requests", storage);
         f.gather_list = vk::Buffer(ctx_, sizeof(gpu::GatherListHeader) + uint64_t(entries) * 4,
                                    storage,
                                    vk::MemoryUse::Device, "gather list");
@@ -310,7 +312,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     table_.set(gpu::kBindingEntryOwner, f.entry_owner.view);
     table_.set(gpu::kBindingSamples, f.samples_buffer.buffer);
     table_.set(gpu::kBindingSamplesTexel, f.samples_buffer.view);
-    table_.set(gpu::kBindingRequests, f.requests);
+    table_.set(gpu::kBindingRequests, f.requests.buffer);
+    table_.set(gpu::kBindingRequestsTexel, f.requests.view);
     table_.set(gpu::kBindingGatherList, f.gather_list);
     table_.set(gpu::kBindingCacheValues, f.cache_values.buffer);
     table_.set(gpu::kBindingCacheTexel, f.cache_values.view);
@@ -396,7 +399,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     if (gathers || skin_list_) {
         vk::CommandBatch batch(ctx_, "requests");
         if (gathers) {
-            batch.fill(f.requests, 0u);
+            batch.fill(f.requests.buffer, 0u);
             batch.fill(f.gather_list, 0u);
             request_->record(batch, shape);
             compact_->record(batch, shape);

@@ -10,6 +10,7 @@ RequestPass::RequestPass(PipelineLibrary& pipelines, const Specialization& spec)
                 auto b = hair_bindings();
                 b.push_back(binding(gpu::kBindingSamplesTexel));
                 b.push_back(binding(gpu::kBindingRequests));
+                b.push_back(binding(gpu::kBindingRequestsTexel));
                 return b;
             }(),
             spec, uint32_t(sizeof(gpu::PassPush))) {}

@@ -10,13 +10,17 @@
 layout(local_size_x = kRenderGroupSize) in;
 layout(set = 0, binding = kBindingSamplesTexel) uniform usamplerBuffer sample_records;
 layout(scalar, set = 0, binding = kBindingRequests) buffer Requests { uint requests[]; };
+// The same flags as texels: a storage-buffer read is done one lane at a time on lavapipe, a
+// texel fetch for all of them. A stale 0 only costs an atomic that was not needed.
+layout(set = 0, binding = kBindingRequestsTexel) uniform usamplerBuffer request_flags;
 layout(push_constant, scalar) uniform Push { PassPush push; };
 
 void mark(uint tile, float s, uint n, float f) {
     CacheTaps taps = cache_taps(s, n, f);
     for (int j = 0; j < 4; ++j)
         // Most entries are wanted by many samples: a read skips the atomic once one has set it.
-        if (taps.w[j] > 0.0 && requests[tile + taps.k[j]] == 0u) atomicOr(requests[tile + taps.k[j]], 1u);
+        if (taps.w[j] > 0.0 && texelFetch(request_flags, int(tile + taps.k[j])).x == 0u)
+            atomicOr(requests[tile + taps.k[j]], 1u);
 }
 
 void main() {

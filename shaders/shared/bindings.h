@@ -38,6 +38,7 @@
     X(Samples,         25, STORAGE, UNDEFINED)           /* uint64 per sample: visibility record */ \
     X(SamplesTexel,    26, TEXEL,   R32G32_UINT)         /* the same buffer as texels          */ \
     X(Requests,        27, STORAGE, UNDEFINED)           /* uint per cache entry: 1 = requested */ \
+    X(RequestsTexel,   48, TEXEL,   R32_UINT)            /* the same buffer (request reads)    */ \
     X(GatherList,      28, STORAGE, UNDEFINED)           /* GatherListHeader + entry indices   */ \
     X(CacheValues,     29, STORAGE, UNDEFINED)           /* vec4 per cache entry (gather)      */ \
     X(CacheTexel,      30, TEXEL,   R32G32B32A32_SFLOAT) /* the same buffer (resolve reads)    */ \
