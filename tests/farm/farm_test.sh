@@ -237,7 +237,11 @@ for log in "$dir/.farm/orbit/logs/${job}"_*.out; do
     if grep -q "DUE TO NODE FAILURE" "$log"; then
         [ "$runs" = 2 ] || fail "$log: killed by the node failure but ran $runs times"
     else
-        [ "$runs" = 1 ] || fail "$log: ran $runs times without a failure"
+        # Or the node went down as the task finished (its frames written, its process not yet
+        # gone, so no message): requeued, its second run must find them present and render none.
+        rendered=$(grep -c "^farm: rendering frames" "$log")
+        [ "$runs" = 1 ] || { [ "$runs" = 2 ] && [ "$rendered" = 1 ] && grep -q ", to render -$" "$log"; } ||
+            fail "$log: ran $runs times without a failure, rendering $rendered times"
     fi
 done
 grep -q "present 1, to render 2$" "$dir/.farm/orbit/logs/${job}_0.out" ||
