@@ -7,6 +7,14 @@
 
 namespace fg::bvh {
 
+float squared_distance_to_triangle(const scene::Mesh& mesh, uint32_t triangle, const glm::vec3& p, glm::vec3& q,
+                                   glm::vec3& barycentric) {
+    const glm::uvec3 t = mesh.triangles[triangle];
+    q = closest_point_on_triangle(p, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], barycentric);
+    const glm::vec3 d = q - p;
+    return glm::dot(d, d);
+}
+
 SurfacePoint closest_point(const Bvh& bvh, const scene::Mesh& mesh, glm::vec3 p) {
     SurfacePoint best;
     best.distance = std::numeric_limits<float>::infinity();
@@ -27,12 +35,8 @@ SurfacePoint closest_point(const Bvh& bvh, const scene::Mesh& mesh, glm::vec3 p)
         if (node.leaf()) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const uint32_t tri = bvh.prims[i];
-                const glm::uvec3 t = mesh.triangles[tri];
-                glm::vec3 bary;
-                const glm::vec3 q = closest_point_on_triangle(p, mesh.positions[t[0]], mesh.positions[t[1]],
-                                                              mesh.positions[t[2]], bary);
-                const glm::vec3 d = q - p;
-                const float d2 = glm::dot(d, d);
+                glm::vec3 q, bary;
+                const float d2 = squared_distance_to_triangle(mesh, tri, p, q, bary);
                 if (d2 < best_d2) {
                     best_d2 = d2;
                     best = {tri, q, bary, 0.0f};

@@ -20,4 +20,9 @@ struct SurfacePoint {
 
 SurfacePoint closest_point(const Bvh& bvh, const scene::Mesh& mesh, glm::vec3 p);
 
+// The closest point's squared distance to p on one triangle, as closest_point computes it (the
+// same bits: prep/skin_clearance.h relies on that); q and its barycentric weights beside it.
+float squared_distance_to_triangle(const scene::Mesh& mesh, uint32_t triangle, const glm::vec3& p, glm::vec3& q,
+                                   glm::vec3& barycentric);
+
 } // namespace fg::bvh

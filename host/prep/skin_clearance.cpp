@@ -1,6 +1,6 @@
 #include "prep/skin_clearance.h"
 
-#include "bvh/closest_point_triangle.h"
+#include "bvh/closest_point.h"
 
 #include <algorithm>
 #include <bit>
@@ -10,12 +10,6 @@
 #include <numbers>
 
 namespace fg::scene {
-
-namespace {
-
-double max_abs(const glm::dvec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
-
-} // namespace
 
 SkinPlanes skin_planes(const Mesh& skin) {
     SkinPlanes out;
@@ -64,11 +58,8 @@ namespace {
 
 // As bvh::closest_point computes it (so the same bits).
 float squared_distance(const Mesh& skin, uint32_t triangle, glm::vec3 p) {
-    const glm::uvec3 t = skin.triangles[triangle];
-    glm::vec3 bary;
-    const glm::vec3 d = bvh::closest_point_on_triangle(p, skin.positions[t[0]], skin.positions[t[1]],
-                                                       skin.positions[t[2]], bary) - p;
-    return glm::dot(d, d);
+    glm::vec3 q, bary;
+    return bvh::squared_distance_to_triangle(skin, triangle, p, q, bary);
 }
 
 // The proof for up to 64 points at once: `pts` with the squared radius within which the

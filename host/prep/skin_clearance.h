@@ -27,6 +27,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -34,6 +36,9 @@
 namespace fg::scene {
 
 inline constexpr double kAngleLimit = 110.0, kMaxTilt = 75.0; // degrees
+
+// The largest coordinate's magnitude: what a float's ulps are relative to.
+inline double max_abs(const glm::dvec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
 inline constexpr float kHeightUlps = 256.0f, kRoundingUlps = 16.0f;
 
 // Per triangle, for the lemma: n_T (unit; the side of the shading normals), its plane's offset

@@ -9,10 +9,6 @@
 
 namespace fg::scene {
 
-namespace {
-double max_abs(const glm::dvec3& v) { return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}); }
-} // namespace
-
 double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::SurfacePoint& sp) {
     const glm::uvec3 t = skin.triangles[sp.triangle];
     const double m = std::max({max_abs(p), max_abs(skin.positions[t.x]), max_abs(skin.positions[t.y]),

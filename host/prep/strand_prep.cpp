@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 namespace fg::scene {
@@ -62,10 +63,10 @@ struct ShapedStrands {
     std::size_t refined = 0, moved = 0, lifted = 0, cleared = 0;
 };
 
-ShapedStrands shape_strands(const HairInput& in, const PrepOptions& options) {
+// planes: skin_planes(*in.skin) when the strands are fitted to a skin (else unused).
+ShapedStrands shape_strands(const HairInput& in, const SkinPlanes& planes, const PrepOptions& options) {
     const Groom& g = *in.groom;
     const bool fit = in.skin && in.fit_to_skin;
-    const SkinPlanes planes = fit ? skin_planes(*in.skin) : SkinPlanes{};
     ShapedStrands f;
     f.offsets.assign(g.strand_count() + 1, 0);
     for (std::size_t s = 0; s < g.strand_count(); ++s) {
@@ -127,13 +128,23 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
     std::vector<double> strand_reach; // per strand: greatest height along N_O
     std::vector<glm::dvec3> dpoints;
     double root_distance_sum = 0;
+    // The skin fit's planes depend on the mesh alone: built once for the grooms (and the guides
+    // and children of one groom) that share a skin.
+    std::map<const Mesh*, SkinPlanes> planes;
+    const SkinPlanes no_planes;
 
     for (std::size_t gi = 0; gi < inputs.size(); ++gi) {
         const HairInput& in = inputs[gi];
         const Groom& g = *in.groom;
         if (in.skin && !in.skin_bvh) throw std::invalid_argument("prepare_hair: a skin needs its BVH");
         out.stats.points_in += g.points.size();
-        const ShapedStrands shaped = shape_strands(in, options);
+        const SkinPlanes* in_planes = &no_planes;
+        if (in.skin && in.fit_to_skin) {
+            auto [at, added] = planes.try_emplace(in.skin);
+            if (added) at->second = skin_planes(*in.skin);
+            in_planes = &at->second;
+        }
+        const ShapedStrands shaped = shape_strands(in, *in_planes, options);
         if (out.hair.points.size() + shaped.points.size() > std::numeric_limits<uint32_t>::max())
             throw InputError("prepared hair: more than 2^32 points in the scene");
         out.stats.refined_strands += shaped.refined;

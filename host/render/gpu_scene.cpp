@@ -15,9 +15,11 @@
 #include "render_layout.h"
 
 #include "bvh/interior_ball.h"
+#include "core/finite.h"
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,28 +30,33 @@ namespace fg::render {
 
 namespace {
 
-// The finite bounds of the hair's points and the skin's vertices (lo > hi: none).
-void finite_bounds(const HairArrays& hair, const scene::Mesh* skin, glm::dvec3& lo, glm::dvec3& hi) {
-    lo = glm::dvec3(std::numeric_limits<double>::infinity());
-    hi = -lo;
+struct Bounds {
+    glm::dvec3 lo, hi;
+};
+
+// The finite bounds of the hair's points and the skin's vertices; none without a finite one.
+std::optional<Bounds> finite_bounds(const HairArrays& hair, const scene::Mesh* skin) {
+    Bounds b{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
     auto grow = [&](const glm::vec3& p) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-        lo = glm::min(lo, glm::dvec3(p));
-        hi = glm::max(hi, glm::dvec3(p));
+        if (!finite(p)) return;
+        b.lo = glm::min(b.lo, glm::dvec3(p));
+        b.hi = glm::max(b.hi, glm::dvec3(p));
     };
     for (const glm::vec4& p : hair.points) grow(glm::vec3(p));
     if (skin)
         for (const glm::vec3& p : skin->positions) grow(p);
+    if (!(b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z)) return std::nullopt;
+    return b;
 }
+
+glm::vec3 centre_of(const std::optional<Bounds>& b) { return b ? glm::vec3(0.5 * (b->lo + b->hi)) : glm::vec3(0.0f); }
 
 // The balls inside the closed parts of the skin as the device traces it (shifted, in float),
 // the largest kMaxSkinBalls, for ray origins on the hair and the skin (a box around both, grown
-// by a thousandth for the rays' offsets off the surfaces).
+// by a thousandth for the rays' offsets off the surfaces): `origins`, that box as shifted.
 std::vector<glm::vec4> inner_balls(const scene::Mesh& skin, const std::vector<uint32_t>& parts,
-                                   const HairArrays& hair) {
-    glm::dvec3 lo, hi;
-    finite_bounds(hair, &skin, lo, hi);
-    if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return {};
+                                   const Bounds& origins) {
+    const glm::dvec3 lo = origins.lo, hi = origins.hi;
     const glm::dvec3 pad = 1e-3 * (hi - lo) + 1e-6 * glm::max(glm::abs(lo), glm::abs(hi));
     std::vector<glm::vec4> balls;
     uint32_t first = 0;
@@ -64,10 +71,12 @@ std::vector<glm::vec4> inner_balls(const scene::Mesh& skin, const std::vector<ui
 
 } // namespace
 
-glm::vec3 render_origin(const HairArrays& hair, const scene::Mesh* skin) {
-    glm::dvec3 lo, hi;
-    finite_bounds(hair, skin, lo, hi);
-    return lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z ? glm::vec3(0.5 * (lo + hi)) : glm::vec3(0.0f);
+glm::vec3 render_origin(const HairArrays& hair, const scene::Mesh* skin) { return centre_of(finite_bounds(hair, skin)); }
+
+void shift_by(HairArrays& hair, scene::Mesh* skin, const glm::vec3& origin) {
+    for (glm::vec4& p : hair.points) p -= glm::vec4(origin, 0.0f);
+    if (skin)
+        for (glm::vec3& p : skin->positions) p -= origin;
 }
 
 GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
@@ -82,20 +91,21 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     // more than a furball's fur. Rendering relative to the centre of the scene's bounds keeps
     // every position as precise as the scene's size allows, wherever it sits in the world; the
     // camera moves with it (Renderer::render).
-    origin_ = render_origin(*hair_, skin_);
+    const std::optional<Bounds> bounds = finite_bounds(*hair_, skin_);
+    origin_ = centre_of(bounds);
     if (origin_ != glm::vec3(0.0f)) {
         local_hair_ = std::make_unique<HairArrays>(*hair_);
-        for (glm::vec4& p : local_hair_->points) p -= glm::vec4(origin_, 0.0f);
+        if (skin_) local_skin_ = std::make_unique<scene::Mesh>(*skin_);
+        shift_by(*local_hair_, local_skin_.get(), origin_);
         hair_ = local_hair_.get();
-        if (skin_) {
-            local_skin_ = std::make_unique<scene::Mesh>(*skin_);
-            for (glm::vec3& p : local_skin_->positions) p -= origin_;
-            skin_ = local_skin_.get();
-        }
+        if (skin_) skin_ = local_skin_.get();
     }
     has_skin_ = skin_ && !skin_->triangles.empty();
     has_hair_ = hair_->strand_count() > 0;
-    if (has_skin_) skin_balls_ = inner_balls(*skin_, scene.skin_parts, *hair_);
+    // The shifted box: rounding is monotone, so the shifted extremes are the extremes shifted.
+    if (has_skin_ && bounds)
+        skin_balls_ = inner_balls(*skin_, scene.skin_parts,
+                                  {glm::dvec3(glm::vec3(bounds->lo) - origin_), glm::dvec3(glm::vec3(bounds->hi) - origin_)});
 
     hair_texels_ = upload_hair(ctx, *hair_);
     // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.
@@ -144,13 +154,12 @@ void GpuScene::ensure_hair_bvh() {
     times_.hair_bvh_ms += ms_since(t0);
 }
 
-bool GpuScene::ensure_ray_cull() {
-    if (ray_cull_.view.handle() != VK_NULL_HANDLE) return true;
-    if (!can_cull_rays()) return false;
+void GpuScene::ensure_ray_cull() {
+    if (ray_cull_.view.handle() != VK_NULL_HANDLE) return;
+    if (!can_cull_rays()) return;
     const auto t0 = std::chrono::steady_clock::now();
     ray_cull_ = upload_ray_cull(ctx_, skin_cull_masks(*hair_, *skin_));
     times_.ray_cull_ms += ms_since(t0);
-    return true;
 }
 
 void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool grid, float layer_thickness) {

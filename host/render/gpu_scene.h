@@ -48,6 +48,8 @@ struct GpuSceneTimes {
 // The centre of the scene's finite bounds (hair points and skin vertices; zero when there are
 // none): the GpuScene renders relative to it.
 glm::vec3 render_origin(const HairArrays& hair, const scene::Mesh* skin);
+// Subtracts `origin` from every hair point and skin vertex (skin may be null): the move above.
+void shift_by(HairArrays& hair, scene::Mesh* skin, const glm::vec3& origin);
 
 class GpuScene {
 public:
@@ -80,8 +82,8 @@ public:
     // Whether culling masks can exist: gather rays from hair points tested against a skin.
     bool can_cull_rays() const { return has_skin_ && has_hair_; }
     // Builds and uploads the gather rays' skin culling masks (render/ray_cull.h) unless they
-    // exist; none unless can_cull_rays(). True when they exist.
-    bool ensure_ray_cull();
+    // exist; none unless can_cull_rays().
+    void ensure_ray_cull();
     // Every binding of the scene's data into `table`: the hair BVH's when it exists and
     // `raytraced`, the auto layer's when it exists and `auto_layer`, the culling masks when
     // they exist and `ray_cull`, the stand-ins otherwise.

@@ -99,7 +99,7 @@ void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::
     };
     for (std::size_t s = 0; s < hair.strand_count(); ++s) {
         const glm::vec2 z = (strand_z[s] - g.origin.z) / g.voxel;
-        if (z.y < lo - 1.0f || z.x >= hi + 1.0f) continue;
+        if (z.y < lo - 1.0f || z.x >= hi + 1.0f) continue; // (inf, -inf) for no finite point: passed over
         if (stop()) return;
         const uint32_t first = hair.strands[s].x, count = hair.strands[s].y;
         for (uint32_t i = first; i + 1 < first + count; ++i) {
@@ -133,24 +133,14 @@ std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair) {
     return z;
 }
 
-// Rows [first, end) of the brick rows' p-th of `parts` runs.
-glm::uvec2 run_rows(const Layout& g, unsigned parts, std::size_t p) {
-    const std::size_t rows = g.bricks().z;
-    return {uint32_t(rows * p / parts), uint32_t(rows * (p + 1) / parts)};
-}
-
 // One run per brick row: a run's sums stay in the caches (a 136^3 furball grid's 15k bricks
 // are 27 MiB; a row is under 1 MiB), and a thread the shared machine slows leaves the rows
 // after its run to the others.
 unsigned run_count(const Layout& g) { return g.bricks().z; }
 
-// body(run, first row, end row) for every run of brick rows, on threads.
+// body(run, first row, end row) for every run (brick row `run`), on threads.
 template <class F> void for_row_runs(const Layout& g, unsigned threads, F&& body) {
-    const unsigned parts = run_count(g);
-    parallel_for(parts, [&](std::size_t p) {
-        const glm::uvec2 rows = run_rows(g, parts, p);
-        body(p, rows.x, rows.y);
-    }, threads, 1);
+    parallel_for(run_count(g), [&](std::size_t p) { body(p, uint32_t(p), uint32_t(p + 1)); }, threads, 1);
 }
 
 // How many bricks a splat reaches (used: per brick, 1 where one does).
@@ -262,17 +252,15 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
     out.voxel = g.voxel;
     out.voxels = g.voxels;
     out.brick_index.assign(slot.size(), 0u);
-    uint32_t next = 0;
-    for (std::size_t b = 0; b < slot.size(); ++b)
-        if (slot[b]) out.brick_index[b] = ++next;
-    // Each kept brick's sums, found in the run of its row (a run's rows: a range of bricks).
-    std::vector<const BrickSums*> sums(next);
+    // Each kept brick's place, in brick order, and its sums, in the run of its row.
+    std::vector<const BrickSums*> sums;
     const std::size_t per_row = std::size_t(g.bricks().x) * g.bricks().y;
-    for (std::size_t run = 0; run < runs.size(); ++run) {
-        const glm::uvec2 rows = run_rows(g, unsigned(runs.size()), run);
-        for (std::size_t b = rows.x * per_row; b < rows.y * per_row; ++b)
-            if (slot[b]) sums[out.brick_index[b] - 1] = &runs[run][slot[b] - 1];
-    }
+    for (std::size_t b = 0; b < slot.size(); ++b)
+        if (slot[b]) {
+            sums.push_back(&runs[b / per_row][slot[b] - 1]);
+            out.brick_index[b] = uint32_t(sums.size());
+        }
+    const uint32_t next = uint32_t(sums.size());
     const double inv_v4 = 1.0 / std::pow(double(g.voxel), 4.0);
     out.texels.resize(std::size_t(next) * kBrickVoxels);
     parallel_for(next, [&](std::size_t b) {

@@ -37,10 +37,29 @@ struct GatherCounts {
 
 GatherCounts gather_counts_none() { return GatherCounts(0u, 0u, 0u, 0u); }
 
-// Whether the ray enters a ball inside a closed skin: then the skin blocks it.
-bool skin_proved_hit(vec3 origin, vec3 w) {
+// A ray origin's view of the balls inside the closed skins (lib/skin_interior.glsl): the offsets
+// from their centres and whether it lies in one, taken once per point for all of its rays.
+struct SkinBallsSeen {
+    vec3 d[kMaxSkinBalls];
+    bool inside;
+};
+
+SkinBallsSeen skin_balls_seen(vec3 origin) {
+    SkinBallsSeen s;
+    s.inside = false;
+    for (uint i = 0u; i < frame.skin_ball_count; ++i) {
+        s.d[i] = origin - frame.skin_balls[i].xyz;
+        s.inside = s.inside || dot(s.d[i], s.d[i]) < frame.skin_balls[i].w * frame.skin_balls[i].w;
+    }
+    return s;
+}
+
+// Whether the ray (from the origin `seen`) enters a ball inside a closed skin: then the skin
+// blocks it. The same test as ray_meets_ball, its origin's half taken before.
+bool skin_proved_hit(SkinBallsSeen seen, vec3 w) {
+    if (seen.inside) return true;
     for (uint i = 0u; i < frame.skin_ball_count; ++i)
-        if (ray_meets_ball(frame.skin_balls[i], origin, w)) return true;
+        if (line_meets_ball_ahead(seen.d[i], frame.skin_balls[i].w * frame.skin_balls[i].w, w)) return true;
     return false;
 }
 
@@ -72,13 +91,13 @@ LayerColumn hair_layer_column(HairPoint hp) {
 }
 
 // Radiance reaching a hair point from world direction w, with every occluder the scene asks
-// for, counted in `counts`; `cull`: the point's skin culling mask.
+// for, counted in `counts`; `cull`: the point's skin culling mask; `balls`: skin_balls_seen(origin).
 // `column`: the point's auto layer (hair_layer_column), read only with DENSITY_AUTO, where
 // frame.density is the density_scale and the calibration's Omega multiplies the depth.
 // NEAR_FIELD (the hybrid): the hair BVH is traced over [0, frame.near_distance] and the layer
 // covers only the path beyond (lib/layer_density.glsl, layer_transmittance_beyond).
 vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCullMask cull,
-                   inout GatherCounts counts) {
+                   SkinBallsSeen balls, inout GatherCounts counts) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
         float mu = dot(w, hp.n_o);
@@ -98,7 +117,7 @@ vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCul
         }
     }
     // The cheapest proof first: a ray into the skin's inner ball is blocked, whatever else.
-    if (SKIN_OCCLUSION && skin_proved_hit(origin, w)) {
+    if (SKIN_OCCLUSION && skin_proved_hit(balls, w)) {
         ++counts.proved;
         return vec3(0.0);
     }
@@ -134,6 +153,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
     // Rays leave from just off the skin along N_O: harmless above it, and the root's own skin
     // triangle cannot catch the ray (ulp-scaled offset, no scene epsilon).
     vec3 origin = offset_ray_origin(hp.p, hp.n_o);
+    SkinBallsSeen balls = skin_balls_seen(origin);
     LayerColumn column = hair_layer_column(hp);
     uint seed = hp.seed;
     if (frame.sample_salt != 0u) // the per-point random variant: a seed per point and frame
@@ -151,7 +171,7 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
                                            : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
             sum_q += q;
             if (q > 0.0)
-                sum += q * hair_incident(hp, column, origin, frame_to_world(f, d), cull, counts);
+                sum += q * hair_incident(hp, column, origin, frame_to_world(f, d), cull, balls, counts);
             ++i;
         }
     } else {
@@ -164,7 +184,8 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
             LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
             sum_q += ls.weight;
             if (ls.weight > 0.0)
-                sum += ls.weight * hair_incident(hp, column, origin, frame_to_world(f, ls.dir), cull, counts);
+                sum += ls.weight * hair_incident(hp, column, origin, frame_to_world(f, ls.dir), cull, balls,
+                                                 counts);
             ++i;
         }
     }

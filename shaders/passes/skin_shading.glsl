@@ -76,6 +76,7 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
     }
     uint count = skin_rays_per_sample();
     uint end = min(count, first + kGatherRaysPerDispatch);
+    SkinBallsSeen balls = skin_balls_seen(origin);
     RayCullMask no_cull = RayCullMask(uvec4(0xffffffffu), uvec4(0xffffffffu)); // no masks for skin points
     uint j = first;
     while (j < end) {
@@ -86,7 +87,7 @@ void shade_skin(uint triangle, vec3 dir, float depth, uvec2 pixel, uint k, uint 
         float r = sqrt(u1), phi = 2.0 * kPi * u2;
         vec3 w = r * cos(phi) * b1 + r * sin(phi) * b2 + sqrt(max(0.0, 1.0 - u1)) * n;
         if (dot(w, ng) > 0.0) // below the true surface the skin itself blocks it
-            sum += hair_incident(root, column, origin, w, no_cull, counts);
+            sum += hair_incident(root, column, origin, w, no_cull, balls, counts);
         ++j;
     }
 }

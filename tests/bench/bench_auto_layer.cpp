@@ -68,8 +68,7 @@ int main(int argc, char** argv) {
     render::HairArrays hair = setup->hair;
     scene::Mesh skin = setup->skin;
     const glm::vec3 origin = render::render_origin(hair, &skin); // as GpuScene shifts them
-    for (glm::vec4& p : hair.points) p -= glm::vec4(origin, 0.0f);
-    for (glm::vec3& p : skin.positions) p -= origin;
+    render::shift_by(hair, &skin, origin);
     const bvh::Bvh skin_bvh = bvh::build_triangle_bvh(skin);
 
     render::OcclusionGrid grid;

@@ -2,13 +2,13 @@
 // for skins it cannot vouch for, every ray it proves blocked really hitting the skin (against
 // the BVH and brute force), and renders with and without it equal to the bit.
 #include "bvh/brute_force.h"
+#include "bvh/bvh_test_scenes.h"
 #include "bvh/interior_ball.h"
 #include "bvh/ray_offset.h"
 #include "bvh/traverse.h"
 #include "bvh/triangle_bvh.h"
 #include "gpu.h"
 #include "render/render_fixture.h"
-#include "render/renderer.h"
 #include "render/scene_to_render.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
@@ -21,22 +21,12 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <optional>
-#include <string>
 #include <random>
 
 namespace fg::test {
 namespace {
-
-glm::vec3 random_unit(std::mt19937& rng) {
-    std::normal_distribution<float> g;
-    for (;;) {
-        const glm::vec3 v(g(rng), g(rng), g(rng));
-        if (glm::dot(v, v) > 1e-6f) return glm::normalize(v);
-    }
-}
 
 // The mesh's bounds grown by `grow` times their extent on every side.
 void bounds(const scene::Mesh& m, double grow, glm::dvec3& lo, glm::dvec3& hi) {
@@ -139,9 +129,9 @@ void check_proved_rays_hit(const scene::Mesh& skin, const char* name) {
             const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
             origin = bvh::offset_ray_origin(a + s * (b - a) + r * (c - a), i % 4 == 0 ? n : -n);
         } else { // anywhere from the centre out to twice the ball
-            origin = glm::vec3(*ball) + random_unit(rng) * (2.0f * ball->w * u(rng));
+            origin = glm::vec3(*ball) + random_direction(rng) * (2.0f * ball->w * u(rng));
         }
-        const glm::vec3 w = random_unit(rng);
+        const glm::vec3 w = random_direction(rng);
         ++rays;
         if (!bvh::ray_meets_ball(*ball, origin, w)) continue;
         ++proved;
