@@ -70,12 +70,20 @@ struct BufferLine {
 int inspect_command(const std::optional<std::filesystem::path>& scene_path, std::FILE* out,
                     std::FILE* err) {
     auto t = Clock::now();
-    const scene::Scene s = [&] {
-        scene::Scene loaded = scene_path ? scene::load_scene(*scene_path) : scene::default_scene();
-        scene::add_children(loaded); // generated at load, as a render does
-        return loaded;
-    }();
-    const double load_s = seconds_since(t);
+    scene::Scene s = scene_path ? scene::load_scene(*scene_path) : scene::default_scene();
+    // One BVH per skin, timed here and reported below; the children's roots and the
+    // preprocessing's closest skin points use them, as a render's do.
+    std::vector<bvh::Bvh> skin_bvhs(s.meshes.size());
+    std::vector<double> skin_build_s(s.meshes.size());
+    const double scene_s = seconds_since(t);
+    for (std::size_t i = 0; i < s.meshes.size(); ++i) {
+        t = Clock::now();
+        skin_bvhs[i] = bvh::build_triangle_bvh(s.meshes[i]);
+        skin_build_s[i] = seconds_since(t);
+    }
+    t = Clock::now();
+    scene::add_children(s, &skin_bvhs); // generated at load, as a render does
+    const double load_s = scene_s + seconds_since(t);
     for (const std::string& w : s.warnings) std::fprintf(err, "warning: %s\n", w.c_str());
 
     std::fprintf(out, "scene %s (loaded in %.2f s)\n", s.source.c_str(), load_s);
@@ -145,16 +153,12 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
         }
     }
 
-    // Skin BVHs (also used by the preprocessing for the closest skin point to each root).
+    // The skin BVHs built above, and their buffers.
     std::vector<BufferLine> buffers;
-    std::vector<bvh::Bvh> skin_bvhs(s.meshes.size());
     for (std::size_t i = 0; i < s.meshes.size(); ++i) {
-        t = Clock::now();
-        skin_bvhs[i] = bvh::build_triangle_bvh(s.meshes[i]);
-        const double build_s = seconds_since(t);
         const bvh::BvhStats st = bvh::compute_stats(skin_bvhs[i]);
         std::fprintf(out, "skin BVH '%s': %s, built in %.3f s\n", s.skins[i].name.c_str(),
-                     bvh::format_stats(st).c_str(), build_s);
+                     bvh::format_stats(st).c_str(), skin_build_s[i]);
         const std::string n = "skin '" + s.skins[i].name + "' ";
         buffers.push_back({n + "BVH nodes", bvh::pack_nodes(skin_bvhs[i]).size() * sizeof(gpu::BvhNodeGpu),
                            "64 B per inner node"});

@@ -1,6 +1,5 @@
 #include "prep/child_strands.h"
 
-#include "bvh/triangle_bvh.h"
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "prep/strand_prep.h"
@@ -412,19 +411,20 @@ void check_hair_budget(const Scene& scene) {
 void generate_all_children(Scene& scene, const std::vector<bvh::Bvh>* given) {
     scene.child_data.assign(scene.grooms.size(), Groom{});
     scene.child_stats.assign(scene.grooms.size(), ChildStats{});
-    std::vector<std::optional<bvh::Bvh>> built(scene.meshes.size()); // those not given
+    std::vector<bvh::Bvh> built;
+    const bool any = std::any_of(scene.grooms.begin(), scene.grooms.end(),
+                                 [](const GroomSpec& g) { return g.children.count > 0 && g.skin; });
+    if (!given && any) {
+        built = build_skin_bvhs(scene);
+        given = &built;
+    }
     for (std::size_t i = 0; i < scene.grooms.size(); ++i) {
         const GroomSpec& spec = scene.grooms[i];
         Groom& out = scene.child_data[i];
         out.strand_offsets.assign(1, 0);
         if (spec.children.count == 0) continue;
         const Mesh* skin = spec.skin ? &scene.meshes[*spec.skin] : nullptr;
-        const bvh::Bvh* skin_bvh = nullptr;
-        if (skin && given) skin_bvh = &given->at(*spec.skin);
-        else if (skin) {
-            if (!built[*spec.skin]) built[*spec.skin] = bvh::build_triangle_bvh(*skin);
-            skin_bvh = &*built[*spec.skin];
-        }
+        const bvh::Bvh* skin_bvh = skin ? &given->at(*spec.skin) : nullptr;
         out = generate_children(scene.groom_data[i], spec.children, skin, skin_bvh, 0, &scene.child_stats[i]);
         out.source = spec.name + " children";
         if (scene.child_stats[i].dropped > 0)

@@ -197,9 +197,9 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     CalibrationOptions options;
     options.near_height = near_height;
     options.near_distance = near_distance;
-    options.grid = grid ? layer_grid_.get() : nullptr;
-    const LayerCalibration cal = calibrate_layer(*hair_, *hair_groom_, hair_bvh, grid ? nullptr : layer_density_.get(),
-                                                 skin, skin ? skin_host_bvh_.get() : nullptr, options);
+    const CalibratedLayer layer = grid ? CalibratedLayer(*layer_grid_) : CalibratedLayer(*layer_density_);
+    const LayerCalibration cal =
+        calibrate_layer(*hair_, *hair_groom_, hair_bvh, layer, skin, skin ? skin_host_bvh_.get() : nullptr, options);
     const std::vector<glm::vec2> cal_texels = cal.texels();
     layer_calibrations_[{grid, near_height}] = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),

@@ -13,7 +13,6 @@
 #include <limits>
 #include <numbers>
 #include <random>
-#include <stdexcept>
 
 namespace fg::render {
 namespace {
@@ -76,7 +75,7 @@ std::vector<glm::vec2> LayerCalibration::texels() const {
 }
 
 LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& groom,
-                                 const bvh::Bvh& hair_bvh, const OcclusionDensity* column,
+                                 const bvh::Bvh& hair_bvh, CalibratedLayer layer,
                                  const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
                                  const CalibrationOptions& options) {
     const auto start = std::chrono::steady_clock::now();
@@ -86,7 +85,10 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
     cal.traced_visible.assign(kH * kC, 0.0f);
     cal.layer_visible.assign(kH * kC, 0.0f);
     const uint32_t n = uint32_t(hair.strand_count());
-    if (!column == !options.grid) throw std::invalid_argument("calibrate_layer: the column or the grid");
+    const auto* column_ref = std::get_if<std::reference_wrapper<const OcclusionDensity>>(&layer);
+    const auto* grid_ref = std::get_if<std::reference_wrapper<const OcclusionGrid>>(&layer);
+    const OcclusionDensity* column = column_ref ? &column_ref->get() : nullptr;
+    const OcclusionGrid* grid = grid_ref ? &grid_ref->get() : nullptr;
     if (n == 0 || (column && column->strand_texels.size() <
                                  std::size_t(n) * gpu::kLayerHeights * gpu::kLayerEntryTexels))
         return cal;
@@ -173,9 +175,9 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
             bvh::any_hit(hair_bvh, groom, strand_of, bvh::Ray{ray.origin, ray.dir, options.near_distance}, o.strand);
         const double tau =
             near_blocked  ? std::numeric_limits<double>::infinity()
-            : options.grid ? double(grid_depth(*options.grid, glm::vec3(o.pos), glm::vec3(w), options.near_distance))
-                           : layer_area_crossed(*column, o.strand, o.h + mu * near, w, mu) /
-                                 std::max(std::abs(mu), 1e-6);
+            : grid        ? double(grid_depth(*grid, glm::vec3(o.pos), glm::vec3(w), options.near_distance))
+                          : layer_area_crossed(*column, o.strand, o.h + mu * near, w, mu) /
+                                std::max(std::abs(mu), 1e-6);
         traced[r] = {tau, height_bin(o.h) * kC + cosine_bin(mu), clear};
     }, options.threads, 64);
     for (const Traced& t : traced) {
@@ -200,9 +202,9 @@ LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& gro
         cal.omega[b] = float(solve_omega(taus[b], seen, 1.0 / 4096.0));
         cal.rays[b] = uint32_t(taus[b].size());
         cal.traced_visible[b] = float(seen);
-        double layer = 0;
-        for (double t : taus[b]) layer += std::exp(-double(cal.omega[b]) * t);
-        cal.layer_visible[b] = float(layer / double(taus[b].size()));
+        double layer_sum = 0;
+        for (double t : taus[b]) layer_sum += std::exp(-double(cal.omega[b]) * t);
+        cal.layer_visible[b] = float(layer_sum / double(taus[b].size()));
         decided[b] = true;
     }
     for (uint32_t k = 0; k < kH; ++k)

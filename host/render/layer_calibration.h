@@ -18,6 +18,8 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <functional>
+#include <variant>
 #include <vector>
 
 namespace fg::bvh {
@@ -29,6 +31,11 @@ struct Mesh;
 
 namespace fg::render {
 
+// The layer a calibration is for: the column layer's tables (occlusion_density.h) or the grid
+// (occlusion_grid.h), whose marched depth it takes instead of the column's.
+using CalibratedLayer =
+    std::variant<std::reference_wrapper<const OcclusionDensity>, std::reference_wrapper<const OcclusionGrid>>;
+
 struct CalibrationOptions {
     uint32_t points = 12288;  // random points on the strands
     uint32_t directions = 8;  // uniform random directions from each
@@ -39,8 +46,6 @@ struct CalibrationOptions {
     // for the part of the path the layer stands for. 0: the whole path.
     float near_height = 0;
     float near_distance = 0;
-    // The grid layer (occlusion_grid.h): its marched depth instead of the column's.
-    const OcclusionGrid* grid = nullptr;
     unsigned threads = 0;     // 0: one per hardware thread (the same bits on any number)
 };
 
@@ -61,10 +66,8 @@ struct LayerCalibration {
 // `groom` and `hair_bvh` are the hair as groom_of(hair) gives it and its segment BVH (the
 // GpuScene's, shared with the ray-traced mode). skin and skin_bvh may be null (no skin: no ray
 // is left out). Without strands: Omega = 1.
-// `column`: the column layer's tables, or null with options.grid (one of the two is the layer
-// calibrated).
 LayerCalibration calibrate_layer(const HairArrays& hair, const scene::Groom& groom,
-                                 const bvh::Bvh& hair_bvh, const OcclusionDensity* column,
+                                 const bvh::Bvh& hair_bvh, CalibratedLayer layer,
                                  const scene::Mesh* skin, const bvh::Bvh* skin_bvh,
                                  const CalibrationOptions& options = {});
 

@@ -81,11 +81,10 @@ int main(int argc, char** argv) {
     bvh::Bvh hair_bvh;
     measure("hair BVH", reps, [&] { hair_bvh = bvh::build_segment_bvh(render::groom_of(hair)); });
     render::CalibrationOptions o;
-    o.grid = &grid;
     o.threads = threads;
     render::LayerCalibration cal;
     measure("calibration", reps, [&] {
-        cal = render::calibrate_layer(hair, groom, hair_bvh, nullptr, &skin, &skin_bvh, o);
+        cal = render::calibrate_layer(hair, groom, hair_bvh, grid, &skin, &skin_bvh, o);
     });
     std::printf("calibration: %llu rays, points %.0f ms, digest %016llx\n", (unsigned long long)cal.traced,
                 1e3 * cal.points_seconds, digest(cal.omega));

@@ -160,9 +160,9 @@ TEST(AutoLayerThreads, BakeAndCalibrationAreTheSameOnOneThreadAsOnSeveral) {
     render::CalibrationOptions o;
     o.points = 1500;
     o.threads = 1;
-    const render::LayerCalibration c1 = render::calibrate_layer(hair, groom, hair_bvh, &one, &skin, &skin_bvh, o);
+    const render::LayerCalibration c1 = render::calibrate_layer(hair, groom, hair_bvh, one, &skin, &skin_bvh, o);
     o.threads = 3;
-    const render::LayerCalibration c3 = render::calibrate_layer(hair, groom, hair_bvh, &one, &skin, &skin_bvh, o);
+    const render::LayerCalibration c3 = render::calibrate_layer(hair, groom, hair_bvh, one, &skin, &skin_bvh, o);
     ASSERT_GT(c1.traced, 0u);
     EXPECT_EQ(c1.traced, c3.traced);
     EXPECT_EQ(c1.rays, c3.rays);
@@ -178,11 +178,10 @@ TEST(AutoLayerThreads, BakeAndCalibrationAreTheSameOnOneThreadAsOnSeveral) {
     const render::OcclusionGrid grid3 = render::bake_occlusion_grid(hair, &skin, 0.4f, 3);
     EXPECT_TRUE(same_bits(grid.brick_index, grid3.brick_index));
     EXPECT_TRUE(same_bits(grid.texels, grid3.texels));
-    o.grid = &grid;
     o.threads = 1;
-    const render::LayerCalibration g1 = render::calibrate_layer(hair, groom, hair_bvh, nullptr, &skin, &skin_bvh, o);
+    const render::LayerCalibration g1 = render::calibrate_layer(hair, groom, hair_bvh, grid, &skin, &skin_bvh, o);
     o.threads = 3;
-    const render::LayerCalibration g3 = render::calibrate_layer(hair, groom, hair_bvh, nullptr, &skin, &skin_bvh, o);
+    const render::LayerCalibration g3 = render::calibrate_layer(hair, groom, hair_bvh, grid, &skin, &skin_bvh, o);
     EXPECT_GT(g1.traced, 0u);
     EXPECT_EQ(g1.rays, g3.rays);
     EXPECT_TRUE(same_bits(g1.omega, g3.omega));

@@ -79,7 +79,7 @@ TEST(LayerCalibration, LayerMatchesTracedVisibilityInEveryBinOfANarrowDenseStrip
     const render::OcclusionDensity density = render::bake_occlusion_density(hair, nullptr);
     const scene::Groom groom = render::groom_of(hair);
     const bvh::Bvh bvh = bvh::build_segment_bvh(groom);
-    const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, &density, nullptr, nullptr);
+    const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, density, nullptr, nullptr);
     std::printf("strip: l d per unit area %.2f (median column); per bin: Omega, traced, layer (rays)\n",
                 density.median_depth);
     EXPECT_GT(density.median_depth, 15.0);
@@ -102,9 +102,7 @@ TEST(LayerCalibration, TheGridFollowsTheStripsSidesWithoutALargeCorrection) {
     ASSERT_FALSE(grid.empty());
     const scene::Groom groom = render::groom_of(hair);
     const bvh::Bvh bvh = bvh::build_segment_bvh(groom);
-    render::CalibrationOptions options;
-    options.grid = &grid;
-    const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, nullptr, nullptr, nullptr, options);
+    const render::LayerCalibration cal = render::calibrate_layer(hair, groom, bvh, grid, nullptr, nullptr);
     std::printf("strip, grid layer (voxel %.4f): per bin Omega, traced, layer (rays)\n", grid.voxel);
     const uint32_t decided = each_decided_bin(cal, [&](uint32_t k, uint32_t j, uint32_t b) {
         EXPECT_GT(cal.omega[b], 1.0f / 3.0f) << "height bin " << k << " mu bin " << j;
