@@ -27,6 +27,7 @@ add_executable(furgather_tests
     render/loop_budget_test.cpp
     render/gpu_scene_test.cpp
     render/auto_layer_threads_test.cpp
+    render/grid_march_test.cpp
     render/pipeline_cache_test.cpp
     render/ray_cull_test.cpp
     test_main.cpp

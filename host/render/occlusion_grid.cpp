@@ -75,6 +75,38 @@ struct Layout {
     }
 };
 
+// The ball about the box of the voxels holding fur that holds each of them whole (voxel units),
+// its radius rounded up to a float.
+glm::vec4 fur_ball(const OcclusionGrid& grid) {
+    const glm::uvec3 n = grid.voxels / kSide;
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    std::vector<glm::dvec3> cells;
+    for (uint32_t z = 0; z < n.z; ++z)
+        for (uint32_t y = 0; y < n.y; ++y)
+            for (uint32_t x = 0; x < n.x; ++x) {
+                const uint32_t brick = grid.brick_index[(std::size_t(z) * n.y + y) * n.x + x];
+                if (brick == 0) continue;
+                for (uint32_t v = 0; v < kBrickVoxels; ++v) {
+                    const glm::uvec4 t = grid.texels[std::size_t(brick - 1) * kBrickVoxels + v];
+                    if (t.x == 0 && t.y == 0 && t.z == 0) continue; // no fur: adds zero depth
+                    const glm::dvec3 c = glm::dvec3(glm::uvec3(x, y, z) * kSide +
+                                                    glm::uvec3(v % kSide, v / kSide % kSide, v / (kSide * kSide)));
+                    cells.push_back(c);
+                    lo = glm::min(lo, c);
+                    hi = glm::max(hi, c + 1.0);
+                }
+            }
+    if (cells.empty()) return glm::vec4(0.0f);
+    const glm::dvec3 centre = glm::dvec3(glm::vec3(0.5 * (lo + hi))); // as the GPU will hold it
+    double r2 = 0;
+    for (const glm::dvec3& c : cells) {
+        const glm::dvec3 far = glm::max(glm::abs(c - centre), glm::abs(c + 1.0 - centre));
+        r2 = std::max(r2, glm::dot(far, far));
+    }
+    const float r = float(std::sqrt(r2));
+    return glm::vec4(glm::vec3(centre), double(r) < std::sqrt(r2) ? std::nextafter(r, 1e30f) : r);
+}
+
 // The box around the hair with a voxel of margin, in whole bricks.
 Layout layout_for(const Box& box, float voxel) {
     const glm::vec3 extent = (box.hi - box.lo) / voxel + 2.0f;
@@ -271,8 +303,18 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
             out.texels[b * kBrickVoxels + v] = glm::uvec4(pack(c(1), c(2)), pack(c(3), c(4)), pack(c(5), c(6)), 0u);
         }
     }, threads, 64);
+    out.ball = fur_ball(out);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
+}
+
+float fur_ball_exit(const glm::vec3& q, const glm::vec3& w, const glm::vec4& ball) {
+    const glm::vec3 d = q - glm::vec3(ball), ad = glm::abs(d);
+    const float r = ball.w + 0.02f + 1e-5f * (2.0f * std::max({ad.x, ad.y, ad.z}) + ball.w);
+    const float foot = -glm::dot(d, w);
+    const glm::vec3 off = d + foot * w;
+    const float h2 = r * r - glm::dot(off, off);
+    return h2 < 0.0f ? -1.0f : foot + std::sqrt(h2);
 }
 
 float grid_depth(const OcclusionGrid& grid, const glm::vec3& origin, const glm::vec3& w, float start, float stop) {
@@ -290,6 +332,7 @@ float grid_depth(const OcclusionGrid& grid, const glm::vec3& origin, const glm::
         enter = std::max(enter, std::min(t0, t1));
         exit = std::min(exit, std::max(t0, t1));
     }
+    exit = std::min(exit, fur_ball_exit(q, w, grid.ball));
     const Layout g{grid.origin, grid.voxel, grid.voxels};
     float tau = 0.0f;
     float a = std::max(start / grid.voxel, enter), step = 1.0f;

@@ -35,6 +35,9 @@ struct OcclusionGrid {
     std::vector<uint32_t> brick_index; // per brick (x fastest): 0 empty, else 1 + its place in texels
     std::vector<glm::uvec4> texels;    // kLayerBrickSide^3 per kept brick: packHalf2x16 (Mxx, Myy),
                                        // (Mzz, Mxy), (Mxz, Myz), 0
+    // The fur's ball, in voxel units: xyz centre, w radius (rounded up). Every voxel holding fur
+    // lies inside it whole, so no march sample past it adds depth (lib/layer_grid.glsl).
+    glm::vec4 ball{0.0f};
     double seconds = 0.0;
     bool empty() const { return texels.empty(); }
 };
@@ -45,6 +48,10 @@ struct OcclusionGrid {
 // max_bricks: the cap (tests try a smaller one).
 OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* skin, float layer_thickness,
                                   unsigned threads = 0, std::size_t max_bricks = gpu::kLayerMaxBricks);
+
+// Where a ray from q (voxel units) along unit w leaves the grid's fur ball, padded for rounding;
+// negative if it never meets it. The GLSL's twin (layer_grid_ball_exit), in float.
+float fur_ball_exit(const glm::vec3& q, const glm::vec3& w, const glm::vec4& ball);
 
 // The optical depth sum sqrt(w^T M w) over the march from `start` (scene units along unit w),
 // in voxel lengths; stops early once it passes `stop`. The GLSL's twin, in float.

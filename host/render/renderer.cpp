@@ -262,6 +262,7 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
         u.grid_origin = g->origin;
         u.grid_inv_voxel = 1.0f / g->voxel;
         u.grid_voxels = g->voxels;
+        u.grid_ball = g->ball;
     }
     return u;
 }

@@ -3,15 +3,32 @@
 // optical depth along w is sqrt(w^T M w)). kLayerGridSteps steps from `start`, the first one
 // voxel long and each kLayerGridGrowth times the last (fine near the point, where the fur's
 // structure matters most; 12 steps of 1.2x reach about 40 voxels), each sampled at its centre (nearest
-// voxel), until the box ends or the depth passes `stop`: two texel fetches a step (its brick,
+// voxel), until the box or the fur's ball ends or the depth passes `stop`: two texel fetches a step (its brick,
 // its voxel), one in an empty brick. Deterministic: no jitter, so a
 // point's gathers are the same every frame. C++ twin: grid_depth (occlusion_grid.h).
 #ifndef FG_LAYER_GRID_GLSL
 #define FG_LAYER_GRID_GLSL
 #include "render_layout.h"
 
-// origin and the box in voxel units: q0 = (p - grid_origin) / voxel, size = the box in voxels.
-float layer_grid_depth(usamplerBuffer bricks, usamplerBuffer voxels, vec3 q0, vec3 w, uvec3 size,
+// Where a ray along unit w from q0 leaves the fur's ball (OcclusionGrid::ball, voxel units;
+// negative: it never meets it). Past it no sample lands in a voxel with fur, so the march ends
+// with the depth the full march would find. The radius grows by m = 0.02 + 1e-5 (2 |d|_max + r)
+// for rounding: the chord's computed half-length then exceeds the unpadded ball's by more than
+// m / 2, more than the errors of the line's offset, its foot and the samples' places (each a
+// few ulps of the distances involved, under 1e-6 of them). C++ twin: fur_ball_exit.
+float layer_grid_ball_exit(vec3 q0, vec3 w, vec4 ball) {
+    vec3 d = q0 - ball.xyz;
+    vec3 ad = abs(d);
+    float r = ball.w + 0.02 + 1e-5 * (2.0 * max(ad.x, max(ad.y, ad.z)) + ball.w);
+    float foot = -dot(d, w);  // along the ray to the line's nearest point to the centre
+    vec3 off = d + foot * w;  // the line's offset from the centre
+    float h2 = r * r - dot(off, off);
+    return h2 < 0.0 ? -1.0 : foot + sqrt(h2);
+}
+
+// origin and the box in voxel units: q0 = (p - grid_origin) / voxel, size = the box in voxels,
+// ball: the fur's (OcclusionGrid::ball).
+float layer_grid_depth(usamplerBuffer bricks, usamplerBuffer voxels, vec3 q0, vec3 w, uvec3 size, vec4 ball,
                        float start, float stop) {
     vec3 s = vec3(size);
     // The box's slab interval (a zero component: inside for all t, or never).
@@ -25,6 +42,7 @@ float layer_grid_depth(usamplerBuffer bricks, usamplerBuffer voxels, vec3 q0, ve
         enter = max(enter, min(t0, t1));
         exit = min(exit, max(t0, t1));
     }
+    exit = min(exit, layer_grid_ball_exit(q0, w, ball));
     uvec3 nb = size / kLayerBrickSide;
     float tau = 0.0;
     float a = max(start, enter), step = 1.0;

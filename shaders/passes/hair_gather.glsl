@@ -71,7 +71,7 @@ const float kSkipDepth = -log(kSkipTransmittance);
 float grid_transmittance(vec3 origin, vec3 w, float scale) {
     vec3 q0 = (origin - frame.grid_origin) * frame.grid_inv_voxel;
     float start = NEAR_FIELD ? frame.near_distance * frame.grid_inv_voxel : 0.0;
-    float tau = layer_grid_depth(layer_bricks, layer_voxels, q0, w, frame.grid_voxels, start,
+    float tau = layer_grid_depth(layer_bricks, layer_voxels, q0, w, frame.grid_voxels, frame.grid_ball, start,
                                  kSkipDepth / max(scale, 1e-30));
     return exp(-scale * tau);
 }

@@ -65,8 +65,9 @@ struct GridEvalPush {
     float inv_voxel;
     uvec3 voxels;
     uint count;
+    vec4 ball; // OcclusionGrid::ball
 };
-FG_CHECK_SIZE(GridEvalPush, 32);
+FG_CHECK_SIZE(GridEvalPush, 48);
 
 FG_END_NAMESPACE
 #endif

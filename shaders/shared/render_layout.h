@@ -136,8 +136,11 @@ struct FrameUniforms {
     // that enters one is blocked by the skin without a traversal. xyz centre, w radius.
     uint skin_ball_count;
     vec4 skin_balls[kMaxSkinBalls];
+    // The grid layer's fur ball: in voxel units, every voxel with fur lies inside it (xyz centre,
+    // w radius; host/render/occlusion_grid.h), so a march ends where its ray leaves it.
+    vec4 grid_ball;
 };
-FG_CHECK_SIZE(FrameUniforms, 352);
+FG_CHECK_SIZE(FrameUniforms, 368);
 FG_CHECK_OFFSET(FrameUniforms, environment, 160);
 FG_CHECK_OFFSET(FrameUniforms, kd, 80);
 

@@ -20,5 +20,5 @@ void main() {
     if (i >= push.count) return;
     GridEvalIn v = inputs[i];
     vec3 q0 = (v.origin - push.grid_origin) * push.inv_voxel;
-    outputs[i] = layer_grid_depth(bricks, voxels, q0, v.w, push.voxels, v.start, 3.0e38);
+    outputs[i] = layer_grid_depth(bricks, voxels, q0, v.w, push.voxels, push.ball, v.start, 3.0e38);
 }

@@ -170,7 +170,7 @@ std::vector<float> eval_grid(vk::Context& c, const render::OcclusionGrid& grid, 
                                                            VK_FORMAT_R32G32B32A32_UINT, "grid voxels");
     return run_eval(c, "test_layer_grid_eval", in, gpu::kGridEvalBindingInput, gpu::kGridEvalBindingOutput,
                     {{gpu::kGridEvalBindingBricks, &bricks}, {gpu::kGridEvalBindingVoxels, &voxels}},
-                    gpu::GridEvalPush{grid.origin, 1.0f / grid.voxel, grid.voxels, uint32_t(in.size())});
+                    gpu::GridEvalPush{grid.origin, 1.0f / grid.voxel, grid.voxels, uint32_t(in.size()), grid.ball});
 }
 
 struct Direction {
