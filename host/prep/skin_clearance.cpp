@@ -11,7 +11,78 @@
 
 namespace fg::scene {
 
-SkinPlanes skin_planes(const Mesh& skin) {
+namespace {
+
+// Node i's cone and those of its subtree, bottom up: the axis along the sum of its triangles'
+// normals; the spread (radians, into `spread`) each triangle's angle from it at a leaf, else the
+// largest of a child's spread plus the angle between the axes. Returns the normals' sum.
+glm::dvec3 node_cones(const bvh::Bvh& b, const std::vector<SkinPlane>& planes, uint32_t i,
+                      std::vector<NodeCone>& out, std::vector<double>& spread) {
+    const bvh::Node& node = b.nodes[i];
+    NodeCone& cone = out[i];
+    auto angle = [](const glm::dvec3& a, const glm::dvec3& n) {
+        return std::acos(std::clamp(glm::dot(a, n), -1.0, 1.0)) + 1e-12; // and acos's rounding
+    };
+    glm::dvec3 sum(0.0);
+    bool defined = true;
+    cone.least_ratio = cone.min_height = 0;
+    if (node.leaf()) {
+        for (uint32_t k = node.first; k < node.first + node.count; ++k) {
+            const SkinPlane& pl = planes[b.prims[k]];
+            defined = defined && pl.normal != glm::dvec3(0.0);
+            sum += pl.normal;
+            cone.least_ratio = std::max(cone.least_ratio, pl.least_ratio);
+            cone.min_height = std::max(cone.min_height, pl.min_height);
+        }
+    } else {
+        for (uint32_t child : {node.first, node.first + 1}) {
+            sum += node_cones(b, planes, child, out, spread);
+            defined = defined && out[child].usable; // (a child's spread bounds its parent's)
+            cone.least_ratio = std::max(cone.least_ratio, out[child].least_ratio);
+            cone.min_height = std::max(cone.min_height, out[child].min_height);
+        }
+    }
+    const double len = glm::length(sum);
+    if (!defined || !(len > 1e-6)) return sum; // not usable, nor is any node above it
+    cone.axis = sum / len;
+    double s = 0;
+    if (node.leaf())
+        for (uint32_t k = node.first; k < node.first + node.count; ++k)
+            s = std::max(s, angle(cone.axis, planes[b.prims[k]].normal));
+    else
+        for (uint32_t child : {node.first, node.first + 1})
+            s = std::max(s, spread[child] + angle(cone.axis, out[child].axis));
+    spread[i] = s;
+    // Usable below 90 degrees; above, spread is still a bound for the nodes over it.
+    cone.usable = s < std::numbers::pi / 2;
+    cone.cos_spread = std::cos(s);
+    cone.sin_spread = std::sin(s);
+    // How far below the box's centre the subtree's planes pass, each triangle visited once per
+    // node above it (the BVH's depth times the triangles in all).
+    cone.centre = 0.5 * (glm::dvec3(node.box.lo) + glm::dvec3(node.box.hi));
+    cone.reach = -std::numeric_limits<double>::infinity();
+    uint32_t stack[128];
+    int sp = 0;
+    stack[sp++] = i;
+    while (sp > 0) {
+        const bvh::Node& n = b.nodes[stack[--sp]];
+        if (!n.leaf()) {
+            if (sp + 2 > int(std::size(stack))) { cone.usable = false; return sum; } // deeper than any build
+            stack[sp++] = n.first;
+            stack[sp++] = n.first + 1;
+            continue;
+        }
+        for (uint32_t k = n.first; k < n.first + n.count; ++k) {
+            const SkinPlane& pl = planes[b.prims[k]];
+            cone.reach = std::max(cone.reach, pl.offset - glm::dot(pl.normal, cone.centre));
+        }
+    }
+    return sum;
+}
+
+} // namespace
+
+SkinPlanes skin_planes(const Mesh& skin, const bvh::Bvh& skin_bvh) {
     SkinPlanes out;
     out.planes.assign(skin.triangles.size(), SkinPlane{});
     // cos(kAngleLimit - tilt), at most 90 degrees apart (h >= 0 is required anyway); 2: never.
@@ -50,6 +121,11 @@ SkinPlanes skin_planes(const Mesh& skin) {
         const double tilt = std::acos(std::min(1.0, least_cos));
         pl.least_ratio = least_ratio(tilt);
         pl.min_height = kHeightUlps * FLT_EPSILON * std::max({max_abs(p0), max_abs(p1), max_abs(p2)});
+    }
+    if (!skin_bvh.empty()) {
+        out.nodes.assign(skin_bvh.nodes.size(), NodeCone{});
+        std::vector<double> spread(skin_bvh.nodes.size(), 0.0);
+        node_cones(skin_bvh, out.planes, 0, out.nodes, spread);
     }
     return out;
 }
@@ -106,6 +182,30 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
         }
         return true;
     };
+    // The points a node's cone proves clear of all its triangles (NodeCone): the height bound,
+    // less a margin for its own rounding, passes the tests of each triangle under the node.
+    const bool cones = planes.nodes.size() == skin_bvh.nodes.size();
+    auto cleared_by_cone = [&](uint32_t n, Mask in) {
+        const NodeCone& cone = planes.nodes[n];
+        if (!cone.usable) return Mask(0);
+        // The margin: far above the rounding of the bound's terms (each a few ulps of these).
+        const double scale = max_abs(cone.centre) + std::fabs(cone.reach);
+        Mask out = 0;
+        for (; in; in &= in - 1) {
+            const int i = std::countr_zero(in);
+            const glm::dvec3 d = glm::dvec3(pts[i]) - cone.centre;
+            const double dist = glm::length(d);
+            if (!(dist > 0)) continue;
+            const double c = glm::dot(d, cone.axis) / dist, s = std::sqrt(std::max(0.0, 1.0 - c * c));
+            const double h = dist * (c * cone.cos_spread - s * cone.sin_spread) - cone.reach - 1e-9 * (dist + scale);
+            const double least_h = std::max(cone.min_height, double(point_ulps[i]));
+            if (h > 0 && h >= least_h &&
+                (cone.least_ratio == 0 ||
+                 h >= cone.least_ratio * (radius[i] + least_h * (kRoundingUlps / kHeightUlps))))
+                out |= Mask(1) << i;
+        }
+        return out;
+    };
     struct Entry {
         uint32_t node;
         Mask points; // those near the parent's box
@@ -116,7 +216,8 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
     while (sp > 0) {
         const Entry e = stack[--sp];
         const bvh::Node& node = skin_bvh.nodes[e.node];
-        const Mask points = near(node.box, e.points);
+        Mask points = near(node.box, e.points);
+        if (cones && points) points &= ~cleared_by_cone(e.node, points);
         if (!points) continue;
         if (node.leaf()) {
             for (uint32_t i = node.first; i < node.first + node.count; ++i)

@@ -52,11 +52,28 @@ struct SkinPlane {
     double min_height = 0;
 };
 
-struct SkinPlanes {
-    std::vector<SkinPlane> planes; // one per triangle
+// The lemma for all the triangles under one node of the skin BVH at once: their normals lie
+// within the angle `spread` of `axis`, their least ratio and least height are at most these, and
+// their planes pass at most `reach` below `centre` (the node box's; reach = the largest
+// offset_T - n_T . centre). Then p lies at a height h = n_T . d + (n_T . centre - offset_T)
+// >= |d| cos(angle(d, axis) + spread) - reach above each plane (d = p - centre), so a point
+// whose bound passes their tests passes each triangle's: it leaves the traversal there.
+// usable: every plane defined and the spread under 90 degrees.
+struct NodeCone {
+    glm::dvec3 axis{0.0}, centre{0.0};
+    double reach = 0;
+    double cos_spread = 0, sin_spread = 1;
+    double least_ratio = 2, min_height = 0;
+    bool usable = false;
 };
 
-SkinPlanes skin_planes(const Mesh& skin);
+struct SkinPlanes {
+    std::vector<SkinPlane> planes; // one per triangle
+    std::vector<NodeCone> nodes;   // one per node of the skin BVH (none: no node tests)
+};
+
+// The planes of skin's triangles and the cones of skin_bvh's nodes (its BVH).
+SkinPlanes skin_planes(const Mesh& skin, const bvh::Bvh& skin_bvh);
 
 // True when the fit would lift no point of `points` after the first (float values, as the fit
 // queries them); `near_triangle` is any skin triangle near the strand (its root's closest, for

@@ -38,7 +38,7 @@ struct SkinFit {
 double on_skin_tolerance(const glm::dvec3& p, const Mesh& skin, const bvh::SurfacePoint& sp);
 
 // `root_on_skin`: the closest skin point of points[0] (the caller has it already); `radii` one
-// per point. With `planes` (skin_planes(skin)), a strand that strand_clears_skin() proves clear
+// per point. With `planes` (skin_planes(skin, skin_bvh)), a strand that strand_clears_skin() proves clear
 // once its root is on the skin skips the per-point queries (prep/skin_clearance.h).
 SkinFit fit_strand_to_skin(std::vector<glm::dvec3>& points, std::span<const float> radii,
                            const bvh::SurfacePoint& root_on_skin, const Mesh& skin,

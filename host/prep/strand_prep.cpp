@@ -63,7 +63,7 @@ struct ShapedStrands {
     std::size_t refined = 0, moved = 0, lifted = 0, cleared = 0;
 };
 
-// planes: skin_planes(*in.skin) when the strands are fitted to a skin (else unused).
+// planes: skin_planes(*in.skin, *in.skin_bvh) when the strands are fitted to a skin (else unused).
 ShapedStrands shape_strands(const HairInput& in, const SkinPlanes& planes, const PrepOptions& options) {
     const Groom& g = *in.groom;
     const bool fit = in.skin && in.fit_to_skin;
@@ -141,7 +141,7 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
         const SkinPlanes* in_planes = &no_planes;
         if (in.skin && in.fit_to_skin) {
             auto [at, added] = planes.try_emplace(in.skin);
-            if (added) at->second = skin_planes(*in.skin);
+            if (added) at->second = skin_planes(*in.skin, *in.skin_bvh);
             in_planes = &at->second;
         }
         const ShapedStrands shaped = shape_strands(in, *in_planes, options);

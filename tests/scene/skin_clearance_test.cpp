@@ -37,7 +37,7 @@ Verdict judge(const Skinned& skin, const SkinPlanes& planes, const std::vector<g
 
 TEST(SkinClearance, NeverClearsAStrandWithAPointUnderThePlane) {
     const Skinned plane(make_plane({0, 0, 0}, {10, 10}, 4));
-    const SkinPlanes planes = skin_planes(plane.mesh);
+    const SkinPlanes planes = skin_planes(plane.mesh, plane.bvh);
     // Rising: cleared. Dipping under by 0.2, by one ulp-scale amount, or ending under: never.
     const Verdict up = judge(plane, planes, {{0.5, 0, 0.5}, {0.6, 0.3, 0.5}, {0.8, 0.6, 0.4}});
     EXPECT_TRUE(up.cleared);
@@ -66,7 +66,7 @@ TEST(SkinClearance, NeverClearsAPointBesideTheBorderOfTiltedNormals) {
     const float a = glm::radians(40.0f);
     for (glm::vec3& n : m.normals) n = glm::vec3(-std::sin(a), std::cos(a), 0);
     const Skinned plane(std::move(m));
-    const SkinPlanes planes = skin_planes(plane.mesh);
+    const SkinPlanes planes = skin_planes(plane.mesh, plane.bvh);
     const Verdict beside = judge(plane, planes, {{4.5, 0, 0}, {5.5, 0.05, 0}, {5.6, 0.5, 0}});
     EXPECT_EQ(beside.exact.lifted, 1u);
     EXPECT_FALSE(beside.cleared);
@@ -81,7 +81,7 @@ TEST(SkinClearance, AStrandOffItsSkinIsMovedThenProved) {
     // a point that the move takes under the plane, lifted by the exact path: the same answers as
     // the fit without the proof.
     const Skinned plane(make_plane({0, 0, 0}, {10, 10}, 4));
-    const SkinPlanes planes = skin_planes(plane.mesh);
+    const SkinPlanes planes = skin_planes(plane.mesh, plane.bvh);
     const std::vector<float> radii(3, 0.01f);
     for (const double low : {0.6, 0.1}) {
         const std::vector<glm::dvec3> in = {{1, 0.3, 1}, {1, low, 1}, {1.2, 0.9, 1}};
@@ -99,9 +99,15 @@ TEST(SkinClearance, AStrandOffItsSkinIsMovedThenProved) {
 
 // Random strands rooted on a sphere (points from random walks that often go under the skin), with
 // the mesh's exact normals and with its vertex normals tilted at random: whenever the proof
-// holds, the exact fit lifts nothing; and both answers occur.
+// holds, the exact fit lifts nothing; and both answers occur. The nodes' cones (NodeCone) only
+// shorten the proof: without them it gives the same answer for every strand.
 void check_random_strands(const Skinned& skin, uint64_t seed, std::size_t min_cleared) {
-    const SkinPlanes planes = skin_planes(skin.mesh);
+    const SkinPlanes planes = skin_planes(skin.mesh, skin.bvh);
+    SkinPlanes triangles_only = planes;
+    triangles_only.nodes.clear();
+    std::size_t usable = 0;
+    for (const NodeCone& c : planes.nodes) usable += c.usable ? 1 : 0;
+    EXPECT_GT(usable, planes.nodes.size() / 4);
     std::size_t cleared = 0, lifted = 0;
     for (uint64_t s = 0; s < 3000; ++s) {
         auto u = [&](uint64_t k) { return 2 * unit_double(hash3(seed, s, k)) - 1; };
@@ -115,6 +121,9 @@ void check_random_strands(const Skinned& skin, uint64_t seed, std::size_t min_cl
             pts.push_back(glm::dvec3(glm::vec3(
                 pts.back() + out * dir + step * glm::dvec3(u(3 * i + 3), u(3 * i + 4), u(3 * i + 5)))));
         const Verdict v = judge(skin, planes, pts);
+        const bvh::SurfacePoint root = bvh::closest_point(skin.bvh, skin.mesh, glm::vec3(pts[0]));
+        EXPECT_EQ(strand_clears_skin(pts, root.triangle, skin.mesh, skin.bvh, triangles_only), v.cleared)
+            << "strand " << s << ": the cones change the proof's answer";
         if (v.exact.moved) continue; // a root not on the skin within the tolerance: not the case here
         if (v.cleared) {
             ++cleared;
@@ -140,7 +149,7 @@ TEST(SkinClearance, RandomStrandsOnASphereWithTiltedNormals) {
         m.normals[i] = glm::normalize(m.normals[i] + amount * glm::vec3(float(u(0)), float(u(1)), float(u(2))));
     }
     const Skinned skin(std::move(m));
-    const SkinPlanes planes = skin_planes(skin.mesh);
+    const SkinPlanes planes = skin_planes(skin.mesh, skin.bvh);
     std::size_t classes[3] = {0, 0, 0};
     for (const SkinPlane& p : planes.planes)
         ++classes[p.least_ratio == 0 ? 0 : p.least_ratio > 1 ? 2 : 1];
