@@ -6,6 +6,7 @@
 #include <bit>
 #include <cfloat>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numbers>
 
@@ -20,8 +21,10 @@ glm::dvec3 node_cones(const bvh::Bvh& b, const std::vector<SkinPlane>& planes, u
                       std::vector<NodeCone>& out, std::vector<double>& spread) {
     const bvh::Node& node = b.nodes[i];
     NodeCone& cone = out[i];
+    // atan2 of the cross and dot products: accurate to a few ulps at any angle (acos near 1
+    // loses half the digits); the pad covers them, once per level.
     auto angle = [](const glm::dvec3& a, const glm::dvec3& n) {
-        return std::acos(std::clamp(glm::dot(a, n), -1.0, 1.0)) + 1e-12; // and acos's rounding
+        return std::atan2(glm::length(glm::cross(a, n)), glm::dot(a, n)) + 1e-12;
     };
     glm::dvec3 sum(0.0);
     bool defined = true;
@@ -37,7 +40,7 @@ glm::dvec3 node_cones(const bvh::Bvh& b, const std::vector<SkinPlane>& planes, u
     } else {
         for (uint32_t child : {node.first, node.first + 1}) {
             sum += node_cones(b, planes, child, out, spread);
-            defined = defined && out[child].usable; // (a child's spread bounds its parent's)
+            defined = defined && out[child].usable; // a child's spread is at most its parent's
             cone.least_ratio = std::max(cone.least_ratio, out[child].least_ratio);
             cone.min_height = std::max(cone.min_height, out[child].min_height);
         }
@@ -53,7 +56,7 @@ glm::dvec3 node_cones(const bvh::Bvh& b, const std::vector<SkinPlane>& planes, u
         for (uint32_t child : {node.first, node.first + 1})
             s = std::max(s, spread[child] + angle(cone.axis, out[child].axis));
     spread[i] = s;
-    // Usable below 90 degrees; above, spread is still a bound for the nodes over it.
+    // Usable below 90 degrees (wider, the bound would hardly ever pass; nor would a parent's).
     cone.usable = s < std::numbers::pi / 2;
     cone.cos_spread = std::cos(s);
     cone.sin_spread = std::sin(s);
@@ -123,6 +126,7 @@ SkinPlanes skin_planes(const Mesh& skin, const bvh::Bvh& skin_bvh) {
         pl.min_height = kHeightUlps * FLT_EPSILON * std::max({max_abs(p0), max_abs(p1), max_abs(p2)});
     }
     if (!skin_bvh.empty()) {
+        out.cones_of = &skin_bvh;
         out.nodes.assign(skin_bvh.nodes.size(), NodeCone{});
         std::vector<double> spread(skin_bvh.nodes.size(), 0.0);
         node_cones(skin_bvh, out.planes, 0, out.nodes, spread);
@@ -131,6 +135,13 @@ SkinPlanes skin_planes(const Mesh& skin, const bvh::Bvh& skin_bvh) {
 }
 
 namespace {
+
+// The lemma's test for a point at height h above a plane (or the least height over a node's):
+// high enough for the rounding and, but for untilted normals, against the bound radius.
+bool lemma_holds(double h, double least_h, double least_ratio, double radius) {
+    return h >= least_h &&
+           (least_ratio == 0 || h >= least_ratio * (radius + least_h * (kRoundingUlps / kHeightUlps)));
+}
 
 // As bvh::closest_point computes it (so the same bits).
 float squared_distance(const Mesh& skin, uint32_t triangle, glm::vec3 p) {
@@ -173,22 +184,20 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
             const int i = std::countr_zero(points);
             // Heights and rounding in ulps of the triangle's coordinates and of the point's.
             const double h = glm::dot(pl.normal, glm::dvec3(pts[i])) - pl.offset;
-            const double least_h = std::max(pl.min_height, double(point_ulps[i]));
-            if (h >= least_h &&
-                (pl.least_ratio == 0 ||
-                 h >= pl.least_ratio * (radius[i] + least_h * (kRoundingUlps / kHeightUlps))))
-                continue;
+            if (lemma_holds(h, std::max(pl.min_height, double(point_ulps[i])), pl.least_ratio, radius[i])) continue;
             if (squared_distance(skin, tri, pts[i]) <= bound[i]) return false;
         }
         return true;
     };
     // The points a node's cone proves clear of all its triangles (NodeCone): the height bound,
-    // less a margin for its own rounding, passes the tests of each triangle under the node.
-    const bool cones = planes.nodes.size() == skin_bvh.nodes.size();
+    // less a margin for its own rounding, passes the tests of each triangle under the node (each
+    // triangle's least height and ratio are at most the node's, and lemma_holds is monotone).
+    const bool cones = planes.cones_of == &skin_bvh && planes.nodes.size() == skin_bvh.nodes.size();
     auto cleared_by_cone = [&](uint32_t n, Mask in) {
         const NodeCone& cone = planes.nodes[n];
         if (!cone.usable) return Mask(0);
-        // The margin: far above the rounding of the bound's terms (each a few ulps of these).
+        // The margin: far above the rounding of the bound's terms (each a few ulps of these, the
+        // spread's atan2 padded on its own).
         const double scale = max_abs(cone.centre) + std::fabs(cone.reach);
         Mask out = 0;
         for (; in; in &= in - 1) {
@@ -196,12 +205,11 @@ bool points_clear_skin(std::span<const glm::vec3> pts, std::span<const float> bo
             const glm::dvec3 d = glm::dvec3(pts[i]) - cone.centre;
             const double dist = glm::length(d);
             if (!(dist > 0)) continue;
-            const double c = glm::dot(d, cone.axis) / dist, s = std::sqrt(std::max(0.0, 1.0 - c * c));
-            const double h = dist * (c * cone.cos_spread - s * cone.sin_spread) - cone.reach - 1e-9 * (dist + scale);
-            const double least_h = std::max(cone.min_height, double(point_ulps[i]));
-            if (h > 0 && h >= least_h &&
-                (cone.least_ratio == 0 ||
-                 h >= cone.least_ratio * (radius[i] + least_h * (kRoundingUlps / kHeightUlps))))
+            // cos(min(angle(d, axis) + spread, pi)): past pi the cone holds -d itself.
+            const double c = glm::dot(d, cone.axis) / dist, s = glm::length(glm::cross(d, cone.axis)) / dist;
+            const double cos_bound = c < -cone.cos_spread ? -1.0 : c * cone.cos_spread - s * cone.sin_spread;
+            const double h = dist * cos_bound - cone.reach - 1e-9 * (dist + scale);
+            if (h > 0 && lemma_holds(h, std::max(cone.min_height, double(point_ulps[i])), cone.least_ratio, radius[i]))
                 out |= Mask(1) << i;
         }
         return out;

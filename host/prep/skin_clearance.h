@@ -56,7 +56,7 @@ struct SkinPlane {
 // within the angle `spread` of `axis`, their least ratio and least height are at most these, and
 // their planes pass at most `reach` below `centre` (the node box's; reach = the largest
 // offset_T - n_T . centre). Then p lies at a height h = n_T . d + (n_T . centre - offset_T)
-// >= |d| cos(angle(d, axis) + spread) - reach above each plane (d = p - centre), so a point
+// >= |d| cos(min(angle(d, axis) + spread, pi)) - reach above each plane (d = p - centre), so a point
 // whose bound passes their tests passes each triangle's: it leaves the traversal there.
 // usable: every plane defined and the spread under 90 degrees.
 struct NodeCone {
@@ -69,7 +69,8 @@ struct NodeCone {
 
 struct SkinPlanes {
     std::vector<SkinPlane> planes; // one per triangle
-    std::vector<NodeCone> nodes;   // one per node of the skin BVH (none: no node tests)
+    std::vector<NodeCone> nodes;   // one per node of cones_of (none: no node tests)
+    const bvh::Bvh* cones_of = nullptr; // the BVH the cones were built for: used only with it
 };
 
 // The planes of skin's triangles and the cones of skin_bvh's nodes (its BVH).

@@ -17,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <utility>
 
 namespace fg::scene {
 namespace {
@@ -128,9 +129,9 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
     std::vector<double> strand_reach; // per strand: greatest height along N_O
     std::vector<glm::dvec3> dpoints;
     double root_distance_sum = 0;
-    // The skin fit's planes depend on the mesh alone: built once for the grooms (and the guides
-    // and children of one groom) that share a skin.
-    std::map<const Mesh*, SkinPlanes> planes;
+    // The skin fit's planes and cones depend on the mesh and its BVH: built once for the grooms
+    // (and the guides and children of one groom) that share a skin.
+    std::map<std::pair<const Mesh*, const bvh::Bvh*>, SkinPlanes> planes;
     const SkinPlanes no_planes;
 
     for (std::size_t gi = 0; gi < inputs.size(); ++gi) {
@@ -140,7 +141,7 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
         out.stats.points_in += g.points.size();
         const SkinPlanes* in_planes = &no_planes;
         if (in.skin && in.fit_to_skin) {
-            auto [at, added] = planes.try_emplace(in.skin);
+            auto [at, added] = planes.try_emplace(std::pair{in.skin, in.skin_bvh});
             if (added) at->second = skin_planes(*in.skin, *in.skin_bvh);
             in_planes = &at->second;
         }

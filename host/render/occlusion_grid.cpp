@@ -75,12 +75,10 @@ struct Layout {
     }
 };
 
-// The ball about the box of the voxels holding fur that holds each of them whole (voxel units),
-// its radius rounded up to a float.
-glm::vec4 fur_ball(const OcclusionGrid& grid) {
+// Calls f(c) for the low corner c (voxel units) of each voxel holding fur: a texel with a
+// non-zero M (an all-zero texel adds zero depth).
+template <class F> void for_each_fur_voxel(const OcclusionGrid& grid, F&& f) {
     const glm::uvec3 n = grid.voxels / kSide;
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    std::vector<glm::dvec3> cells;
     for (uint32_t z = 0; z < n.z; ++z)
         for (uint32_t y = 0; y < n.y; ++y)
             for (uint32_t x = 0; x < n.x; ++x) {
@@ -88,21 +86,26 @@ glm::vec4 fur_ball(const OcclusionGrid& grid) {
                 if (brick == 0) continue;
                 for (uint32_t v = 0; v < kBrickVoxels; ++v) {
                     const glm::uvec4 t = grid.texels[std::size_t(brick - 1) * kBrickVoxels + v];
-                    if (t.x == 0 && t.y == 0 && t.z == 0) continue; // no fur: adds zero depth
-                    const glm::dvec3 c = glm::dvec3(glm::uvec3(x, y, z) * kSide +
-                                                    glm::uvec3(v % kSide, v / kSide % kSide, v / (kSide * kSide)));
-                    cells.push_back(c);
-                    lo = glm::min(lo, c);
-                    hi = glm::max(hi, c + 1.0);
+                    if (t.x == 0 && t.y == 0 && t.z == 0) continue;
+                    f(glm::dvec3(glm::uvec3(x, y, z) * kSide +
+                                 glm::uvec3(v % kSide, v / kSide % kSide, v / (kSide * kSide))));
                 }
             }
-    if (cells.empty()) return glm::vec4(0.0f);
-    const glm::dvec3 centre = glm::dvec3(glm::vec3(0.5 * (lo + hi))); // as the GPU will hold it
+}
+
+// The ball about the box of the voxels holding fur that holds each of them whole (voxel units),
+// its radius rounded up to a float; without fur, no ball (an infinite radius).
+glm::vec4 fur_ball(const OcclusionGrid& grid) {
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for_each_fur_voxel(grid, [&](const glm::dvec3& c) { lo = glm::min(lo, c), hi = glm::max(hi, c + 1.0); });
+    if (!(lo.x <= hi.x)) return glm::vec4(0.0f, 0.0f, 0.0f, std::numeric_limits<float>::infinity());
+    // The centre is a multiple of half a voxel: a float holds it exactly, as the GPU will.
+    const glm::dvec3 centre = glm::dvec3(glm::vec3(0.5 * (lo + hi)));
     double r2 = 0;
-    for (const glm::dvec3& c : cells) {
+    for_each_fur_voxel(grid, [&](const glm::dvec3& c) {
         const glm::dvec3 far = glm::max(glm::abs(c - centre), glm::abs(c + 1.0 - centre));
         r2 = std::max(r2, glm::dot(far, far));
-    }
+    });
     const float r = float(std::sqrt(r2));
     return glm::vec4(glm::vec3(centre), double(r) < std::sqrt(r2) ? std::nextafter(r, 1e30f) : r);
 }
@@ -310,7 +313,7 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
 
 float fur_ball_exit(const glm::vec3& q, const glm::vec3& w, const glm::vec4& ball) {
     const glm::vec3 d = q - glm::vec3(ball), ad = glm::abs(d);
-    const float r = ball.w + 0.02f + 1e-5f * (2.0f * std::max({ad.x, ad.y, ad.z}) + ball.w);
+    const float r = ball.w + gpu::kLayerBallPad + gpu::kLayerBallPadPerVoxel * (2.0f * std::max({ad.x, ad.y, ad.z}) + ball.w);
     const float foot = -glm::dot(d, w);
     const glm::vec3 off = d + foot * w;
     const float h2 = r * r - glm::dot(off, off);

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace fg::scene {
@@ -36,8 +37,9 @@ struct OcclusionGrid {
     std::vector<glm::uvec4> texels;    // kLayerBrickSide^3 per kept brick: packHalf2x16 (Mxx, Myy),
                                        // (Mzz, Mxy), (Mxz, Myz), 0
     // The fur's ball, in voxel units: xyz centre, w radius (rounded up). Every voxel holding fur
-    // lies inside it whole, so no march sample past it adds depth (lib/layer_grid.glsl).
-    glm::vec4 ball{0.0f};
+    // lies inside it whole, so no march sample past it adds depth (lib/layer_grid.glsl). An
+    // infinite radius (a grid made by hand, or without fur): no ball, the march ends at the box.
+    glm::vec4 ball{0.0f, 0.0f, 0.0f, std::numeric_limits<float>::infinity()};
     double seconds = 0.0;
     bool empty() const { return texels.empty(); }
 };

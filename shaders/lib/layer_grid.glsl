@@ -12,14 +12,14 @@
 
 // Where a ray along unit w from q0 leaves the fur's ball (OcclusionGrid::ball, voxel units;
 // negative: it never meets it). Past it no sample lands in a voxel with fur, so the march ends
-// with the depth the full march would find. The radius grows by m = 0.02 + 1e-5 (2 |d|_max + r)
-// for rounding: the chord's computed half-length then exceeds the unpadded ball's by more than
+// with the depth the full march would find. The radius grows by m = kLayerBallPad +
+// kLayerBallPadPerVoxel (2 |d|_max + r) for rounding: the chord's computed half-length then exceeds the unpadded ball's by more than
 // m / 2, more than the errors of the line's offset, its foot and the samples' places (each a
 // few ulps of the distances involved, under 1e-6 of them). C++ twin: fur_ball_exit.
 float layer_grid_ball_exit(vec3 q0, vec3 w, vec4 ball) {
     vec3 d = q0 - ball.xyz;
     vec3 ad = abs(d);
-    float r = ball.w + 0.02 + 1e-5 * (2.0 * max(ad.x, max(ad.y, ad.z)) + ball.w);
+    float r = ball.w + kLayerBallPad + kLayerBallPadPerVoxel * (2.0 * max(ad.x, max(ad.y, ad.z)) + ball.w);
     float foot = -dot(d, w);  // along the ray to the line's nearest point to the centre
     vec3 off = d + foot * w;  // the line's offset from the centre
     float h2 = r * r - dot(off, off);

@@ -59,6 +59,10 @@ FG_CONST uint kLayerGridSteps = 12;
 FG_CONST float kLayerGridGrowth = 1.2f;
 FG_CONST uint kLayerMaxBricks = 32768;
 FG_CONST uint kLayerMaxVoxelsPerAxis = 1024;
+// The march's end at the fur's ball (lib/layer_grid.glsl layer_grid_ball_exit): its radius grows
+// by kLayerBallPad voxels plus kLayerBallPadPerVoxel of the distances involved, for rounding.
+FG_CONST float kLayerBallPad = 0.02f;
+FG_CONST float kLayerBallPadPerVoxel = 1e-5f;
 
 // Lobe model and occlusion mode, specialization constants of the gather and resolve passes.
 FG_CONST uint kLobeConeShell = 0;

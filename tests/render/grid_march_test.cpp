@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 
 namespace fg::test {
 namespace {
@@ -83,8 +85,8 @@ TEST(GridMarch, TheFurBallHoldsEveryVoxelWithFurWhole) {
                 with_fur, farthest, double(grid.ball.w), grid.voxels.x, grid.voxels.y, grid.voxels.z);
     EXPECT_GT(with_fur, 1000u);
     EXPECT_LE(farthest, double(grid.ball.w));
-    // Tight: the fur reaches the ball (to within a voxel's diagonal), and the ball is smaller than
-    // the box's own (the saving).
+    // Tight: the fur reaches the ball (to within 1e-3 voxels), and the ball is smaller than the
+    // box's own (the saving).
     EXPECT_GT(farthest, double(grid.ball.w) - 1e-3);
     EXPECT_LT(double(grid.ball.w), 0.5 * glm::length(glm::vec3(grid.voxels)) - 1.0);
 }
@@ -120,11 +122,12 @@ TEST(GridMarch, EndsWhereItLeavesTheFurBallWithTheFullMarchsDepth) {
             const float back = (u01(rng) < 0.2f ? 50.0f : 1.0f) * (2.0f * u01(rng) - 1.0f) * glm::length(size);
             o = centre + offset * side - back * w;
         }
-        for (float stop : {1e30f, 2.0f}) {
-            const float got = render::grid_depth(grid, o, w, 0.0f, stop);
-            const float want = render::grid_depth(full, o, w, 0.0f, stop);
+        // The whole path, one stopped early, and the hybrid's (starting past a near range).
+        for (const auto& [start, stop] : {std::pair{0.0f, 1e30f}, std::pair{0.0f, 2.0f}, std::pair{3.0f * grid.voxel, 1e30f}}) {
+            const float got = render::grid_depth(grid, o, w, start, stop);
+            const float want = render::grid_depth(full, o, w, start, stop);
             ASSERT_EQ(bits_of(got), bits_of(want)) << "ray " << r << " from (" << o.x << ", " << o.y << ", " << o.z
-                                                   << ") along (" << w.x << ", " << w.y << ", " << w.z << ")";
+                                                   << ") along (" << w.x << ", " << w.y << ", " << w.z << "), start " << start;
             ++marches;
         }
         const bool fur = render::grid_depth(full, o, w, 0.0f) > 0.0f;

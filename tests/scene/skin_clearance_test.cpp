@@ -101,7 +101,8 @@ TEST(SkinClearance, AStrandOffItsSkinIsMovedThenProved) {
 // the mesh's exact normals and with its vertex normals tilted at random: whenever the proof
 // holds, the exact fit lifts nothing; and both answers occur. The nodes' cones (NodeCone) only
 // shorten the proof: without them it gives the same answer for every strand.
-void check_random_strands(const Skinned& skin, uint64_t seed, std::size_t min_cleared) {
+// outward: the side the strands grow to (-1 for a skin facing its inside).
+void check_random_strands(const Skinned& skin, uint64_t seed, std::size_t min_cleared, double outward = 1.0) {
     const SkinPlanes planes = skin_planes(skin.mesh, skin.bvh);
     SkinPlanes triangles_only = planes;
     triangles_only.nodes.clear();
@@ -115,7 +116,7 @@ void check_random_strands(const Skinned& skin, uint64_t seed, std::size_t min_cl
         const bvh::SurfacePoint on = bvh::closest_point(skin.bvh, skin.mesh, glm::vec3(1.5 * dir));
         std::vector<glm::dvec3> pts = {glm::dvec3(on.position)};
         // Steps along the outward direction (most strands), or random (some dive under).
-        const double out = s % 3 == 0 ? 0.0 : 0.05;
+        const double out = s % 3 == 0 ? 0.0 : 0.05 * outward;
         const double step = s % 5 == 0 ? 0.002 : 0.03;
         for (uint64_t i = 1; i < 8; ++i)
             pts.push_back(glm::dvec3(glm::vec3(
@@ -157,6 +158,41 @@ TEST(SkinClearance, RandomStrandsOnASphereWithTiltedNormals) {
     EXPECT_GT(classes[1], 0u);
     EXPECT_GT(classes[2], 0u);
     check_random_strands(skin, 2, 200);
+}
+
+// The inside of a sphere as the skin (its normals inward): every node's box centre lies above its
+// triangles' planes (a negative reach), where a cone's bound must not wrap past 180 degrees.
+TEST(SkinClearance, RandomStrandsInsideASphere) {
+    Mesh m = make_sphere({0.5f, -1, 2}, 1.5f, 3);
+    for (glm::vec3& n : m.normals) n = -n;
+    check_random_strands(Skinned(std::move(m)), 3, 300, -1.0);
+}
+
+// A trough: a floor with two walls leaning out at 45 degrees, flat-shaded. Over the whole
+// trough the normals spread 45 degrees about +z and the box's centre lies half a unit above the
+// floor; a point just under the floor is below it all the same, and never cleared.
+TEST(SkinClearance, NeverClearsAPointUnderATroughsFloor) {
+    Mesh m;
+    auto quad = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+        const uint32_t first = uint32_t(m.positions.size());
+        for (const glm::vec3& p : {a, b, c, d}) m.positions.push_back(p), m.normals.push_back(n);
+        m.triangles.emplace_back(first, first + 1, first + 2);
+        m.triangles.emplace_back(first, first + 2, first + 3);
+    };
+    quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});  // the floor, normal +z
+    quad({-1, 1, 0}, {1, 1, 0}, {1, 2, 1}, {-1, 2, 1});    // normal (0, -1, 1) / sqrt 2
+    quad({-1, -2, 1}, {1, -2, 1}, {1, -1, 0}, {-1, -1, 0}); // normal (0, 1, 1) / sqrt 2
+    const Skinned trough(std::move(m));
+    const SkinPlanes planes = skin_planes(trough.mesh, trough.bvh);
+    ASSERT_TRUE(planes.nodes[0].usable);
+    EXPECT_LT(planes.nodes[0].reach, 0.0);
+    const Verdict under = judge(trough, planes, {{0.3, 0.2, 0}, {0, 0, -0.1}});
+    EXPECT_EQ(under.exact.lifted, 1u);
+    EXPECT_FALSE(under.cleared);
+    const Verdict over = judge(trough, planes, {{0.3, 0.2, 0}, {0, 0, 0.1}, {0.1, 0, 0.3}});
+    EXPECT_EQ(over.exact.lifted, 0u);
+    EXPECT_TRUE(over.cleared);
 }
 
 TEST(SkinClearance, TheFurballOnItsSphereIsClearedAndUnchanged) {
