@@ -1,5 +1,7 @@
 #include "bvh/interior_ball.h"
 
+#include "bvh/ray.h"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -62,10 +64,10 @@ std::optional<glm::vec4> interior_ball(const scene::Mesh& mesh, MeshPart part, c
 
 bool ray_meets_ball(const glm::vec4& ball, const glm::vec3& origin, const glm::vec3& w) {
     const glm::vec3 d = origin - glm::vec3(ball);
-    const float p = glm::dot(d, w);
-    const glm::vec3 e = d - p * w; // the line's offset from the centre
+    float along;
+    const glm::vec3 e = line_offset(d, w, along);
     const float r2 = ball.w * ball.w;
-    return glm::dot(d, d) < r2 || (p < 0.0f && glm::dot(e, e) < r2);
+    return glm::dot(d, d) < r2 || (along > 0.0f && glm::dot(e, e) < r2);
 }
 
 } // namespace fg::bvh

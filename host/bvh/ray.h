@@ -32,6 +32,13 @@ inline glm::vec3 safe_inverse(const glm::vec3& d) {
 // the float slab test never miss a box that the exact ray touches.
 constexpr float kSlabFarScale = 1.0000003576f;
 
+// For the line origin + t w (w unit) and a centre c, d = origin - c: the offset from c of the
+// line's nearest point to it, which lies `along` ahead of the origin (GLSL twin: line_offset).
+inline glm::vec3 line_offset(const glm::vec3& d, const glm::vec3& w, float& along) {
+    along = -glm::dot(d, w);
+    return d + along * w;
+}
+
 // Entry distance into the box clipped to [0, tmax], or +inf when the ray misses it.
 inline float ray_box_entry(const glm::vec3& origin, const glm::vec3& inverse, float tmax,
                            const glm::vec3& lo, const glm::vec3& hi) {

@@ -1,5 +1,6 @@
 #include "render/occlusion_grid.h"
 
+#include "bvh/ray.h"
 #include "core/finite.h"
 #include "core/parallel_for.h"
 #include "render/occlusion_density.h"
@@ -65,9 +66,9 @@ struct Layout {
         const glm::uvec3 b = glm::uvec3(c) / kSide, n = bricks();
         return (std::size_t(b.z) * n.y + b.y) * n.x + b.x;
     }
-    // Voxel c in the box, in brick rows [z0, z1).
-    bool in_rows(const glm::ivec3& c, uint32_t z0, uint32_t z1) const {
-        return inside(c) && float(c.z) >= float(z0 * kSide) && float(c.z) < float(z1 * kSide);
+    // Voxel c in the box, in brick row `row` (z in bricks).
+    bool in_row(const glm::ivec3& c, uint32_t row) const {
+        return inside(c) && float(c.z) >= float(row * kSide) && float(c.z) < float((row + 1) * kSide);
     }
     uint32_t in_brick(const glm::ivec3& c) const {
         const glm::uvec3 l = glm::uvec3(c) % kSide;
@@ -117,18 +118,18 @@ Layout layout_for(const Box& box, float voxel) {
     return {box.lo - glm::vec3(voxel), voxel, bricks * kSide};
 }
 
-// The splats of every strand that may reach brick rows [z0, z1) of g (z in bricks), in strand
+// The splats of every strand that may reach brick row `row` of g (z in bricks), in strand
 // order: f(splat, l d, the segment's seven parts of L and S per unit l d), the corners left to
-// f (in_rows). Points
+// f (in_row). Points
 // at most v / 4 apart along every segment, each carrying its share of the segment's length times
 // mean diameter, splatted trilinearly. Each voxel's splats come in the same order however the
 // rows are split, so a split over threads gives the same sums to the bit. strand_z: each strand's
 // points' z range (scene units), to pass over the strands (and segments) that cannot reach the
 // rows. stop(): checked per strand, true to give up.
 template <class F, class Stop>
-void splat_rows(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, uint32_t z0,
-                uint32_t z1, F&& f, Stop&& stop) {
-    const float lo = float(z0 * kSide), hi = float(z1 * kSide), spacing = 0.25f * g.voxel;
+void splat_row(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, uint32_t row,
+               F&& f, Stop&& stop) {
+    const float lo = float(row * kSide), hi = float((row + 1) * kSide), spacing = 0.25f * g.voxel;
     auto misses = [&](float za, float zb) { // in voxels; a splat reaches half a voxel past its point
         return std::max(za, zb) < lo - 1.0f || std::min(za, zb) >= hi + 1.0f;
     };
@@ -168,14 +169,11 @@ std::vector<glm::vec2> strand_z_ranges(const HairArrays& hair) {
     return z;
 }
 
-// One run per brick row: a run's sums stay in the caches (a 136^3 furball grid's 15k bricks
-// are 27 MiB; a row is under 1 MiB), and a thread the shared machine slows leaves the rows
-// after its run to the others.
-unsigned run_count(const Layout& g) { return g.bricks().z; }
-
-// body(run, first row, end row) for every run (brick row `run`), on threads.
-template <class F> void for_row_runs(const Layout& g, unsigned threads, F&& body) {
-    parallel_for(run_count(g), [&](std::size_t p) { body(p, uint32_t(p), uint32_t(p + 1)); }, threads, 1);
+// body(row) for every brick row, on threads: a row's sums stay in the caches (a 136^3 furball
+// grid's 15k bricks are 27 MiB; a row is under 1 MiB), and a thread the shared machine slows
+// leaves the rows after its own to the others.
+template <class F> void for_rows(const Layout& g, unsigned threads, F&& body) {
+    parallel_for(g.bricks().z, [&](std::size_t row) { body(uint32_t(row)); }, threads, 1);
 }
 
 // How many bricks a splat reaches (used: per brick, 1 where one does).
@@ -183,14 +181,14 @@ std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vect
                         unsigned threads, std::vector<uint8_t>& used) {
     const glm::uvec3 n = g.bricks();
     used.assign(std::size_t(n.x) * n.y * n.z, 0);
-    std::vector<std::size_t> kept(run_count(g), 0);
-    for_row_runs(g, threads, [&](std::size_t run, uint32_t z0, uint32_t z1) {
-        splat_rows(hair, g, strand_z, z0, z1, [&](const Splat& sp, float, const float*) {
+    std::vector<std::size_t> kept(g.bricks().z, 0);
+    for_rows(g, threads, [&](uint32_t row) {
+        splat_row(hair, g, strand_z, row, [&](const Splat& sp, float, const float*) {
             for (int j = 0; j < 8; ++j) {
                 const glm::ivec3 c = corner(sp, j);
-                if (!g.in_rows(c, z0, z1)) continue;
+                if (!g.in_row(c, row)) continue;
                 uint8_t& u = used[g.brick_of(c)];
-                kept[run] += u ? 0 : 1;
+                kept[row] += u ? 0 : 1;
                 u = 1;
             }
         }, [] { return false; });
@@ -206,30 +204,30 @@ std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vect
 using VoxelSums = std::array<float, 8>;
 using BrickSums = std::array<VoxelSums, kBrickVoxels>;
 
-// Every brick a splat reaches with its sums, in one pass: per run of rows its bricks in the
-// order the splats first reach them (slot: per brick, 0 or 1 + its place in its run's), each
-// voxel's sum in the strands' order (the same bits on any number of threads and runs). Gives
+// Every brick a splat reaches with its sums, in one pass: per brick row its bricks in the
+// order the splats first reach them (slot: per brick, 0 or 1 + its place in its row's), each
+// voxel's sum in the strands' order (the same bits on any number of threads). Gives
 // up (false) once more than max_bricks are kept.
 bool sum_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::vec2>& strand_z, unsigned threads,
                 std::size_t max_bricks, std::vector<uint32_t>& slot, std::vector<std::deque<BrickSums>>& runs) {
     const glm::uvec3 n = g.bricks();
     slot.assign(std::size_t(n.x) * n.y * n.z, 0u);
-    runs.assign(run_count(g), {});
+    runs.assign(g.bricks().z, {});
     std::atomic<std::size_t> kept{0};
     std::atomic<bool> over{false};
-    for_row_runs(g, threads, [&](std::size_t r, uint32_t z0, uint32_t z1) {
-        std::deque<BrickSums>& run = runs[r];
+    for_rows(g, threads, [&](uint32_t row) {
+        std::deque<BrickSums>& run = runs[row];
         // Consecutive splats mostly share their corners (v / 4 apart): their sums' places are
         // found again only when the low corner moves (null: outside the box or the run's rows).
         glm::ivec3 last(std::numeric_limits<int>::min());
         VoxelSums* at[8] = {};
-        splat_rows(hair, g, strand_z, z0, z1, [&](const Splat& sp, float ld, const float* parts) {
+        splat_row(hair, g, strand_z, row, [&](const Splat& sp, float ld, const float* parts) {
             if (sp.i0 != last) {
                 last = sp.i0;
                 for (int j = 0; j < 8; ++j) {
                     const glm::ivec3 c = corner(sp, j);
                     at[j] = nullptr;
-                    if (!g.in_rows(c, z0, z1)) continue;
+                    if (!g.in_row(c, row)) continue;
                     uint32_t& place = slot[g.brick_of(c)]; // the run's own rows: no other thread's
                     if (place == 0) {
                         run.emplace_back(); // zeros
@@ -314,8 +312,8 @@ OcclusionGrid bake_occlusion_grid(const HairArrays& hair, const scene::Mesh* ski
 float fur_ball_exit(const glm::vec3& q, const glm::vec3& w, const glm::vec4& ball) {
     const glm::vec3 d = q - glm::vec3(ball), ad = glm::abs(d);
     const float r = ball.w + gpu::kLayerBallPad + gpu::kLayerBallPadPerVoxel * (2.0f * std::max({ad.x, ad.y, ad.z}) + ball.w);
-    const float foot = -glm::dot(d, w);
-    const glm::vec3 off = d + foot * w;
+    float foot;
+    const glm::vec3 off = bvh::line_offset(d, w, foot);
     const float h2 = r * r - glm::dot(off, off);
     return h2 < 0.0f ? -1.0f : foot + std::sqrt(h2);
 }

@@ -9,6 +9,7 @@
 #ifndef FG_LAYER_GRID_GLSL
 #define FG_LAYER_GRID_GLSL
 #include "render_layout.h"
+#include "lib/ray.glsl"
 
 // Where a ray along unit w from q0 leaves the fur's ball (OcclusionGrid::ball, voxel units;
 // negative: it never meets it). Past it no sample lands in a voxel with fur, so the march ends
@@ -20,8 +21,8 @@ float layer_grid_ball_exit(vec3 q0, vec3 w, vec4 ball) {
     vec3 d = q0 - ball.xyz;
     vec3 ad = abs(d);
     float r = ball.w + kLayerBallPad + kLayerBallPadPerVoxel * (2.0 * max(ad.x, max(ad.y, ad.z)) + ball.w);
-    float foot = -dot(d, w);  // along the ray to the line's nearest point to the centre
-    vec3 off = d + foot * w;  // the line's offset from the centre
+    float foot;
+    vec3 off = line_offset(d, w, foot);
     float h2 = r * r - dot(off, off);
     return h2 < 0.0 ? -1.0 : foot + sqrt(h2);
 }

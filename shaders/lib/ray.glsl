@@ -1,5 +1,5 @@
 // Ray helpers shared by the BVH traversals: the conservative slab test and robust ray origins.
-// C++ twins: host/bvh/ray.h (safe_inverse, ray_box_entry) and host/bvh/ray_offset.h.
+// C++ twins: host/bvh/ray.h (safe_inverse, ray_box_entry, line_offset) and host/bvh/ray_offset.h.
 //
 //   vec3  offset_ray_origin(vec3 p, vec3 n)
 //         p moved off a surface along its unit geometric normal n (on the side the ray leaves
@@ -8,6 +8,10 @@
 //   vec3  safe_inverse(vec3 d)
 //   float ray_box_entry(vec3 origin, vec3 inv_dir, float tmax, vec3 lo, vec3 hi)
 //         entry distance clipped to [0, tmax], or kRayInfinity on a miss.
+//   vec3  line_offset(vec3 d, vec3 w, out float along)
+//         for the line origin + t w (w unit) and a centre c, d = origin - c: the offset from c of
+//         the line's nearest point to it, which lies `along` ahead of the origin (the balls'
+//         tests: host/bvh/interior_ball.h, lib/layer_grid.glsl).
 #ifndef FG_RAY_GLSL
 #define FG_RAY_GLSL
 
@@ -39,6 +43,11 @@ float ray_box_entry(vec3 origin, vec3 inv_dir, float tmax, vec3 lo, vec3 hi) {
     float entry = fg_max(fg_max(tn.x, tn.y), fg_max(tn.z, 0.0));
     float exit_ = fg_min(fg_min(tf.x, tf.y), tf.z) * kSlabFarScale;
     return entry <= fg_min(exit_, tmax) ? entry : kRayInfinity;
+}
+
+vec3 line_offset(vec3 d, vec3 w, out float along) {
+    along = -dot(d, w);
+    return d + along * w;
 }
 
 vec3 offset_ray_origin(vec3 p, vec3 n) {

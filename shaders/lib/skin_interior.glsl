@@ -6,13 +6,14 @@
 // bvh::ray_meets_ball.
 #ifndef FG_SKIN_INTERIOR_GLSL
 #define FG_SKIN_INTERIOR_GLSL
+#include "lib/ray.glsl"
 
 // The ray's half of the test, d = origin - centre (the origin's half, once per origin):
 // whether the line comes nearer the centre than sqrt(r2) ahead of the origin.
 bool line_meets_ball_ahead(vec3 d, float r2, vec3 w) {
-    float p = dot(d, w);
-    vec3 e = d - p * w;
-    return p < 0.0 && dot(e, e) < r2;
+    float along;
+    vec3 e = line_offset(d, w, along);
+    return along > 0.0 && dot(e, e) < r2;
 }
 
 #endif
