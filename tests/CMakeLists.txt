@@ -30,6 +30,7 @@ add_executable(furgather_tests
     render/grid_march_test.cpp
     render/pipeline_cache_test.cpp
     render/ray_cull_test.cpp
+    render/submission_split_test.cpp
     test_main.cpp
     gpu.cpp
     cli_test.cpp

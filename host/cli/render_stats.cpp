@@ -40,6 +40,7 @@ nlohmann::json frame_json(const FrameRecord& f) {
             {"culled_strands", s.culled_strands},
             {"hair_segments_in_pieces", s.segments_in_pieces},
             {"visibility_pieces", s.visibility_pieces},
+            {"submissions", s.submissions},
             {"peak_device_bytes", s.peak_device_bytes},
             {"skin_pass", s.skin_pass},
             {"specular_pass", s.specular},

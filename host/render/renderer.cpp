@@ -343,8 +343,10 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
 
     FrameShape shape{camera.width, camera.height, quality_.spp, u.point_count, entries};
     std::vector<vk::PassTiming> timings;
+    uint32_t submissions = 0;
     auto run = [&](vk::CommandBatch& b) {
         b.submit_and_wait();
+        ++submissions;
         for (const auto& t : b.timings()) {
             auto same = std::find_if(timings.begin(), timings.end(),
                                      [&](const vk::PassTiming& x) { return x.label == t.label; });
@@ -355,15 +357,30 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     auto report = [&](double fraction) {
         if (progress) progress(fraction);
     };
-    // `items` in `parts` submissions of at least `min_chunk`, progress from `from` to `to`.
-    auto chunked = [&](const char* label, uint32_t items, uint32_t min_chunk, uint32_t parts,
-                       double from, double to, const auto& record) {
-        const uint32_t chunk = std::max<uint32_t>(min_chunk, (items + parts - 1) / parts);
-        for (uint32_t first = 0; first < items; first += chunk) {
+    // `items` in submissions of about quality_.submission_seconds each, progress from `from` to
+    // `to`: the first of max(first_chunk, items / 16), each next one as many items as the rate
+    // measured so far does in that time (at least kMinChunk, at most 8 times the last). Few
+    // submissions, since on lavapipe each dispatch costs about 10 ms (it builds the shader anew
+    // with the push constants inlined: docs/benchmarks.md) and idles a core at its end; yet a
+    // progress step about twice a second, and no submission that runs for minutes on a CPU.
+    // Each item's result depends on that item alone, so the split does not change the image.
+    auto chunked = [&](const char* label, uint32_t items, uint32_t first_chunk, double from, double to,
+                       const auto& record) {
+        constexpr uint32_t kMinChunk = 4096;
+        uint32_t chunk = std::max(first_chunk, items / 16);
+        double seconds = 0.0;
+        for (uint32_t first = 0; first < items;) {
+            const uint32_t n = std::min(chunk, items - first);
+            const auto t = clock::now();
             vk::CommandBatch batch(ctx_, label);
-            record(batch, first, std::min(chunk, items - first));
+            record(batch, first, n);
             run(batch);
-            report(from + (to - from) * double(std::min(items, first + chunk)) / double(items));
+            seconds += ms_since(t) * 1e-3;
+            first += n;
+            report(from + (to - from) * double(first) / double(items));
+            const double per_second = double(first) / std::max(seconds, 1e-6);
+            const double next = std::clamp(per_second * quality_.submission_seconds, double(kMinChunk), 8.0 * n);
+            chunk = static_cast<uint32_t>(std::min(next, double(items)));
         }
     };
     // A pass's rays in dispatches of `step` (kGatherRaysPerDispatch, render_layout.h: lavapipe's
@@ -419,14 +436,14 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         gpu::GatherListHeader header{};
         f.gather_list.download(&header, sizeof(header));
         requested = header.count;
-        chunked("gather", requested, 16384, 16, 0.1, gathers_end,
+        chunked("gather", requested, 16384, 0.1, gathers_end,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
                     for_ray_batches(lobe_rays, per_dispatch,
                                     [&](uint32_t r, uint32_t k) { gather_->record(b, first, n, r, k); });
                 });
     }
     if (reference_ && has_hair_) {
-        chunked("reference gather", samples * 2, 65536, 16, 0.1, gathers_end,
+        chunked("reference gather", samples * 2, 65536, 0.1, gathers_end,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
                     for_ray_batches(lobe_rays, per_dispatch,
                                     [&](uint32_t r, uint32_t k) { reference_->record(b, first, n, r, k); });
@@ -439,7 +456,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
         skin_listed = header.count;
     }
     if (skin_shade_ && skin_listed > 0)
-        chunked("skin shade", skin_listed, 65536, 8, 0.8, 0.9,
+        chunked("skin shade", skin_listed, 65536, 0.8, 0.9,
                 [&](vk::CommandBatch& b, uint32_t first, uint32_t n) {
                     for_ray_batches(skin_rays, gpu::kGatherRaysPerDispatch,
                                     [&](uint32_t r, uint32_t) { skin_shade_->record(b, first, n, r); });
@@ -462,6 +479,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     s.requested_entries = requested;
     s.segments_in_pieces = pieces.segments;
     s.visibility_pieces = pieces.pieces;
+    s.submissions = submissions;
     // Passes count invocations whose loops lavapipe's loop limiter cut short (render_layout.h):
     // refuse such a frame rather than write a wrong image.
     if (s.counters.truncated_invocations != 0)

@@ -30,6 +30,7 @@ struct FrameStats {
     uint32_t requested_entries = 0;                     // gathered = requested
     uint32_t segments_in_pieces = 0;  // hair segments too large for one visibility invocation
     uint32_t visibility_pieces = 0;   // the pieces they were drawn in
+    uint32_t submissions = 0;         // command buffers submitted and waited for
     uint64_t peak_device_bytes = 0;
     bool skin_pass = false, gather_pass = false, specular = false;
 };
