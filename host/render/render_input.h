@@ -71,9 +71,10 @@ struct Quality {
     // strand refused.
     uint32_t visibility_piece_samples = 16384;
     // Wall time each submission of the chunked passes (gathers, skin shading) aims at
-    // (renderer.cpp, chunked): progress steps about this often. Only tests change it, to show
-    // that the split leaves the image unchanged.
-    double submission_seconds = 0.5;
+    // (renderer.cpp, chunked): progress steps about this often, and the ~10 ms a dispatch costs
+    // on lavapipe is 1% of it. Only tests change it, to show that the split leaves the image
+    // unchanged.
+    double submission_seconds = 1.0;
     // Gather rays whose skin test the culling masks prove a miss are not traced
     // (ray_cull_layout.h); the image is the same either way. Off by default: on lavapipe it
     // measured no gain while its masks took 1-3 s to build (docs/benchmarks.md); --cull-rays.

@@ -362,7 +362,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     // measured so far does in that time (at least kMinChunk, at most 8 times the last). Few
     // submissions, since on lavapipe each dispatch costs about 10 ms (it builds the shader anew
     // with the push constants inlined: docs/benchmarks.md) and idles a core at its end; yet a
-    // progress step about twice a second, and no submission that runs for minutes on a CPU.
+    // progress step about every second, and no submission that runs for minutes on a CPU.
     // Each item's result depends on that item alone, so the split does not change the image.
     auto chunked = [&](const char* label, uint32_t items, uint32_t first_chunk, double from, double to,
                        const auto& record) {
