@@ -379,7 +379,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             first += n;
             report(from + (to - from) * double(first) / double(items));
             const double per_second = double(first) / std::max(seconds, 1e-6);
-            const double next = std::clamp(per_second * quality_.submission_seconds, double(kMinChunk), 8.0 * n);
+            const double next = std::clamp(per_second * quality_.submission_seconds, double(kMinChunk),
+                                           std::max(8.0 * n, double(kMinChunk))); // n: the last may be small
             chunk = static_cast<uint32_t>(std::min(next, double(items)));
         }
     };
