@@ -72,8 +72,8 @@ struct Quality {
     uint32_t visibility_piece_samples = 16384;
     // Wall time each submission of the chunked passes (gathers, skin shading) aims at
     // (renderer.cpp, chunked): progress steps about this often, and the ~10 ms a dispatch costs
-    // on lavapipe is 1% of it. Only tests change it, to show that the split leaves the image
-    // unchanged.
+    // on lavapipe is about 1% of it per 64 rays of a lobe (a dispatch each). Only tests change
+    // it, to show that the split leaves the image unchanged; not above 0: the smallest chunks.
     double submission_seconds = 1.0;
     // Gather rays whose skin test the culling masks prove a miss are not traced
     // (ray_cull_layout.h); the image is the same either way. Off by default: on lavapipe it

@@ -359,15 +359,23 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     };
     // `items` in submissions of about quality_.submission_seconds each, progress from `from` to
     // `to`: the first of max(first_chunk, items / 16), each next one as many items as the rate
-    // measured so far does in that time (at least kMinChunk, at most 8 times the last). Few
-    // submissions, since on lavapipe each dispatch costs about 10 ms (it builds the shader anew
-    // with the push constants inlined: docs/benchmarks.md) and idles a core at its end; yet a
-    // progress step about every second, and no submission that runs for minutes on a CPU.
-    // Each item's result depends on that item alone, so the split does not change the image.
+    // measured so far does in that time (at least kMinChunk, at most 8 times the last), in whole
+    // workgroups, so lavapipe's loop budget (one per 8 invocations) covers the same invocations
+    // however the work is split. Few submissions, since on lavapipe each dispatch costs about
+    // 10 ms (it builds the shader anew with its uniforms inlined: docs/benchmarks.md) and idles
+    // a core at its end; yet a progress step about every second, and no submission that runs
+    // for minutes on a CPU. Each item's result depends on that item alone, so the split does
+    // not change the image.
+    const double submission_seconds = quality_.submission_seconds > 0.0 ? quality_.submission_seconds : 0.0;
     auto chunked = [&](const char* label, uint32_t items, uint32_t first_chunk, double from, double to,
                        const auto& record) {
         constexpr uint32_t kMinChunk = 4096;
-        uint32_t chunk = std::max(first_chunk, items / 16);
+        static_assert(kMinChunk % gpu::kRenderGroupSize == 0);
+        auto whole_groups = [](double n) {
+            const uint32_t g = gpu::kRenderGroupSize;
+            return std::max(g, static_cast<uint32_t>(n) / g * g);
+        };
+        uint32_t chunk = whole_groups(std::max(double(first_chunk), double(items / 16)));
         double seconds = 0.0;
         for (uint32_t first = 0; first < items;) {
             const uint32_t n = std::min(chunk, items - first);
@@ -379,9 +387,8 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
             first += n;
             report(from + (to - from) * double(first) / double(items));
             const double per_second = double(first) / std::max(seconds, 1e-6);
-            const double next = std::clamp(per_second * quality_.submission_seconds, double(kMinChunk),
-                                           std::max(8.0 * n, double(kMinChunk))); // n: the last may be small
-            chunk = static_cast<uint32_t>(std::min(next, double(items)));
+            const double next = std::min(std::max(per_second * submission_seconds, double(kMinChunk)), 8.0 * chunk);
+            chunk = whole_groups(std::min(next, double(items)));
         }
     };
     // A pass's rays in dispatches of `step` (kGatherRaysPerDispatch, render_layout.h: lavapipe's

@@ -1,11 +1,13 @@
 // The chunked passes (gathers, skin shading: renderer.cpp, chunked) size their submissions by
 // the time they measure, so where a frame's work is split varies from run to run and machine to
-// machine. Each item's result depends on that item alone: any split must give the same image,
-// the same counters and the same cache to the bit.
+// machine. Each item's result depends on that item alone: any split must give the same image
+// and the same counters to the bit. Submission time 0 makes every chunk after the first the
+// smallest (4096 items); 10^9 s makes the second chunk take the rest.
 #include "render/render_fixture.h"
 #include "render/scene_to_render.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
+#include "scene/procedural_skin.h"
 
 #include <cstring>
 
@@ -30,6 +32,14 @@ SmallFurball small_furball() {
     return fb;
 }
 
+void expect_same_pixels(const render::Frame& a, const render::Frame& b) {
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        differ += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(gpu::PixelOut)) != 0;
+    EXPECT_EQ(differ, 0u) << "pixels differ";
+}
+
 render::Frame render_split(vk::Context& ctx, const SmallFurball& fb, bool cache, double seconds) {
     render::Quality q = fb.setup->quality;
     q.use_cache = cache;
@@ -42,8 +52,6 @@ TEST_F(SubmissionSplit, AnySplitGivesTheSameFrame) {
     const SmallFurball fb = small_furball();
     for (bool cache : {true, false}) {
         SCOPED_TRACE(cache ? "cache" : "reference");
-        // 0 s: every chunk after the first is the smallest (4096 items); 10^9 s: the second
-        // chunk takes the rest.
         const render::Frame many = render_split(ctx(), fb, cache, 0.0);
         const render::Frame few = render_split(ctx(), fb, cache, 1e9);
         EXPECT_GE(many.stats.submissions, few.stats.submissions + 10) << "the split did not vary: " << many.stats.submissions << " and " << few.stats.submissions << " submissions";
@@ -51,12 +59,31 @@ TEST_F(SubmissionSplit, AnySplitGivesTheSameFrame) {
         EXPECT_EQ(many.stats.requested_entries, few.stats.requested_entries);
         EXPECT_EQ(std::memcmp(&many.stats.counters, &few.stats.counters, sizeof(gpu::RenderCounters)), 0)
             << "counters differ";
-        ASSERT_EQ(many.pixels.size(), few.pixels.size());
-        std::size_t differ = 0;
-        for (std::size_t i = 0; i < many.pixels.size(); ++i)
-            differ += std::memcmp(&many.pixels[i], &few.pixels[i], sizeof(gpu::PixelOut)) != 0;
-        EXPECT_EQ(differ, 0u) << "pixels differ";
+        expect_same_pixels(many, few);
     }
+}
+
+TEST_F(SubmissionSplit, SkinShadingSplitAnyWayGivesTheSameFrame) {
+    // A bare skin plane filling a 300x256 view at 1 spp: 76,800 skin samples, past skin
+    // shading's first chunk (65536), so the two settings split it differently.
+    scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
+    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 1);
+    auto t = make_test_scene(g, plane, image::constant_environment({1.0f, 0.8f, 0.6f}), 1.0f);
+    t->quality.spp = 1;
+    const render::CameraDesc cam = look_at({0.0f, 3.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 300, 256);
+    auto frame = [&](double seconds) {
+        render::Quality q = t->quality;
+        q.submission_seconds = seconds;
+        render::Renderer r(ctx(), t->scene, q);
+        return r.render(cam);
+    };
+    const render::Frame many = frame(0.0), few = frame(1e9);
+    EXPECT_EQ(many.stats.counters.skin_samples, 300u * 256u);
+    EXPECT_GE(many.stats.submissions, few.stats.submissions + 2)
+        << many.stats.submissions << " and " << few.stats.submissions << " submissions";
+    EXPECT_EQ(std::memcmp(&many.stats.counters, &few.stats.counters, sizeof(gpu::RenderCounters)), 0)
+        << "counters differ";
+    expect_same_pixels(many, few);
 }
 
 } // namespace
