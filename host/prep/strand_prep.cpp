@@ -127,7 +127,6 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
     out.hair.strand_offsets.push_back(0);
     std::vector<double> raw_heights; // per point, unnormalized
     std::vector<double> strand_reach; // per strand: greatest height along N_O
-    std::vector<glm::dvec3> dpoints;
     double root_distance_sum = 0;
     // The skin fit's planes and cones depend on the mesh and its BVH: built once for the grooms
     // (and the guides and children of one groom) that share a skin.
@@ -152,17 +151,27 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
         out.stats.roots_moved += shaped.moved;
         out.stats.points_lifted += shaped.lifted;
         out.stats.strands_cleared += shaped.cleared;
-        for (std::size_t s = 0; s < g.strand_count(); ++s) {
+        // Each strand's frame, arc length and heights on all host threads, into the slots its
+        // refined points take; the sums over strands after, in strand order: the same bits on
+        // any thread count.
+        const std::size_t strands = g.strand_count(), first_point = out.hair.points.size(),
+                          first_strand = out.lengths.size(), points = shaped.offsets.back();
+        auto grow = [](auto& v, std::size_t by) { v.resize(v.size() + by); };
+        grow(out.hair.points, points), grow(out.hair.radii, points), grow(out.tangents, points);
+        grow(out.frame_x, points), grow(out.arc, points), grow(raw_heights, points);
+        grow(strand_reach, strands), grow(out.occlusion_normals, strands), grow(out.lengths, strands);
+        std::vector<double> root_distance(in.skin ? strands : 0);
+        parallel_for(strands, [&](std::size_t s) {
+            thread_local std::vector<glm::dvec3> dpoints;
+            thread_local std::vector<double> arc;
             const auto a = static_cast<std::ptrdiff_t>(shaped.offsets[s]);
-            const std::size_t n = shaped.offsets[s + 1] - shaped.offsets[s];
+            const std::size_t n = shaped.offsets[s + 1] - shaped.offsets[s], o = first_point + shaped.offsets[s];
             std::span<const float> rad(shaped.radii.data() + a, n);
             dpoints.assign(shaped.points.begin() + a, shaped.points.begin() + a + static_cast<std::ptrdiff_t>(n));
             std::optional<SkinAtRoot> at;
             if (in.skin) {
                 at = skin_at(*in.skin, shaped.roots[s]); // the root as authored
-                root_distance_sum += at->distance;
-                out.stats.max_root_distance = std::max(out.stats.max_root_distance, at->distance);
-                ++out.stats.roots_on_skin;
+                root_distance[s] = at->distance;
             }
             const glm::dvec3 root = dpoints[0];
             const glm::dvec3 t0 = first_direction(dpoints, at ? at->normal : glm::dvec3(0, 0, 1));
@@ -181,28 +190,35 @@ PreparedHair prepare_hair(std::span<const HairInput> inputs, const Occlusion& oc
             const std::vector<model::Frame> frames = model::rotation_minimizing_frames(dpoints, x0);
 
             double length = 0;
-            std::vector<double> arc(n, 0.0);
+            arc.assign(n, 0.0);
             for (std::size_t i = 1; i < n; ++i)
                 arc[i] = length += glm::length(dpoints[i] - dpoints[i - 1]);
             double reach = 0;
             for (std::size_t i = 0; i < n; ++i) {
-                out.hair.points.push_back(glm::vec3(dpoints[i]));
-                out.hair.radii.push_back(rad[i]);
-                out.tangents.push_back(glm::vec3(frames[i].t));
-                out.frame_x.push_back(glm::vec3(frames[i].x));
-                out.arc.push_back(static_cast<float>(length > 0 ? arc[i] / length : 0.0));
+                out.hair.points[o + i] = glm::vec3(dpoints[i]);
+                out.hair.radii[o + i] = rad[i];
+                out.tangents[o + i] = glm::vec3(frames[i].t);
+                out.frame_x[o + i] = glm::vec3(frames[i].x);
+                out.arc[o + i] = static_cast<float>(length > 0 ? arc[i] / length : 0.0);
                 const double h = glm::dot(dpoints[i] - root, n_o);
-                raw_heights.push_back(h);
+                raw_heights[o + i] = h;
                 reach = std::max(reach, h);
             }
-            strand_reach.push_back(reach);
-            out.hair.strand_offsets.push_back(static_cast<uint32_t>(out.hair.points.size()));
-            out.occlusion_normals.push_back(glm::vec3(n_o));
-            out.lengths.push_back(static_cast<float>(length));
+            strand_reach[first_strand + s] = reach;
+            out.occlusion_normals[first_strand + s] = glm::vec3(n_o);
+            out.lengths[first_strand + s] = static_cast<float>(length);
+        }, 0);
+        for (std::size_t s = 0; s < strands; ++s) {
+            out.hair.strand_offsets.push_back(static_cast<uint32_t>(first_point + shaped.offsets[s + 1]));
             out.seeds.push_back(strand_seed(in.seed, s));
             out.groom_of_strand.push_back(static_cast<uint32_t>(gi));
-            ++(in.children ? out.stats.child_strands : out.stats.guide_strands);
         }
+        for (double d : root_distance) {
+            root_distance_sum += d;
+            out.stats.max_root_distance = std::max(out.stats.max_root_distance, d);
+            ++out.stats.roots_on_skin;
+        }
+        (in.children ? out.stats.child_strands : out.stats.guide_strands) += strands;
     }
 
     double thickness = 0;
