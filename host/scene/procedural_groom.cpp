@@ -1,6 +1,7 @@
 #include "scene/procedural_groom.h"
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "scene/groom_builder.h"
 #include "scene/stable_math.h"
 #include "scene/stable_random.h"
@@ -174,17 +175,14 @@ Groom grow_groom(const Mesh& skin, const GrowParams& p) {
         }
     }
 
-    GroomBuilder builder("procedural");
-    builder.reserve(static_cast<std::size_t>(count), static_cast<std::size_t>(count) * p.points);
-    std::vector<glm::dvec3> line;
-    std::vector<glm::vec3> points(p.points);
     std::vector<float> radii(p.points);
     for (uint32_t j = 0; j < p.points; ++j) {
         const float s = static_cast<float>(j) / static_cast<float>(p.points - 1);
         radii[j] = p.root_radius + s * (p.tip_radius - p.root_radius);
     }
     const double two_pi = 6.283185307179586;
-    for (uint64_t i = 0; i < count; ++i) {
+    // One strand's centre line from its own hashes.
+    auto strand_line = [&](uint64_t i, std::vector<glm::dvec3>& line) {
         const Root r = sampler.sample(uniform(0, i, kTriangle), uniform(0, i, kBaryU),
                                       uniform(0, i, kBaryV));
         centre_line(r, strand_length(uniform(0, i, kLength)), p, line);
@@ -217,8 +215,23 @@ Groom grow_groom(const Mesh& skin, const GrowParams& p) {
                            ((a.cos - at_root.cos) * r.tangent + (a.sin - at_root.sin) * r.bitangent);
             }
         }
-        for (uint32_t j = 0; j < p.points; ++j) points[j] = glm::vec3(line[j]);
-        builder.add_strand(points, radii);
+    };
+    // Hence blocks of strands on all host threads, each into a slot of its own, then added in
+    // order (a block: a few MB besides the groom).
+    GroomBuilder builder("procedural");
+    builder.reserve(static_cast<std::size_t>(count), static_cast<std::size_t>(count) * p.points);
+    constexpr uint64_t kBlock = 1 << 16;
+    std::vector<glm::vec3> block;
+    for (uint64_t first = 0; first < count; first += kBlock) {
+        const std::size_t in_block = static_cast<std::size_t>(std::min(kBlock, count - first));
+        block.resize(in_block * p.points);
+        parallel_for(in_block, [&](std::size_t k) {
+            thread_local std::vector<glm::dvec3> line;
+            strand_line(first + k, line);
+            for (uint32_t j = 0; j < p.points; ++j) block[k * p.points + j] = glm::vec3(line[j]);
+        }, 0, 512);
+        for (std::size_t k = 0; k < in_block; ++k)
+            builder.add_strand(std::span<const glm::vec3>(block.data() + k * p.points, p.points), radii);
     }
     return builder.finish();
 }
