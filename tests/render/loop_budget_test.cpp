@@ -8,9 +8,7 @@
 #include "render/scene_to_render.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
-#include "scene/procedural_skin.h"
 
-#include <cstring>
 #include <string>
 
 namespace fg::test {
@@ -110,14 +108,6 @@ render::Frame render_with_pieces(vk::Context& ctx, const ThickStrand& s, uint32_
     return r.render(s.cam);
 }
 
-void expect_same_pixels(const render::Frame& a, const render::Frame& b) {
-    ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-        differ += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(gpu::PixelOut)) != 0;
-    EXPECT_EQ(differ, 0u) << "pixels differ";
-}
-
 TEST_F(LoopBudget, ASegmentDrawnInPiecesIsTheSegmentDrawnWhole) {
     // At 9 spp the strand's segments each fit one invocation's budget: drawn whole, and cut
     // into pieces of 64 pixel samples (hundreds of pieces, rows and columns both split), every
@@ -164,10 +154,7 @@ TEST_F(LoopBudget, SkinRaysPastTheBudgetAreAllTraced) {
     // A bare skin plane, 1 spp, 65536 skin rays per pixel: in one loop that is several loop
     // iterations per ray even on a two-triangle BVH, far past 65535 (it traced 8,190 of them
     // per pixel before skin shading was split over dispatches too).
-    scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
-    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 1);
-    auto t = make_test_scene(g, plane, image::constant_environment({1.0f, 1.0f, 1.0f}), 1.0f);
-    t->quality.spp = 1;
+    auto t = bare_skin_plane(image::constant_environment({1.0f, 1.0f, 1.0f}));
     t->quality.skin_rays = 65536;
     const render::CameraDesc cam = look_at({0.0f, 3.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 4, 4);
     render::Renderer r(ctx(), t->scene, t->quality);

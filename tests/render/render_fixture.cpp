@@ -2,6 +2,7 @@
 
 #include "bvh/triangle_bvh.h"
 #include "prep/strand_prep.h"
+#include "scene/procedural_skin.h"
 
 #include <gtest/gtest.h>
 
@@ -100,6 +101,21 @@ double relative_rmse_on_hair(const render::Frame& a, const render::Frame& b) {
         }
     }
     return den > 0.0 ? std::sqrt(num / den) : std::nan("");
+}
+
+void expect_same_pixels(const render::Frame& a, const render::Frame& b) {
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        differ += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(gpu::PixelOut)) != 0;
+    EXPECT_EQ(differ, 0u) << "pixels differ";
+}
+
+std::unique_ptr<TestScene> bare_skin_plane(image::Environment env) {
+    scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
+    auto t = make_test_scene(g, scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 1), std::move(env), 1.0f);
+    t->quality.spp = 1;
+    return t;
 }
 
 void check_shortcut_is_exact(vk::Context& ctx, const render::RenderSetup& setup, const render::CameraDesc& cam,

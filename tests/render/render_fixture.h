@@ -39,6 +39,10 @@ render::CameraDesc look_at(glm::vec3 eye, glm::vec3 target, float fov_degrees, u
                            uint32_t height);
 // Appends `b`'s strands to `a`.
 void append_groom(scene::Groom& a, const scene::Groom& b);
+// A bare skin plane (40 x 40 at the origin, facing +y, one cell) lit by `env`, with one short
+// strand far off it, at 1 spp: frames of skin only. A camera at (0, 3, 4) looking at the origin
+// sees plane everywhere.
+std::unique_ptr<TestScene> bare_skin_plane(image::Environment env);
 
 // Mean of f(pixel) over pixels fully covered by hair (hair_coverage == 1) that `keep` accepts.
 double mean_over_hair(const render::Frame& f, const std::function<double(const gpu::PixelOut&)>& v,
@@ -46,6 +50,8 @@ double mean_over_hair(const render::Frame& f, const std::function<double(const g
 // Relative RMSE of `a` against `b` over pixels fully covered by hair in both, on beauty RGB:
 // sqrt(sum (a - b)^2 / sum b^2).
 double relative_rmse_on_hair(const render::Frame& a, const render::Frame& b);
+// Expects every pixel of `a` and `b` to be the same to the bit.
+void expect_same_pixels(const render::Frame& a, const render::Frame& b);
 
 // An exact shortcut's check: `setup`'s scene rendered in the cache, reference (16 rays a lobe)
 // and ray-traced modes, each twice, with the shortcut on and off (`set(scene, quality, on)`

@@ -7,7 +7,6 @@
 #include "render/scene_to_render.h"
 #include "scene/default_scene.h"
 #include "scene/overrides.h"
-#include "scene/procedural_skin.h"
 
 #include <cstring>
 
@@ -32,12 +31,13 @@ SmallFurball small_furball() {
     return fb;
 }
 
-void expect_same_pixels(const render::Frame& a, const render::Frame& b) {
-    ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-        differ += std::memcmp(&a.pixels[i], &b.pixels[i], sizeof(gpu::PixelOut)) != 0;
-    EXPECT_EQ(differ, 0u) << "pixels differ";
+// The same counters and pixels to the bit; `many` in more submissions than `few`.
+void expect_same_frame(const render::Frame& many, const render::Frame& few, uint32_t more) {
+    EXPECT_GE(many.stats.submissions, few.stats.submissions + more)
+        << "the split did not vary: " << many.stats.submissions << " and " << few.stats.submissions << " submissions";
+    EXPECT_EQ(std::memcmp(&many.stats.counters, &few.stats.counters, sizeof(gpu::RenderCounters)), 0)
+        << "counters differ";
+    expect_same_pixels(many, few);
 }
 
 render::Frame render_split(vk::Context& ctx, const SmallFurball& fb, bool cache, double seconds) {
@@ -54,22 +54,16 @@ TEST_F(SubmissionSplit, AnySplitGivesTheSameFrame) {
         SCOPED_TRACE(cache ? "cache" : "reference");
         const render::Frame many = render_split(ctx(), fb, cache, 0.0);
         const render::Frame few = render_split(ctx(), fb, cache, 1e9);
-        EXPECT_GE(many.stats.submissions, few.stats.submissions + 10) << "the split did not vary: " << many.stats.submissions << " and " << few.stats.submissions << " submissions";
         EXPECT_GT(many.stats.counters.hair_samples, 10000u);
         EXPECT_EQ(many.stats.requested_entries, few.stats.requested_entries);
-        EXPECT_EQ(std::memcmp(&many.stats.counters, &few.stats.counters, sizeof(gpu::RenderCounters)), 0)
-            << "counters differ";
-        expect_same_pixels(many, few);
+        expect_same_frame(many, few, 10);
     }
 }
 
 TEST_F(SubmissionSplit, SkinShadingSplitAnyWayGivesTheSameFrame) {
     // A bare skin plane filling a 300x256 view at 1 spp: 76,800 skin samples, past skin
     // shading's first chunk (65536), so the two settings split it differently.
-    scene::Groom g = straight_strand({900.0f, 0.0f, 900.0f}, {0.0f, 1.0f, 0.0f}, 0.1f, 0.01f, 4);
-    scene::Mesh plane = scene::make_plane({0.0f, 0.0f, 0.0f}, {40.0f, 40.0f}, 1);
-    auto t = make_test_scene(g, plane, image::constant_environment({1.0f, 0.8f, 0.6f}), 1.0f);
-    t->quality.spp = 1;
+    auto t = bare_skin_plane(image::constant_environment({1.0f, 0.8f, 0.6f}));
     const render::CameraDesc cam = look_at({0.0f, 3.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, 40.0f, 300, 256);
     auto frame = [&](double seconds) {
         render::Quality q = t->quality;
@@ -79,11 +73,7 @@ TEST_F(SubmissionSplit, SkinShadingSplitAnyWayGivesTheSameFrame) {
     };
     const render::Frame many = frame(0.0), few = frame(1e9);
     EXPECT_EQ(many.stats.counters.skin_samples, 300u * 256u);
-    EXPECT_GE(many.stats.submissions, few.stats.submissions + 2)
-        << many.stats.submissions << " and " << few.stats.submissions << " submissions";
-    EXPECT_EQ(std::memcmp(&many.stats.counters, &few.stats.counters, sizeof(gpu::RenderCounters)), 0)
-        << "counters differ";
-    expect_same_pixels(many, few);
+    expect_same_frame(many, few, 2);
 }
 
 } // namespace
