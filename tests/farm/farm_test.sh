@@ -235,7 +235,12 @@ dir=$caught
 for log in "$dir/.farm/orbit/logs/${job}"_*.out; do
     runs=$(grep -c "^farm: task ${job}_[0-9]* on" "$log")
     if grep -q "DUE TO NODE FAILURE" "$log"; then
-        [ "$runs" = 2 ] || fail "$log: killed by the node failure but ran $runs times"
+        # Killed mid-run, then run again: two runs. Or killed as it started, before its first
+        # line (seen once: the message heads the log, one run follows): the message comes first.
+        kill_line=$(grep -n "DUE TO NODE FAILURE" "$log" | head -1 | cut -d: -f1)
+        run_line=$(grep -n "^farm: task ${job}_[0-9]* on" "$log" | head -1 | cut -d: -f1)
+        [ "$runs" = 2 ] || { [ "$runs" = 1 ] && [ "$kill_line" -lt "$run_line" ]; } ||
+            fail "$log: killed by the node failure but ran $runs times"
     else
         # Or the node went down as the task finished (its frames written, its process not yet
         # gone, so no message): requeued, its second run must find them present and render none.
