@@ -17,6 +17,10 @@
 #include <limits>
 #include <thread>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 namespace fg::render {
 namespace {
 
@@ -204,6 +208,18 @@ std::size_t kept_bricks(const HairArrays& hair, const Layout& g, const std::vect
 using VoxelSums = std::array<float, 8>;
 using BrickSums = std::array<VoxelSums, kBrickVoxels>;
 
+// sums[k] += w parts[k], four at a time where SSE is there: GCC 12's own vector code rebuilt the
+// parts from scalars at every corner. The same products and sums, so the same bits.
+inline void add_scaled(VoxelSums& sums, float w, const float* parts) {
+#if defined(__SSE__)
+    const __m128 wv = _mm_set1_ps(w);
+    for (int k = 0; k < 8; k += 4)
+        _mm_storeu_ps(&sums[k], _mm_add_ps(_mm_loadu_ps(&sums[k]), _mm_mul_ps(wv, _mm_loadu_ps(parts + k))));
+#else
+    for (int k = 0; k < 8; ++k) sums[k] += w * parts[k];
+#endif
+}
+
 // Every brick a splat reaches with its sums, in one pass: per brick row its bricks in the
 // order the splats first reach them (slot: per brick, 0 or 1 + its place in its row's), each
 // voxel's sum in the strands' order (the same bits on any number of threads). Gives
@@ -238,11 +254,8 @@ bool sum_bricks(const HairArrays& hair, const Layout& g, const std::vector<glm::
                     at[j] = &run[place - 1][g.in_brick(c)];
                 }
             }
-            for (int j = 0; j < 8; ++j) {
-                if (!at[j]) continue;
-                const float w = corner_weight(sp, j);
-                for (int k = 0; k < 8; ++k) (*at[j])[k] += w * ld * parts[k];
-            }
+            for (int j = 0; j < 8; ++j)
+                if (at[j]) add_scaled(*at[j], corner_weight(sp, j) * ld, parts);
         }, [&] { return over.load(std::memory_order_relaxed); });
     });
     return !over.load();
