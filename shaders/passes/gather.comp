@@ -39,11 +39,7 @@ void main() {
     GatherCounts counts = gather_counts_none();
     uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
     vec4 acc = first_ray == 0u ? vec4(0.0) : cache_values[e];
-    if (specular)
-        gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
-                        acc, counts);
-    else
-        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, counts);
+    gather_point(hp, specular, normalize(frame.eye - hp.p), first_ray, ray_count, acc, counts);
     cache_values[e] = acc;
     // Subgroup operations act on the active lanes: those that returned above take no part.
     FG_COUNT(counters.gather_rays, counts.traced);

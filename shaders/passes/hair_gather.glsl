@@ -192,16 +192,16 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
     acc = vec4(sum, sum_q);
 }
 
-void gather_diffuse(HairPoint hp, uint rays, uint first, uint count, inout vec4 acc,
-                    inout GatherCounts counts) {
-    gather_lobe(hp, kLobeDiffuse, vec3(0.0, 0.0, 1.0), rays, first, count, acc, counts);
-}
-
-// to_eye: unit direction from the point to the camera (world).
-void gather_specular(HairPoint hp, vec3 to_eye, uint rays, uint first, uint count, inout vec4 acc,
-                     inout GatherCounts counts) {
-    gather_lobe(hp, kLobeSpecular, frame_to_local(hair_frame(hp), to_eye), rays, first, count, acc,
-                counts);
+// A point's diffuse or specular gather, chosen per lane, through one copy of the per-ray code:
+// lavapipe runs both sides of a branch for every lane of a subgroup, so a subgroup mixing the
+// lobes (the reference gather's alternating lanes) runs the longer lobe's rays, not both lobes'
+// one after the other, and the pipeline compiles the ray code once. to_eye: unit direction from
+// the point to the camera (world), read by the specular lobe only.
+void gather_point(HairPoint hp, bool specular, vec3 to_eye, uint first, uint count, inout vec4 acc,
+                  inout GatherCounts counts) {
+    vec3 view_local = specular ? frame_to_local(hair_frame(hp), to_eye) : vec3(0.0, 0.0, 1.0);
+    gather_lobe(hp, specular ? kLobeSpecular : kLobeDiffuse, view_local,
+                specular ? frame.specular_rays : frame.diffuse_rays, first, count, acc, counts);
 }
 
 #endif

@@ -38,11 +38,8 @@ void main() {
     GatherCounts counts = gather_counts_none();
     uint first_ray = push.pass_arg0, ray_count = push.pass_arg1;
     vec4 acc = first_ray == 0u ? vec4(0.0) : reference_values[pair];
-    if (!specular)
-        gather_diffuse(hp, frame.diffuse_rays, first_ray, ray_count, acc, counts);
-    else if (HAS_SPECULAR)
-        gather_specular(hp, normalize(frame.eye - hp.p), frame.specular_rays, first_ray, ray_count,
-                        acc, counts);
+    if (!specular || HAS_SPECULAR)
+        gather_point(hp, specular, normalize(frame.eye - hp.p), first_ray, ray_count, acc, counts);
     reference_values[pair] = acc;
     FG_COUNT(counters.gather_rays, counts.traced);
     FG_COUNT(counters.skipped_rays, counts.skipped);
