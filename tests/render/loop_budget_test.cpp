@@ -5,9 +5,6 @@
 #include "core/error.h"
 #include "image/environment.h"
 #include "render/render_fixture.h"
-#include "render/scene_to_render.h"
-#include "scene/default_scene.h"
-#include "scene/overrides.h"
 
 #include <string>
 
@@ -16,24 +13,15 @@ namespace {
 
 class LoopBudget : public GpuTest {};
 
-// The built-in furball at 1 spp and a small resolution ("WxH"), ready to render.
-struct SmallFurball {
-    std::unique_ptr<render::RenderSetup> setup;
-    render::CameraDesc cam;
-};
-
-SmallFurball small_furball(const char* resolution) {
-    scene::Scene sc = scene::default_scene();
-    scene::apply_override(sc, "spp", "1");
-    scene::apply_override(sc, "resolution", resolution);
-    // The hand-set layer the budgets were sized with: the auto layer skips more rays toward the
-    // skin (calibrated opaque there), so 2048 rays in one dispatch do not always spend it.
-    scene::apply_override(sc, "density", "3");
-    return {render::make_render_setup(sc), render::camera_for_frame(sc, sc.camera.first_frame)};
+// The built-in furball at 1 spp and a small resolution ("WxH"), ready to render, with the
+// hand-set layer the budgets were sized with: the auto layer skips more rays toward the skin
+// (calibrated opaque there), so 2048 rays in one dispatch do not always spend it.
+ReadyScene small_furball(const char* resolution) {
+    return default_scene_with({{"spp", "1"}, {"resolution", resolution}, {"density", "3"}});
 }
 
 // The furball's quality with `rays` per lobe, cached or reference.
-render::Quality many_rays(const SmallFurball& fb, bool cache, uint32_t rays) {
+render::Quality many_rays(const ReadyScene& fb, bool cache, uint32_t rays) {
     render::Quality q = fb.setup->quality;
     q.use_cache = cache;
     q.diffuse_rays = rays;
@@ -42,7 +30,7 @@ render::Quality many_rays(const SmallFurball& fb, bool cache, uint32_t rays) {
 }
 
 TEST_F(LoopBudget, GathersOfManyRaysTraceEveryRay) {
-    const SmallFurball fb = small_furball("40x30");
+    const ReadyScene fb = small_furball("40x30");
     for (bool cache : {true, false}) {
         render::Renderer r(ctx(), fb.setup->scene, many_rays(fb, cache, 1024));
         const render::Frame f = r.render(fb.cam);
@@ -76,7 +64,7 @@ TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
         GTEST_SKIP() << "the loop limiter is lavapipe's; " << ctx().info().name << " has none";
     // What every gather of more than about 300 rays per lobe did before the split: all 2048 rays
     // in one dispatch. The cache's gather and the reference's must both be caught.
-    const SmallFurball fb = small_furball("20x15");
+    const ReadyScene fb = small_furball("20x15");
     for (bool cache : {true, false}) {
         render::Quality q = many_rays(fb, cache, 2048);
         q.gather_rays_per_dispatch = 2048;

@@ -15,7 +15,6 @@
 #include "render/scene_to_render.h"
 #include "scene/default_scene.h"
 #include "scene/scene_json.h"
-#include "scene/overrides.h"
 #include "scene/procedural_skin.h"
 #include "scene/scene_assets.h"
 
@@ -232,12 +231,9 @@ class RayCullRender : public GpuTest {};
 // the cache, reference and ray-traced modes, and the rays it culls are the ones it no longer
 // traces.
 TEST_F(RayCullRender, ImagesAreTheSameToTheBitWithAndWithoutCulling) {
-    scene::Scene sc = scene::default_scene();
-    scene::apply_override(sc, "spp", "1");
-    scene::apply_override(sc, "resolution", "64x48");
-    const auto setup = render::make_render_setup(sc);
+    const ReadyScene fb = default_scene_with({{"spp", "1"}, {"resolution", "64x48"}});
     check_shortcut_is_exact(
-        ctx(), *setup, render::camera_for_frame(sc, sc.camera.first_frame),
+        ctx(), *fb.setup, fb.cam,
         [](render::RenderScene&, render::Quality& q, bool on) { q.cull_rays = on; },
         [](const char* name, render::OcclusionMode mode, const gpu::RenderCounters& a, const gpu::RenderCounters& b) {
             EXPECT_EQ(b.culled_rays, 0u);

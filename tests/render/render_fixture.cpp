@@ -2,6 +2,8 @@
 
 #include "bvh/triangle_bvh.h"
 #include "prep/strand_prep.h"
+#include "scene/default_scene.h"
+#include "scene/overrides.h"
 #include "scene/procedural_skin.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +12,12 @@
 #include <cstring>
 
 namespace fg::test {
+
+ReadyScene default_scene_with(std::initializer_list<std::pair<std::string_view, std::string_view>> overrides) {
+    scene::Scene sc = scene::default_scene();
+    for (const auto& [key, value] : overrides) scene::apply_override(sc, key, value);
+    return {render::make_render_setup(sc), render::camera_for_frame(sc, sc.camera.first_frame)};
+}
 
 std::unique_ptr<TestScene> make_test_scene(scene::Groom groom, std::optional<scene::Mesh> skin,
                                            image::Environment env, float thickness,

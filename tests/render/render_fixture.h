@@ -10,8 +10,11 @@
 #include "scene/scene.h"
 
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
+#include <string_view>
+#include <utility>
 
 namespace fg::test {
 
@@ -43,6 +46,15 @@ void append_groom(scene::Groom& a, const scene::Groom& b);
 // strand far off it, at 1 spp: frames of skin only. A camera at (0, 3, 4) looking at the origin
 // sees plane everywhere.
 std::unique_ptr<TestScene> bare_skin_plane(image::Environment env);
+
+// A scene file's scene ready to render: its render setup and the camera of its first frame.
+struct ReadyScene {
+    std::unique_ptr<render::RenderSetup> setup;
+    render::CameraDesc cam;
+};
+// The built-in furball (scene::default_scene) with `overrides` applied in order, as the
+// command line's (key, value) settings (scene/overrides.h), ready to render.
+ReadyScene default_scene_with(std::initializer_list<std::pair<std::string_view, std::string_view>> overrides);
 
 // Mean of f(pixel) over pixels fully covered by hair (hair_coverage == 1) that `keep` accepts.
 double mean_over_hair(const render::Frame& f, const std::function<double(const gpu::PixelOut&)>& v,

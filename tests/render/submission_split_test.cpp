@@ -4,9 +4,6 @@
 // and the same counters to the bit. Submission time 0 makes every chunk after the first the
 // smallest (4096 items); 10^9 s makes the second chunk take the rest.
 #include "render/render_fixture.h"
-#include "render/scene_to_render.h"
-#include "scene/default_scene.h"
-#include "scene/overrides.h"
 
 #include <cstring>
 
@@ -17,15 +14,8 @@ class SubmissionSplit : public GpuTest {};
 
 // The built-in furball (skin, auto layer) at 160x120, 4 spp, 8 rays per lobe: about 10^5 cache
 // entries and as many reference samples, many times the smallest chunk.
-struct SmallFurball {
-    std::unique_ptr<render::RenderSetup> setup;
-    render::CameraDesc cam;
-};
-
-SmallFurball small_furball() {
-    scene::Scene sc = scene::default_scene();
-    scene::apply_override(sc, "resolution", "160x120");
-    SmallFurball fb{render::make_render_setup(sc), render::camera_for_frame(sc, sc.camera.first_frame)};
+ReadyScene small_furball() {
+    ReadyScene fb = default_scene_with({{"resolution", "160x120"}});
     fb.setup->quality.diffuse_rays = 8;
     fb.setup->quality.specular_rays = 8;
     return fb;
@@ -40,7 +30,7 @@ void expect_same_frame(const render::Frame& many, const render::Frame& few, uint
     expect_same_pixels(many, few);
 }
 
-render::Frame render_split(vk::Context& ctx, const SmallFurball& fb, bool cache, double seconds) {
+render::Frame render_split(vk::Context& ctx, const ReadyScene& fb, bool cache, double seconds) {
     render::Quality q = fb.setup->quality;
     q.use_cache = cache;
     q.submission_seconds = seconds;
@@ -49,7 +39,7 @@ render::Frame render_split(vk::Context& ctx, const SmallFurball& fb, bool cache,
 }
 
 TEST_F(SubmissionSplit, AnySplitGivesTheSameFrame) {
-    const SmallFurball fb = small_furball();
+    const ReadyScene fb = small_furball();
     for (bool cache : {true, false}) {
         SCOPED_TRACE(cache ? "cache" : "reference");
         const render::Frame many = render_split(ctx(), fb, cache, 0.0);
