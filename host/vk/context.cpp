@@ -100,6 +100,10 @@ int compute_queue_family(VkPhysicalDevice pd, VkInstance instance = VK_NULL_HAND
     return best;
 }
 
+// The passes count with subgroupAdd and the gathers stop their ray loops with subgroupAny.
+constexpr VkSubgroupFeatureFlags kSubgroupOperations =
+    VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+
 DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
     DeviceInfo info;
     info.index = index;
@@ -132,6 +136,9 @@ DeviceInfo describe(VkPhysicalDevice pd, uint32_t index) {
     else if (!f12.scalarBlockLayout || !f12.hostQueryReset || !f12.shaderBufferInt64Atomics ||
              !features.features.shaderInt64)
         info.unusable_reason = "lacks scalarBlockLayout, hostQueryReset or 64-bit buffer atomics";
+    else if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+             (subgroup.supportedOperations & kSubgroupOperations) != kSubgroupOperations)
+        info.unusable_reason = "lacks subgroup vote and arithmetic operations in compute shaders";
     info.usable = info.unusable_reason.empty();
     return info;
 }

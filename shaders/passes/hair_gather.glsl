@@ -90,14 +90,25 @@ LayerColumn hair_layer_column(HairPoint hp) {
     return c;
 }
 
-// Radiance reaching a hair point from world direction w, with every occluder the scene asks
-// for, counted in `counts`; `cull`: the point's skin culling mask; `balls`: skin_balls_seen(origin).
-// `column`: the point's auto layer (hair_layer_column), read only with DENSITY_AUTO, where
-// frame.density is the density_scale and the calibration's Omega multiplies the depth.
-// NEAR_FIELD (the hybrid): the hair BVH is traced over [0, frame.near_distance] and the layer
-// covers only the path beyond (lib/layer_density.glsl, layer_transmittance_beyond).
-vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCullMask cull,
-                   SkinBallsSeen balls, inout GatherCounts counts) {
+// A gather ray up to its BVH traversals: the radiance it brings if nothing blocks it (zero when
+// the layer or a skin ball already decided) and whether a traversal must decide the rest.
+struct IncidentRay {
+    vec3 radiance;
+    bool skin;     // the skin BVH must be traversed (not proved, not culled)
+    bool traverse; // some BVH must be: the skin's, or the hair's in ray-traced mode or the hybrid
+};
+
+// The hybrid's near range is traced only where the layer models the rest.
+const bool NEAR_FIELD_TRACED = NEAR_FIELD && OCCLUSION_MODE == kOcclusionVolumetric;
+
+// hair_incident's work before any BVH, counted in `counts`; `cull`: the point's skin culling
+// mask; `balls`: skin_balls_seen(origin). `column`: the point's auto layer (hair_layer_column),
+// read only with DENSITY_AUTO, where frame.density is the density_scale and the calibration's
+// Omega multiplies the depth. NEAR_FIELD (the hybrid): the hair BVH is traced over
+// [0, frame.near_distance] and the layer covers only the path beyond
+// (lib/layer_density.glsl, layer_transmittance_beyond).
+IncidentRay hair_incident_unblocked(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCullMask cull,
+                                    SkinBallsSeen balls, inout GatherCounts counts) {
     float transmittance = 1.0;
     if (OCCLUSION_MODE == kOcclusionVolumetric) {
         float mu = dot(w, hp.n_o);
@@ -113,23 +124,35 @@ vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCul
             : volumetric_transmittance(hp.h + mu * near, mu, frame.density * hp.layer);
         if (transmittance < kSkipTransmittance) {
             ++counts.skipped;
-            return vec3(0.0);
+            return IncidentRay(vec3(0.0), false, false);
         }
     }
     // The cheapest proof first: a ray into the skin's inner ball is blocked, whatever else.
     if (SKIN_OCCLUSION && skin_proved_hit(balls, w)) {
         ++counts.proved;
-        return vec3(0.0);
+        return IncidentRay(vec3(0.0), false, false);
     }
     bool skin = SKIN_OCCLUSION && (!RAY_CULL || ray_cull_may_hit(cull, w));
     if (SKIN_OCCLUSION && !skin) ++counts.culled;
-    bool near_field = NEAR_FIELD && OCCLUSION_MODE == kOcclusionVolumetric;
-    if (skin || OCCLUSION_MODE == kOcclusionRaytraced || near_field) ++counts.traced;
-    if (skin && skin_any_hit(origin, w, kRayInfinity)) return vec3(0.0);
-    if (OCCLUSION_MODE == kOcclusionRaytraced && hair_any_hit(origin, w, kRayInfinity, hp.strand))
-        return vec3(0.0);
-    if (near_field && hair_any_hit(origin, w, frame.near_distance, hp.strand)) return vec3(0.0);
-    return transmittance * environment_radiance(w);
+    bool traverse = skin || OCCLUSION_MODE == kOcclusionRaytraced || NEAR_FIELD_TRACED;
+    if (traverse) ++counts.traced;
+    return IncidentRay(transmittance * environment_radiance(w), skin, traverse);
+}
+
+// Whether the BVHs block a ray that hair_incident_unblocked said must be traversed: the skin
+// where r.skin, the hair in ray-traced mode, the near hair in the hybrid.
+bool hair_incident_blocked(HairPoint hp, vec3 origin, vec3 w, IncidentRay r) {
+    if (r.skin && skin_any_hit(origin, w, kRayInfinity)) return true;
+    if (OCCLUSION_MODE == kOcclusionRaytraced && hair_any_hit(origin, w, kRayInfinity, hp.strand)) return true;
+    return NEAR_FIELD_TRACED && hair_any_hit(origin, w, frame.near_distance, hp.strand);
+}
+
+// Radiance reaching a hair point from world direction w, with every occluder the scene asks
+// for (arguments as hair_incident_unblocked's).
+vec3 hair_incident(HairPoint hp, LayerColumn column, vec3 origin, vec3 w, RayCullMask cull,
+                   SkinBallsSeen balls, inout GatherCounts counts) {
+    IncidentRay r = hair_incident_unblocked(hp, column, origin, w, cull, balls, counts);
+    return r.traverse && hair_incident_blocked(hp, origin, w, r) ? vec3(0.0) : r.radiance;
 }
 
 HairFrame hair_frame(HairPoint hp) {
@@ -140,9 +163,33 @@ HairFrame hair_frame(HairPoint hp) {
     return f;
 }
 
+// Ray i of the point's lobe: its world direction and weight q (nothing to trace where q <= 0).
+struct LobeRay {
+    vec3 w;
+    float q;
+};
+
+LobeRay lobe_ray(HairFrame f, StrandSampleSet set, ConeShellLobe l, uint lobe, vec3 view_local, uint i) {
+    if (LOBE_MODEL == kLobeKajiyaKay) {
+        vec3 d = kajiya_kay_sample(strand_sample(set, i));
+        float q = lobe == kLobeDiffuse ? kajiya_kay_diffuse_weight(d)
+                                       : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
+        return LobeRay(frame_to_world(f, d), q);
+    }
+    LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
+    return LobeRay(frame_to_world(f, ls.dir), ls.weight);
+}
+
 // Adds rays [first, first + count) of the lobe's `rays` samples (or Kajiya-Kay's) to the running
 // sums acc = (sum q L V T, sum q): a gather split over dispatches (kGatherRaysPerDispatch) adds
 // in the order one loop would, so the result is the same to the bit. Value: acc.rgb / acc.a.
+//
+// Two loops, because lavapipe runs an `if` for all 8 lanes of a SIMD group and skips only a loop
+// that no lane is left in: the inner loop runs the rays up to the next one that some lane must
+// trace through a BVH (the layer, the skin balls and the culling masks decide the others), and
+// the traversal after it runs only then, for the rays of that index, not masked for every ray.
+// The lanes stop together (subgroupAny), so they trace the same ray index of neighbouring
+// points, as coherent as one loop, and each lane adds its rays in order: the same sums.
 void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first, uint count,
                  inout vec4 acc, inout GatherCounts counts) {
     uint end = min(rays, first + count);
@@ -161,31 +208,35 @@ void gather_lobe(HairPoint hp, uint lobe, vec3 view_local, uint rays, uint first
                strand_hash(floatBitsToUint(hp.p.y) ^ strand_hash(floatBitsToUint(hp.p.z))))));
     StrandSampleSet set = strand_sample_set(seed,
         lobe == kLobeDiffuse ? kStrandStreamDiffuse : kStrandStreamSpecular, rays);
-    vec3 sum = acc.rgb;
-    float sum_q = acc.a;
-    if (LOBE_MODEL == kLobeKajiyaKay) {
-        uint i = first;
-        while (i < end) {
-            vec3 d = kajiya_kay_sample(strand_sample(set, i));
-            float q = lobe == kLobeDiffuse ? kajiya_kay_diffuse_weight(d)
-                                           : kajiya_kay_specular_weight(d, view_local, frame.kk_exponent);
-            sum_q += q;
-            if (q > 0.0)
-                sum += q * hair_incident(hp, column, origin, frame_to_world(f, d), cull, balls, counts);
-            ++i;
-        }
-    } else {
+    ConeShellLobe l;
+    if (LOBE_MODEL != kLobeKajiyaKay) {
         ConeShell shell = lobe == kLobeDiffuse
             ? cone_shell_make(frame.diffuse_th_min, frame.diffuse_th_max)
             : cone_shell_specular(view_local, frame.specular_shift, frame.specular_half_width);
-        ConeShellLobe l = cone_shell_lobe(shell, lobe, lobe == kLobeDiffuse ? DIFFUSE_IS : SPECULAR_IS);
-        uint i = first;
+        l = cone_shell_lobe(shell, lobe, lobe == kLobeDiffuse ? DIFFUSE_IS : SPECULAR_IS);
+    }
+    vec3 sum = acc.rgb;
+    float sum_q = acc.a;
+    uint i = first;
+    while (i < end) {
+        LobeRay ray;
+        IncidentRay r;
+        bool stopped = false;
         while (i < end) {
-            LobeSample ls = cone_shell_lobe_sample(l, strand_sample(set, i));
-            sum_q += ls.weight;
-            if (ls.weight > 0.0)
-                sum += ls.weight * hair_incident(hp, column, origin, frame_to_world(f, ls.dir), cull, balls,
-                                                 counts);
+            ray = lobe_ray(f, set, l, lobe, view_local, i);
+            sum_q += ray.q;
+            r = IncidentRay(vec3(0.0), false, false);
+            if (ray.q > 0.0) r = hair_incident_unblocked(hp, column, origin, ray.w, cull, balls, counts);
+            if (subgroupAny(r.traverse)) {
+                stopped = true;
+                break;
+            }
+            if (ray.q > 0.0) sum += ray.q * r.radiance;
+            ++i;
+        }
+        if (stopped) { // ray i of every lane still here, and some lane's needs a traversal
+            if (r.traverse && hair_incident_blocked(hp, origin, ray.w, r)) r.radiance = vec3(0.0);
+            if (ray.q > 0.0) sum += ray.q * r.radiance;
             ++i;
         }
     }
