@@ -100,6 +100,7 @@ furgather_layer(bvh LINKS core scene vk SOURCES
     bvh/bvh_pack.cpp
     bvh/gpu_bvh.cpp
     bvh/direction_mask.cpp
+    bvh/bounding_ball.cpp
     bvh/interior_ball.cpp
 )
 

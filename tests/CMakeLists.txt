@@ -57,6 +57,7 @@ add_executable(furgather_tests
     bvh/intersect_test.cpp
     bvh/traverse_test.cpp
     bvh/gpu_traversal_test.cpp
+    bvh/bounding_ball_test.cpp
     bvh/interior_ball_test.cpp
     model/raised_triangular_test.cpp
     model/cone_shell_test.cpp

@@ -14,6 +14,7 @@
 #include "render/ray_cull.h"
 #include "render_layout.h"
 
+#include "bvh/bounding_ball.h"
 #include "bvh/interior_ball.h"
 #include "core/finite.h"
 
@@ -69,6 +70,13 @@ std::vector<glm::vec4> inner_balls(const scene::Mesh& skin, const std::vector<ui
     return balls;
 }
 
+// The skin's bounding ball for ray origins in `origins` (padded as inner_balls pads them).
+std::optional<glm::vec4> outer_ball(const scene::Mesh& skin, const Bounds& origins) {
+    const glm::dvec3 lo = origins.lo, hi = origins.hi;
+    const glm::dvec3 pad = 1e-3 * (hi - lo) + 1e-6 * glm::max(glm::abs(lo), glm::abs(hi));
+    return bvh::bounding_ball(skin, lo - pad, hi + pad);
+}
+
 } // namespace
 
 glm::vec3 render_origin(const HairArrays& hair, const scene::Mesh* skin) { return centre_of(finite_bounds(hair, skin)); }
@@ -103,9 +111,11 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     has_skin_ = skin_ && !skin_->triangles.empty();
     has_hair_ = hair_->strand_count() > 0;
     // The shifted box: rounding is monotone, so the shifted extremes are the extremes shifted.
-    if (has_skin_ && bounds)
-        skin_balls_ = inner_balls(*skin_, scene.skin_parts,
-                                  {glm::dvec3(glm::vec3(bounds->lo) - origin_), glm::dvec3(glm::vec3(bounds->hi) - origin_)});
+    if (has_skin_ && bounds) {
+        const Bounds origins{glm::dvec3(glm::vec3(bounds->lo) - origin_), glm::dvec3(glm::vec3(bounds->hi) - origin_)};
+        skin_balls_ = inner_balls(*skin_, scene.skin_parts, origins);
+        if (scene.bound_skin) skin_bound_ = outer_ball(*skin_, origins);
+    }
 
     hair_texels_ = upload_hair(ctx, *hair_);
     // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.

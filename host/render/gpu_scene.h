@@ -67,6 +67,9 @@ public:
     // Balls inside the closed skins (RenderScene::skin_parts) relative to origin(), the largest
     // kMaxSkinBalls first.
     const std::vector<glm::vec4>& skin_balls() const { return skin_balls_; }
+    // The ball around the skin (bvh/bounding_ball.h) relative to origin(); none without a skin
+    // or with RenderScene::bound_skin off.
+    const std::optional<glm::vec4>& skin_bound() const { return skin_bound_; }
     const image::GpuEnvironment& environment() const { return *environment_; }
     // Builds and uploads the hair BVH unless it exists (ray-traced hair occlusion).
     void ensure_hair_bvh();
@@ -108,6 +111,7 @@ private:
     std::unique_ptr<scene::Mesh> local_skin_;
     bool has_skin_ = false, has_hair_ = false;
     std::vector<glm::vec4> skin_balls_;
+    std::optional<glm::vec4> skin_bound_;
     std::vector<BoundTexels> hair_texels_;
     std::unique_ptr<bvh::GpuBvh> skin_bvh_, hair_bvh_;
     std::unique_ptr<bvh::Bvh> skin_host_bvh_; // kept for the auto layer's calibration

@@ -102,6 +102,9 @@ struct RenderScene {
     // ball inside it (bvh/interior_ball.h), and gather rays that enter a ball are blocked without
     // a skin traversal (the same image). Empty: no balls. At most kMaxSkinBalls are used.
     std::vector<uint32_t> skin_parts;
+    // Gather rays from outside the skin's bounding ball (bvh/bounding_ball.h) whose lines miss it
+    // skip the skin traversal (the same image); off only to compare with and without.
+    bool bound_skin = true;
     glm::vec3 skin_albedo = scene::SkinMaterial{}.albedo;
     HairMaterial hair_material;
     OcclusionSettings occlusion;

@@ -8,6 +8,7 @@
 #include "vk/context.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -258,6 +259,7 @@ gpu::FrameUniforms Renderer::make_uniforms(const Camera& c, uint32_t diffuse_ent
     }
     u.skin_ball_count = uint32_t(gpu_->skin_balls().size());
     std::copy(gpu_->skin_balls().begin(), gpu_->skin_balls().end(), u.skin_balls);
+    u.skin_bound = gpu_->skin_bound().value_or(glm::vec4(0.0f, 0.0f, 0.0f, FLT_MAX));
     if (const OcclusionGrid* g = layer_grid_ ? gpu_->layer_grid() : nullptr; g && !g->empty()) {
         u.grid_origin = g->origin;
         u.grid_inv_voxel = 1.0f / g->voxel;

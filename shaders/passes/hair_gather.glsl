@@ -42,10 +42,14 @@ GatherCounts gather_counts_none() { return GatherCounts(0u, 0u, 0u, 0u); }
 struct SkinBallsSeen {
     vec3 d[kMaxSkinBalls];
     bool inside;
+    vec3 d_bound;       // the offset from the skin's bounding ball's centre
+    bool outside_bound; // the origin lies outside that ball
 };
 
 SkinBallsSeen skin_balls_seen(vec3 origin) {
     SkinBallsSeen s;
+    s.d_bound = origin - frame.skin_bound.xyz;
+    s.outside_bound = dot(s.d_bound, s.d_bound) > frame.skin_bound.w * frame.skin_bound.w;
     s.inside = false;
     for (uint i = 0u; i < frame.skin_ball_count; ++i) {
         s.d[i] = origin - frame.skin_balls[i].xyz;
@@ -61,6 +65,13 @@ bool skin_proved_hit(SkinBallsSeen seen, vec3 w) {
     for (uint i = 0u; i < frame.skin_ball_count; ++i)
         if (line_meets_ball_ahead(seen.d[i], frame.skin_balls[i].w * frame.skin_balls[i].w, w)) return true;
     return false;
+}
+
+// Whether the ray (from the origin `seen`) may reach the skin: false proves it misses, for it
+// leaves from outside the skin's bounding ball and its line does not enter it ahead. The same
+// test as bvh::ray_may_reach_ball, its origin's half taken before.
+bool skin_may_reach(SkinBallsSeen seen, vec3 w) {
+    return !seen.outside_bound || line_meets_ball_ahead(seen.d_bound, frame.skin_bound.w * frame.skin_bound.w, w);
 }
 
 // Optical depth above which a ray's transmittance is under kSkipTransmittance.
@@ -132,7 +143,7 @@ IncidentRay hair_incident_unblocked(HairPoint hp, LayerColumn column, vec3 origi
         ++counts.proved;
         return IncidentRay(vec3(0.0), false, false);
     }
-    bool skin = SKIN_OCCLUSION && (!RAY_CULL || ray_cull_may_hit(cull, w));
+    bool skin = SKIN_OCCLUSION && skin_may_reach(balls, w) && (!RAY_CULL || ray_cull_may_hit(cull, w));
     if (SKIN_OCCLUSION && !skin) ++counts.culled;
     bool traverse = skin || OCCLUSION_MODE == kOcclusionRaytraced || NEAR_FIELD_TRACED;
     if (traverse) ++counts.traced;

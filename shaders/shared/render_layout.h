@@ -143,8 +143,11 @@ struct FrameUniforms {
     // The grid layer's fur ball: in voxel units, every voxel with fur lies inside it (xyz centre,
     // w radius; host/render/occlusion_grid.h), so a march ends where its ray leaves it.
     vec4 grid_ball;
+    // A ball holding every skin triangle (host/bvh/bounding_ball.h): a gather ray from outside it
+    // whose line does not enter it misses the skin. w = FLT_MAX without one.
+    vec4 skin_bound;
 };
-FG_CHECK_SIZE(FrameUniforms, 368);
+FG_CHECK_SIZE(FrameUniforms, 384);
 FG_CHECK_OFFSET(FrameUniforms, environment, 160);
 FG_CHECK_OFFSET(FrameUniforms, kd, 80);
 

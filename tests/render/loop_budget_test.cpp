@@ -65,10 +65,14 @@ TEST_F(LoopBudget, GathersPastTheBudgetInOneDispatchAreRefused) {
     // What every gather of more than about 300 rays per lobe did before the split: all 2048 rays
     // in one dispatch. The cache's gather and the reference's must both be caught.
     const ReadyScene fb = small_furball("20x15");
+    // Without the skin's bounding ball, whose culled rays run no traversal loop at all (in one
+    // dispatch 2048 rays then stay inside the budget, as the real gathers do with far fewer).
+    render::RenderScene scene = fb.setup->scene;
+    scene.bound_skin = false;
     for (bool cache : {true, false}) {
         render::Quality q = many_rays(fb, cache, 2048);
         q.gather_rays_per_dispatch = 2048;
-        expect_refused(ctx(), fb.setup->scene, q, fb.cam, cache ? "cache gather" : "reference gather");
+        expect_refused(ctx(), scene, q, fb.cam, cache ? "cache gather" : "reference gather");
     }
 }
 

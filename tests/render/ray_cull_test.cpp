@@ -229,12 +229,16 @@ class RayCullRender : public GpuTest {};
 
 // Culling drops only rays that miss: every pixel the same to the bit with and without it, in
 // the cache, reference and ray-traced modes, and the rays it culls are the ones it no longer
-// traces.
+// traces. Without the skin's bounding ball (tests/bvh/bounding_ball_test.cpp), so that the
+// masks alone are measured.
 TEST_F(RayCullRender, ImagesAreTheSameToTheBitWithAndWithoutCulling) {
     const ReadyScene fb = default_scene_with({{"spp", "1"}, {"resolution", "64x48"}});
     check_shortcut_is_exact(
         ctx(), *fb.setup, fb.cam,
-        [](render::RenderScene&, render::Quality& q, bool on) { q.cull_rays = on; },
+        [](render::RenderScene& scene, render::Quality& q, bool on) {
+            q.cull_rays = on;
+            scene.bound_skin = false; // the skin's bounding ball would cull most of these rays first
+        },
         [](const char* name, render::OcclusionMode mode, const gpu::RenderCounters& a, const gpu::RenderCounters& b) {
             EXPECT_EQ(b.culled_rays, 0u);
             EXPECT_GT(a.culled_rays, a.gather_rays / 10); // it culls a fair share
