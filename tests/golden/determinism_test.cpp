@@ -3,7 +3,7 @@
 // depth and strand ids). docs/testing.md says why nothing in the passes depends on timing.
 #include "golden/golden_cases.h"
 
-#include "../image/scratch_dir.h"
+#include "scratch_dir.h"
 #include "image/exr_reader.h"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 // its golden instead and prints how far the new image is from the old one.
 #include "golden/golden_cases.h"
 
-#include "../image/scratch_dir.h"
+#include "scratch_dir.h"
 #include "image/exr_reader.h"
 #include "image/exr_writer.h"
 

@@ -7,7 +7,7 @@
 // moved by 20 ulps) must pass.
 #include "golden/golden_cases.h"
 
-#include "../image/scratch_dir.h"
+#include "scratch_dir.h"
 #include "cli/render_command.h"
 #include "image/exr_reader.h"
 #include "vk/spirv_registry.h"

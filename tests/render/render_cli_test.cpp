@@ -5,6 +5,7 @@
 // 300-strand ball) so each takes well under a second on lavapipe.
 #include "../cli_run.h"
 #include "../scene/scene_test_util.h"
+#include "scratch_dir.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFloatAttribute.h>
@@ -60,19 +61,18 @@ std::string joined(const std::set<std::string>& names) {
 class RenderCli : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = test_temp_dir();
         out_ = dir_ / "out";
         fs::create_directories(out_);
         write_file(scene(), kBallScene);
     }
-    void TearDown() override { fs::remove_all(dir_); }
 
     fs::path scene() const { return dir_ / "ball.json"; }
     RunResult render(const std::string& args) const {
         return run_furgather("render " + scene().string() + kTiny + " " + args);
     }
 
-    fs::path dir_, out_;
+    ScratchDir dir_;
+    fs::path out_;
 };
 
 TEST_F(RenderCli, HelpPrintsTheRenderUsage) {

@@ -12,6 +12,7 @@
 #include "scene/scene_json.h"
 #include "prep/strand_prep.h"
 #include "scene_test_util.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -294,7 +295,7 @@ TEST(ChildrenBudget, TooManyChildrenRefusedBeforeGenerating) {
 }
 
 TEST(ChildrenBudget, RenderRefusesWithExitTwo) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     const RunResult q = run_furgather("render " + (source_dir() / "scenes/bear.json").string() +
                                       " --children 100 -o " + (dir / "x.exr").string());
     EXPECT_EQ(q.exit_code, 2) << q.output;
@@ -324,7 +325,7 @@ TEST(ChildrenBudget, CachePoolBoundRefusedBeforeTheRendererAllocates) {
 }
 
 TEST(ChildrenInspect, ShowsGuidesAndChildrenApart) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     write_file(dir / "c.json", scene_with_children(R"({"count": 4, "mode": "interpolated", "radius": 0.1})"));
     const RunResult r = run_furgather("inspect " + (dir / "c.json").string());
     EXPECT_EQ(r.exit_code, 0) << r.output;

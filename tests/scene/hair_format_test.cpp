@@ -4,6 +4,7 @@
 #include "scene/hair_reader.h"
 #include "scene/hair_writer.h"
 #include "scene_test_util.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -73,12 +74,11 @@ TEST(HairFormat, HeaderFollowsTheSpec) {
 }
 
 TEST(HairFormat, WriteHairToAFileAndLoadIt) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     const Groom g = make_groom({4, 9}, true);
     scene::write_hair(dir / "g.hair", g);
     const Groom back = scene::load_hair(dir / "g.hair");
     EXPECT_EQ(back.points, g.points);
-    std::filesystem::remove_all(dir);
 }
 
 TEST(HairFormat, TransparencyAndColourArraysAreSkippedWithTheirSizesChecked) {

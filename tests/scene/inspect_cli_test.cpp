@@ -3,6 +3,7 @@
 #include "../cli_run.h"
 #include "scene/hair_writer.h"
 #include "scene_test_util.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +31,7 @@ void write_small_scene(const std::filesystem::path& dir) {
 }
 
 TEST(InspectCli, PrintsCountsBoundsPrepBvhAndMemory) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     write_small_scene(dir);
     const RunResult r = run_furgather("inspect " + (dir / "small.json").string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -42,11 +43,10 @@ TEST(InspectCli, PrintsCountsBoundsPrepBvhAndMemory) {
           "hair points", "total",
           "warning: g.hair: dropped 1 strand (single point), 1 strand (zero length)"})
         EXPECT_NE(r.output.find(want), std::string::npos) << "missing '" << want << "' in:\n" << r.output;
-    std::filesystem::remove_all(dir);
 }
 
 TEST(InspectCli, BadInputExitsWithTwoAndTheMessage) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     write_file(dir / "typo.json", R"({"furgather_scene": 1, "camera": {"eye": [0,0,5], "target": [0,0,0], "fvo": 3}})");
     RunResult r = run_furgather("inspect " + (dir / "typo.json").string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -65,7 +65,6 @@ TEST(InspectCli, BadInputExitsWithTwoAndTheMessage) {
     EXPECT_NE(r.output.find("cut.hair: byte 0: the 128-byte header needs 128 bytes"), std::string::npos) << r.output;
 
     EXPECT_EQ(run_furgather("inspect a.json b.json").exit_code, 2);
-    std::filesystem::remove_all(dir);
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "scene/hair_writer.h"
 #include "scene/scene_json.h"
 #include "scene_test_util.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -352,17 +353,16 @@ TEST(SceneJson, MissingAssetFilesNameTheSceneFieldAndThePath) {
                                    {"m.json: environment.path: cannot read '/tmp/fg_nowhere/e.exr'"}));
     EXPECT_TRUE(throws_input_error([] { load_scene("/tmp/fg_nowhere/x.json"); }, {"/tmp/fg_nowhere/x.json: cannot read"}));
     // The description alone opens no asset file.
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     write_file(dir / "d.json", json);
     const Scene d = load_scene_description(dir / "d.json");
     EXPECT_FALSE(d.assets_loaded);
     EXPECT_EQ(d.skins[0].path, dir / "nope/body.obj");
     EXPECT_TRUE(throws_input_error([&] { load_scene(dir / "d.json"); }, {"d.json: skins[0].obj"}));
-    std::filesystem::remove_all(dir);
 }
 
 TEST(SceneJson, GroomsLoadTransformedAndWithTheirRadii) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     // A .hair file with two strands, loaded with a scale-2 transform and with a radius override.
     Groom g;
     g.strand_offsets = {0, 2, 5};
@@ -384,11 +384,10 @@ TEST(SceneJson, GroomsLoadTransformedAndWithTheirRadii) {
     EXPECT_NEAR(s.groom_data[1].radii[3], 0.3f, 1e-6f);
     EXPECT_NEAR(s.groom_data[1].radii[4], 0.1f, 1e-6f);
     EXPECT_TRUE(s.warnings.empty());
-    std::filesystem::remove_all(dir);
 }
 
 TEST(SceneJson, DroppedStrandsBecomeWarnings) {
-    const auto dir = test_temp_dir();
+    const ScratchDir dir;
     Groom g;
     g.strand_offsets = {0, 2, 4};
     g.points = {{0, 0, 0}, {0, 1, 0}, {3, 3, 3}, {3, 3, 3}};
@@ -399,7 +398,6 @@ TEST(SceneJson, DroppedStrandsBecomeWarnings) {
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_EQ(s.warnings[0], "dup.hair: dropped 1 strand (zero length)");
     EXPECT_EQ(s.groom_drops[0].zero_length, 1u);
-    std::filesystem::remove_all(dir);
 }
 
 TEST(SceneFiles, TheShippedScenesLoadWithTheirAssets) {

@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 
 namespace fg::test {
 
@@ -33,17 +32,6 @@ inline ::testing::AssertionResult throws_input_error(const std::function<void()>
         return ::testing::AssertionFailure() << "threw another exception: " << e.what();
     }
     return ::testing::AssertionFailure() << "did not throw";
-}
-
-// A fresh folder under the system temp dir, named after the running test.
-inline std::filesystem::path test_temp_dir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      ("furgather_" + std::string(info->test_suite_name()) + "_" +
-                                       info->name() + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
 }
 
 inline void write_file(const std::filesystem::path& p, const void* data, std::size_t n) {

@@ -11,6 +11,7 @@
 #include "../scene/scene_test_util.h"
 #include "image/compare.h"
 #include "image/exr_reader.h"
+#include "scratch_dir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -72,20 +73,19 @@ std::vector<nlohmann::json> json_lines(const std::string& output) {
 }
 
 TEST(ViewCli, WithoutADisplayPrintsOneLineAndExits2) {
-    const fs::path dir = test_temp_dir();
+    const ScratchDir dir;
     write_file(dir / "ball.json", kBallScene);
     const RunResult r =
         run_furgather("view " + (dir / "ball.json").string(), "env -u DISPLAY -u WAYLAND_DISPLAY");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
-    fs::remove_all(dir);
 }
 
 // The flags view shares with render are read by the same code (session/command_flags.h): a
 // switch (--cull-rays), a mode option and a setting get past the command line to the display.
 TEST(ViewCli, TakesRendersSharedFlags) {
-    const fs::path dir = test_temp_dir();
+    const ScratchDir dir;
     write_file(dir / "ball.json", kBallScene);
     const std::string scene = (dir / "ball.json").string();
     const RunResult r = run_furgather("view " + scene + " --cull-rays --skin-rays 4 --spp 1",
@@ -102,7 +102,6 @@ TEST(ViewCli, TakesRendersSharedFlags) {
         EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
         EXPECT_NE(bad.output.find(message), std::string::npos) << args << "\n" << bad.output;
     }
-    fs::remove_all(dir);
 }
 
 TEST(ViewCli, HelpListsTheKeysAndOptions) {
@@ -116,7 +115,7 @@ TEST(ViewCli, HelpListsTheKeysAndOptions) {
 
 TEST(ViewCli, ScriptedSessionMatchesTheBatchRender) {
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is missing (tools/install-deps installs xvfb)";
-    const fs::path dir = test_temp_dir();
+    const ScratchDir dir;
     write_file(dir / "ball.json", kBallScene);
     write_file(dir / "script.txt", kScript);
     const RunResult r = run_furgather("view " + (dir / "ball.json").string() +
@@ -167,7 +166,6 @@ TEST(ViewCli, ScriptedSessionMatchesTheBatchRender) {
         const auto& shot_ids = shot.find("id")->ids;
         EXPECT_EQ(shot_ids, batch.find("id")->ids);
     }
-    fs::remove_all(dir);
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // A fresh directory per test under the system temp directory, removed with everything in it
-// when the test ends.
+// when it goes out of scope (a failed assertion included). Converts to its path.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,8 +15,9 @@ class ScratchDir {
 public:
     ScratchDir() {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        const std::string name = std::string("furgather-") + (info ? info->name() : "test") + "-" +
-                                 std::to_string(getpid());
+        std::string name = std::string("furgather-") + (info ? info->name() : "test") + "-" + std::to_string(getpid());
+        for (char& c : name) // a parameterized test's name has a '/': one folder, not a nested one
+            if (c == '/') c = '_';
         path_ = std::filesystem::temp_directory_path() / name;
         std::filesystem::remove_all(path_);
         std::filesystem::create_directories(path_);
@@ -29,6 +30,7 @@ public:
     ScratchDir& operator=(const ScratchDir&) = delete;
 
     const std::filesystem::path& path() const { return path_; }
+    operator const std::filesystem::path&() const { return path_; }
     std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
     // Every name in the directory (a leftover temporary shows up here).
     std::vector<std::string> entries() const {
