@@ -134,6 +134,7 @@ set_source_files_properties(prep/child_strands.cpp PROPERTIES COMPILE_OPTIONS -f
 furgather_layer(render LINKS core vk scene bvh image prep SOURCES
     render/camera.cpp
     render/cache_plan.cpp
+    render/strand_order.cpp
     render/resource_table.cpp
     render/pass.cpp
     render/pipeline_library.cpp

@@ -15,6 +15,7 @@ add_executable(furgather_tests
     render/render_fixture.cpp
     render/analytic_render_test.cpp
     render/cache_render_test.cpp
+    render/strand_order_test.cpp
     render/render_cli_test.cpp
     viewer/view_cli_test.cpp
     render/coherence_render_test.cpp

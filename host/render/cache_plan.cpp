@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace fg::render {
 
@@ -42,7 +44,7 @@ StrandScreenExtent strand_screen_extent(std::span<const glm::vec4> points, const
 }
 
 CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float near_depth,
-                     const CacheSettings& settings) {
+                     const CacheSettings& settings, std::span<const uint32_t> tile_order) {
     const std::size_t strands = hair.strand_offsets.empty() ? 0 : hair.strand_offsets.size() - 1;
     CachePlan plan;
     plan.strands.resize(strands);
@@ -71,7 +73,12 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
 
     plan.entry_owner.resize(std::size_t(plan.diffuse_entries) + plan.specular_entries);
     uint32_t next_d = 0, next_s = plan.diffuse_entries;
-    for (std::size_t i = 0; i < strands; ++i) {
+    if (!tile_order.empty() && tile_order.size() != strands)
+        throw std::logic_error("plan_cache: the tile order has " + std::to_string(tile_order.size()) +
+                               " strands, the hair " + std::to_string(strands));
+    const bool ordered = !tile_order.empty();
+    for (std::size_t k = 0; k < strands; ++k) {
+        const std::size_t i = ordered ? tile_order[k] : k;
         gpu::StrandCacheTexel& t = plan.strands[i];
         if (!kept[i]) {
             t = {gpu::kNoTile, gpu::kNoTile, 0u, 0u};

@@ -46,8 +46,10 @@ struct CachePlan {
     double mean_screen_length_px = 0.0;         // over the strands kept
 };
 
+// Tiles are laid out in `tile_order` (a permutation of the strands, render/strand_order.h), or
+// in strand order when it is empty.
 CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float near_depth,
-                     const CacheSettings& settings);
+                     const CacheSettings& settings, std::span<const uint32_t> tile_order = {});
 
 // Screen-space length of a strand in pixels (segments clipped to the near plane) and whether
 // any of it (grown by its radius) lands inside the frame.

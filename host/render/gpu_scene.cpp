@@ -12,6 +12,7 @@
 #include "render/occlusion_density.h"
 #include "render/occlusion_grid.h"
 #include "render/ray_cull.h"
+#include "render/strand_order.h"
 #include "render_layout.h"
 
 #include "bvh/bounding_ball.h"
@@ -117,6 +118,7 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
         if (scene.bound_skin) skin_bound_ = outer_ball(*skin_, origins);
     }
 
+    tile_order_ = spatial_strand_order({hair_->points, hair_->strand_offsets});
     hair_texels_ = upload_hair(ctx, *hair_);
     // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.
     dummy_rgba_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingSkinNodes),

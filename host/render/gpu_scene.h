@@ -70,6 +70,8 @@ public:
     // The ball around the skin (bvh/bounding_ball.h) relative to origin(); none without a skin
     // or with RenderScene::bound_skin off.
     const std::optional<glm::vec4>& skin_bound() const { return skin_bound_; }
+    // The strands in the order the cache lays out their tiles (render/strand_order.h).
+    const std::vector<uint32_t>& tile_order() const { return tile_order_; }
     const image::GpuEnvironment& environment() const { return *environment_; }
     // Builds and uploads the hair BVH unless it exists (ray-traced hair occlusion).
     void ensure_hair_bvh();
@@ -112,6 +114,7 @@ private:
     bool has_skin_ = false, has_hair_ = false;
     std::vector<glm::vec4> skin_balls_;
     std::optional<glm::vec4> skin_bound_;
+    std::vector<uint32_t> tile_order_;
     std::vector<BoundTexels> hair_texels_;
     std::unique_ptr<bvh::GpuBvh> skin_bvh_, hair_bvh_;
     std::unique_ptr<bvh::Bvh> skin_host_bvh_; // kept for the auto layer's calibration

@@ -284,7 +284,7 @@ Frame Renderer::render(const CameraDesc& desc, int frame_number, const Progress&
     if (has_hair_ && quality_.use_cache) {
         CacheSettings cs = quality_.cache;
         cs.specular = spec_[gpu::kSpecHasSpecular] != 0;
-        plan = plan_cache({hair.points, hair.strand_offsets}, camera, near_depth, cs);
+        plan = plan_cache({hair.points, hair.strand_offsets}, camera, near_depth, cs, gpu_->tile_order());
     } else {
         plan.strands.assign(std::max<std::size_t>(hair.strand_count(), 1),
                             {gpu::kNoTile, gpu::kNoTile, 0u, 0u});
