@@ -9,7 +9,7 @@
 // passes a point of winding number >= 1 and goes on to infinity (winding number 0): it crosses
 // the surface ahead of it, and the watertight triangle test (ray_triangle.h) lets no such ray
 // through an edge, so the skin's any-hit query would say "hit". The gather asks the ball first
-// (shaders/lib/skin_interior.glsl).
+// (shaders/lib/skin_balls.glsl).
 //
 // The ray test rounds: its perpendicular offset d - (d.w) w is off by a few ulps of |d|, the
 // distance from the centre to the ray's origin, and only to second order in |w| - 1. So the

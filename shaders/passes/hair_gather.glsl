@@ -14,7 +14,7 @@
 #include "lib/bvh_skin.glsl"
 #include "lib/bvh_hair.glsl"
 #include "lib/ray_cull.glsl"
-#include "lib/skin_interior.glsl"
+#include "lib/skin_balls.glsl"
 
 // Below this volumetric transmittance a ray's contribution (at most T times the brightest
 // radiance) is negligible: it is not traced and counts as blocked. Bias < 1e-4 of the lobe.
@@ -30,14 +30,14 @@ layout(set = 0, binding = kBindingLayerVoxels) uniform usamplerBuffer layer_voxe
 
 // What a gather's rays cost: `traced` went through a BVH, `skipped` the layer made pointless,
 // `culled` the skin tests a point's mask proved to miss (lib/ray_cull.glsl), `proved` the skin
-// tests a ball inside the skin proved to hit (lib/skin_interior.glsl).
+// tests a ball inside the skin proved to hit (lib/skin_balls.glsl).
 struct GatherCounts {
     uint traced, skipped, culled, proved;
 };
 
 GatherCounts gather_counts_none() { return GatherCounts(0u, 0u, 0u, 0u); }
 
-// A ray origin's view of the balls inside the closed skins (lib/skin_interior.glsl): the offsets
+// A ray origin's view of the balls inside the closed skins (lib/skin_balls.glsl): the offsets
 // from their centres and whether it lies in one, taken once per point for all of its rays.
 struct SkinBallsSeen {
     vec3 d[kMaxSkinBalls];

@@ -6,6 +6,7 @@
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 #include "render_common.glsl"
 #include "lib/bvh_skin.glsl"
+#include "lib/skin_balls.glsl"
 
 layout(local_size_x = kRenderGroupSize) in;
 layout(scalar, set = 0, binding = kBindingSamples) writeonly buffer Samples { uint64_t samples[]; };
@@ -18,7 +19,13 @@ void main() {
     uint k;
     sample_of(index, pixel, k);
     vec3 dir = camera_ray(sample_position(pixel, k));
-    SkinHit hit = skin_closest_hit(frame.eye, dir, kRayInfinity);
+    // A camera ray that misses the skin's bounding ball misses the skin: no traversal. The
+    // ball's radius covers the test's rounding (16 ulps of the origin's distance) for origins in
+    // the scene's bounds; the eye may lie farther out, so 16 ulps of its own distance more.
+    vec3 d = frame.eye - frame.skin_bound.xyz;
+    float r = frame.skin_bound.w + 16.0 * 1.1920929e-7 * length(d);
+    SkinHit hit = SkinHit(kRayInfinity, kBvhNoHit, vec2(0.0));
+    if (ray_may_reach_ball(d, r * r, dir)) hit = skin_closest_hit(frame.eye, dir, kRayInfinity);
     float depth = hit.t * dot(dir, frame.forward);
     samples[index] = hit.triangle == kBvhNoHit || !(depth > frame.near_depth)
         ? kEmptyRecord : make_record(depth, hit.triangle | kPrimitiveSkinBit);

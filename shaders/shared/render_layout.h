@@ -136,7 +136,7 @@ struct FrameUniforms {
     vec3 grid_origin;
     float grid_inv_voxel;
     uvec3 grid_voxels;
-    // Balls inside closed skins (host/bvh/interior_ball.h, lib/skin_interior.glsl): a gather ray
+    // Balls inside closed skins (host/bvh/interior_ball.h, lib/skin_balls.glsl): a gather ray
     // that enters one is blocked by the skin without a traversal. xyz centre, w radius.
     uint skin_ball_count;
     vec4 skin_balls[kMaxSkinBalls];
@@ -195,7 +195,7 @@ struct RenderCounters {
     uint64_t culled_rays;       // gather rays whose skin test the culling masks proved a miss
                                 // (ray_cull_layout.h): not traced through the skin BVH
     uint64_t proved_rays;       // gather and skin shading rays a ball inside the skin proved blocked
-                                // (lib/skin_interior.glsl): not traced either
+                                // (lib/skin_balls.glsl): not traced either
 };
 FG_CHECK_SIZE(RenderCounters, 88);
 

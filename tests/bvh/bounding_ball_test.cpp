@@ -152,14 +152,16 @@ TEST(BoundingBall, RaysHittingACubeNearItsCornersFromFarAwayAreNeverCulled) {
 
 class BoundingBallRender : public GpuTest {};
 
-// The ball only drops skin tests that would miss: every pixel the same to the bit with and
-// without it, in the cache, reference and ray-traced modes, and the rays it culls are the ones
-// no longer traced (in the layer's modes; the ray-traced mode still traces their hair).
-void check_renders_match(vk::Context& ctx, const scene::Scene& sc, const char* where) {
+// The ball only drops skin tests that would miss (the gathers' and the skin visibility's camera
+// rays): every pixel the same to the bit with and without it, in the cache, reference and
+// ray-traced modes, and the gather rays it culls are the ones no longer traced (in the layer's
+// modes; the ray-traced mode still traces their hair).
+void check_renders_match(vk::Context& ctx, const scene::Scene& sc, const char* where,
+                         const std::optional<render::CameraDesc>& camera = std::nullopt) {
     SCOPED_TRACE(where);
     const auto setup = render::make_render_setup(sc);
     check_shortcut_is_exact(
-        ctx, *setup, render::camera_for_frame(sc, sc.camera.first_frame),
+        ctx, *setup, camera ? *camera : render::camera_for_frame(sc, sc.camera.first_frame),
         [](render::RenderScene& scene, render::Quality&, bool on) { scene.bound_skin = on; },
         [&](const char* name, render::OcclusionMode mode, const gpu::RenderCounters& a, const gpu::RenderCounters& b) {
             EXPECT_EQ(b.culled_rays, 0u);
@@ -182,6 +184,12 @@ TEST_F(BoundingBallRender, ImagesAreTheSameToTheBitWithAndWithoutTheBall) {
     scene::apply_override(sc, "spp", "1");
     scene::apply_override(sc, "resolution", "64x48");
     check_renders_match(ctx(), sc, "at the origin");
+    // The camera 2000 radii away (the ball's radius covers the rounding of origins in the scene's
+    // bounds; the skin visibility's camera rays add the eye's own): the furball fills the frame.
+    render::CameraDesc far = render::camera_for_frame(sc, sc.camera.first_frame);
+    far.eye = far.target + 2000.0f * glm::normalize(far.eye - far.target);
+    far.fov_y_degrees = 0.1f;
+    check_renders_match(ctx(), sc, "seen from 2000 radii", far);
     // Far from the world's origin: the renderer shifts the scene to its centre, and the ball is
     // taken from the shifted float skin.
     const glm::vec3 away(1.0e4f, -3.0e3f, 7.0e3f);
