@@ -24,12 +24,7 @@ std::optional<glm::vec4> bounding_ball(const scene::Mesh& mesh, const glm::dvec3
     double r = 0.0;
     for (const glm::uvec3& t : mesh.triangles)
         for (int k = 0; k < 3; ++k) r = std::max(r, glm::length(glm::dvec3(mesh.positions[t[k]]) - c));
-    double reach = r; // the farthest ray origin (or vertex) from c
-    for (int k = 0; k < 8; ++k) {
-        const glm::dvec3 corner(k & 1 ? origins_hi.x : origins_lo.x, k & 2 ? origins_hi.y : origins_lo.y,
-                                k & 4 ? origins_hi.z : origins_lo.z);
-        reach = std::max(reach, glm::length(corner - c));
-    }
+    const double reach = std::max(r, farthest_corner(c, origins_lo, origins_hi)); // a ray origin or vertex
     r = r * (1.0 + kInteriorBallMargin) + kBallRoundingUlps * FLT_EPSILON * reach;
     if (!std::isfinite(r)) return std::nullopt;
     float rf = float(r);

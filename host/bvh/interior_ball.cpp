@@ -49,17 +49,21 @@ std::optional<glm::vec4> interior_ball(const scene::Mesh& mesh, MeshPart part, c
         if (!(len > 0.0) || !std::isfinite(len)) return std::nullopt;
         r = std::min(r, glm::dot(a - c, n) / len);
     }
-    double reach = 0.0; // the farthest ray origin from c
-    for (int k = 0; k < 8; ++k) {
-        const glm::dvec3 corner(k & 1 ? origins_hi.x : origins_lo.x, k & 2 ? origins_hi.y : origins_lo.y,
-                                k & 4 ? origins_hi.z : origins_lo.z);
-        reach = std::max(reach, glm::length(corner - c));
-    }
+    const double reach = farthest_corner(c, origins_lo, origins_hi);
     r = r * (1.0 - kInteriorBallMargin) - kBallRoundingUlps * FLT_EPSILON * reach;
     if (!(r > 0.0) || !std::isfinite(r)) return std::nullopt;
     float rf = float(r);
     if (double(rf) > r) rf = std::nextafter(rf, 0.0f);
     return glm::vec4(cf, rf);
+}
+
+double farthest_corner(const glm::dvec3& c, const glm::dvec3& lo, const glm::dvec3& hi) {
+    double reach = 0.0;
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+        reach = std::max(reach, glm::length(corner - c));
+    }
+    return reach;
 }
 
 bool ray_meets_ball(const glm::vec4& ball, const glm::vec3& origin, const glm::vec3& w) {

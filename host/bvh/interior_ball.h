@@ -40,6 +40,10 @@ struct MeshPart {
 std::optional<glm::vec4> interior_ball(const scene::Mesh& mesh, MeshPart part, const glm::dvec3& origins_lo,
                                        const glm::dvec3& origins_hi);
 
+// The largest distance from c to a corner of the box [lo, hi]: the farthest ray origin there,
+// whose ulps the balls' margins cover.
+double farthest_corner(const glm::dvec3& c, const glm::dvec3& lo, const glm::dvec3& hi);
+
 // Whether the ray origin + t w (w unit, t > 0) meets the ball's interior: the device test's twin.
 bool ray_meets_ball(const glm::vec4& ball, const glm::vec3& origin, const glm::vec3& w);
 

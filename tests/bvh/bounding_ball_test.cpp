@@ -5,7 +5,6 @@
 #include "bvh/bounding_ball.h"
 #include "bvh/brute_force.h"
 #include "bvh/bvh_test_scenes.h"
-#include "bvh/ray_offset.h"
 #include "bvh/traverse.h"
 #include "bvh/triangle_bvh.h"
 #include "gpu.h"
@@ -38,17 +37,8 @@ std::optional<glm::vec4> bound_of(const scene::Mesh& m, double reach) {
     return bvh::bounding_ball(m, lo - reach, hi + reach);
 }
 
-// A cube [-1, 1]^3 (two triangles a face): its ball touches it at the eight corners only.
-scene::Mesh cube() {
-    scene::Mesh m;
-    for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f});
-    const glm::uvec4 faces[] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const glm::uvec4& f : faces) {
-        m.triangles.push_back({f.x, f.y, f.z});
-        m.triangles.push_back({f.x, f.z, f.w});
-    }
-    return m;
-}
+// The cube [-1, 1]^3: its ball touches it at the eight corners only.
+scene::Mesh cube() { return unit_cube(); }
 
 TEST(BoundingBall, HoldsEveryVertexWithItsMarginOnly) {
     const scene::Mesh s = scene::make_sphere({3, -1, 2}, 0.25f, 3);
@@ -67,25 +57,23 @@ TEST(BoundingBall, HoldsEveryVertexWithItsMarginOnly) {
     EXPECT_FALSE(bound_of(bad, 0.0)) << "a vertex at infinity";
 }
 
-// Rays from around the skin, as the gather's are (just off its surface, in a shell of fur out to
-// three radii, and farther): each one the ball proves to miss misses by the BVH traversal the
-// device runs and, on a sample, by brute force. Deterministic seeds: a failure reproduces.
+// Rays from around the skin, as the gather's are (just off its surface, in a shell of fur above
+// it, and from anywhere out to four radii): each one the ball proves to miss misses by the BVH
+// traversal the device runs and, on a sample, by brute force. Deterministic seeds: a failure
+// reproduces.
 void check_culled_rays_miss(const scene::Mesh& skin, const char* name) {
     const auto ball = bound_of(skin, 4.0 * std::sqrt(3.0) * 4.0);
     ASSERT_TRUE(ball) << name;
     const bvh::Bvh tree = bvh::build_triangle_bvh(skin);
     std::mt19937 rng(20261222);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    std::uniform_int_distribution<std::size_t> tri(0, skin.triangles.size() - 1);
     uint64_t culled = 0, rays = 0;
     for (int i = 0; i < 400000; ++i) {
         glm::vec3 origin;
-        if (i % 2 == 0) { // just off a random point of the surface, outward
-            const glm::uvec3 t = skin.triangles[tri(rng)];
-            const glm::vec3 a = skin.positions[t.x], b = skin.positions[t.y], c = skin.positions[t.z];
-            float s = u(rng), r = u(rng);
-            if (s + r > 1.0f) s = 1.0f - s, r = 1.0f - r;
-            origin = bvh::offset_ray_origin(a + s * (b - a) + r * (c - a), glm::normalize(glm::cross(b - a, c - a)));
+        if (i % 2 == 0) { // in a shell of fur: a point just off the surface, pushed out from the
+                          // centre by up to half its distance (near the ball's edge, inside or out)
+            const glm::vec3 c(*ball);
+            origin = c + (point_off_skin(skin, rng, true) - c) * (i % 4 == 0 ? 1.0f : 1.0f + 0.5f * u(rng));
         } else { // from the centre out to four radii
             origin = glm::vec3(*ball) + random_direction(rng) * (4.0f * ball->w * u(rng));
         }

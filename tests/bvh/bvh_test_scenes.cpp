@@ -1,5 +1,7 @@
 #include "bvh/bvh_test_scenes.h"
 
+#include "bvh/ray_offset.h"
+
 #include "scene/obj_reader.h"
 
 #include <glm/gtc/constants.hpp>
@@ -18,6 +20,28 @@ const scene::Mesh& shared_mesh(const std::string& relative) {
     auto& slot = cache[relative];
     if (!slot) slot = std::make_unique<scene::Mesh>(scene::load_obj(std::string(FURGATHER_SHARED_DATA) + "/" + relative));
     return *slot;
+}
+
+scene::Mesh unit_cube() {
+    scene::Mesh m;
+    for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f});
+    const glm::uvec4 faces[] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const glm::uvec4& f : faces) {
+        m.triangles.push_back({f.x, f.y, f.z});
+        m.triangles.push_back({f.x, f.z, f.w});
+    }
+    return m;
+}
+
+glm::vec3 point_off_skin(const scene::Mesh& mesh, std::mt19937& rng, bool outward) {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::uniform_int_distribution<std::size_t> tri(0, mesh.triangles.size() - 1);
+    const glm::uvec3 t = mesh.triangles[tri(rng)];
+    const glm::vec3 a = mesh.positions[t.x], b = mesh.positions[t.y], c = mesh.positions[t.z];
+    float s = u(rng), r = u(rng);
+    if (s + r > 1.0f) s = 1.0f - s, r = 1.0f - r;
+    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    return bvh::offset_ray_origin(a + s * (b - a) + r * (c - a), outward ? n : -n);
 }
 
 glm::vec3 random_direction(std::mt19937& rng) {

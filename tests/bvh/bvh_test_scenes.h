@@ -27,6 +27,13 @@ scene::Groom transformed(const scene::Groom& groom, float scale, const glm::vec3
 // Uniform on the unit sphere.
 glm::vec3 random_direction(std::mt19937& rng);
 
+// A cube [-1, 1]^3, two triangles a face, wound counter-clockwise seen from outside.
+scene::Mesh unit_cube();
+
+// A ray origin just off a uniformly chosen point of a random triangle, on the side its winding
+// faces (outward) or the other (bvh::offset_ray_origin), as a gather ray leaves the skin.
+glm::vec3 point_off_skin(const scene::Mesh& mesh, std::mt19937& rng, bool outward);
+
 // Origins uniform in the bounds grown by half their size, directions uniform; tmax infinite
 // or, for every third ray, a random finite length.
 std::vector<bvh::Ray> random_rays(const glm::vec3& lo, const glm::vec3& hi, std::size_t n, std::mt19937& rng);

@@ -4,7 +4,6 @@
 #include "bvh/brute_force.h"
 #include "bvh/bvh_test_scenes.h"
 #include "bvh/interior_ball.h"
-#include "bvh/ray_offset.h"
 #include "bvh/traverse.h"
 #include "bvh/triangle_bvh.h"
 #include "gpu.h"
@@ -48,17 +47,8 @@ std::optional<glm::vec4> ball_of(const scene::Mesh& m, double grow = 1.0) {
     return bvh::interior_ball(m, {0, uint32_t(m.triangles.size())}, lo, hi);
 }
 
-// A cube [-1, 1]^3, wound counter-clockwise seen from outside: inradius 1 about the origin.
-scene::Mesh cube() {
-    scene::Mesh m;
-    for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f});
-    const glm::uvec4 faces[] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const glm::uvec4& f : faces) {
-        m.triangles.push_back({f.x, f.y, f.z});
-        m.triangles.push_back({f.x, f.z, f.w});
-    }
-    return m;
-}
+// The cube [-1, 1]^3: inradius 1 about the origin.
+scene::Mesh cube() { return unit_cube(); }
 
 // The icosahedron's inradius over its circumradius, sqrt((5 + 2 sqrt 5) / 15) (its vertices lie
 // on the unit sphere): the ball of subdivision 0 at the margin.
@@ -117,17 +107,11 @@ void check_proved_rays_hit(const scene::Mesh& skin, const char* name) {
     const bvh::Bvh tree = bvh::build_triangle_bvh(skin);
     std::mt19937 rng(20261222);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
-    std::uniform_int_distribution<std::size_t> tri(0, skin.triangles.size() - 1);
     uint64_t proved = 0, rays = 0;
     for (int i = 0; i < 400000; ++i) {
         glm::vec3 origin;
         if (i % 2 == 0) { // just off a random point of the surface, on either side
-            const glm::uvec3 t = skin.triangles[tri(rng)];
-            const glm::vec3 a = skin.positions[t.x], b = skin.positions[t.y], c = skin.positions[t.z];
-            float s = u(rng), r = u(rng);
-            if (s + r > 1.0f) s = 1.0f - s, r = 1.0f - r;
-            const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-            origin = bvh::offset_ray_origin(a + s * (b - a) + r * (c - a), i % 4 == 0 ? n : -n);
+            origin = point_off_skin(skin, rng, i % 4 == 0);
         } else { // anywhere from the centre out to twice the ball
             origin = glm::vec3(*ball) + random_direction(rng) * (2.0f * ball->w * u(rng));
         }
