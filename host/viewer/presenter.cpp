@@ -90,6 +90,7 @@ bool Presenter::present(const std::vector<uint32_t>& pixels) {
     si.pCommandBuffers = &cmd_;
     si.signalSemaphoreCount = 1;
     si.pSignalSemaphores = &copied;
+    ctx_.check_validation("the presented frame not submitted");
     FG_VK_CHECK(vkResetFences(ctx_.device(), 1, &done_));
     FG_VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, done_));
 

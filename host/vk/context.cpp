@@ -378,6 +378,15 @@ uint64_t Context::validation_message_count() const {
     return messages_.size();
 }
 
+void Context::check_validation(const std::string& what) {
+    std::lock_guard lock(messages_mutex_);
+    if (messages_.size() == messages_checked_) return;
+    const std::size_t first = messages_checked_, count = messages_.size() - first;
+    messages_checked_ = messages_.size();
+    throw DeviceError(what + ": stopped, the validation layer reported " + std::to_string(count) +
+                      " message(s) since the last check, the first: " + messages_[first]);
+}
+
 std::vector<std::string> Context::validation_messages() const {
     std::lock_guard lock(messages_mutex_);
     return messages_;

@@ -77,6 +77,11 @@ public:
     bool validation_enabled() const { return validation_; }
     uint64_t validation_message_count() const;
     std::vector<std::string> validation_messages() const;
+    // After a pipeline's creation and before a submission: throws DeviceError naming `what` and
+    // the first new message when the validation layer reported anything since the last check,
+    // so invalid work is neither recorded with a bad pipeline nor submitted (a driver may crash
+    // on it, as lavapipe does on a shader binding its layout lacks).
+    void check_validation(const std::string& what);
 
     // Bytes currently allocated from device memory by this context (Buffer adds and removes).
     void track_allocation(int64_t delta);
@@ -108,6 +113,7 @@ private:
 
     mutable std::mutex messages_mutex_;
     std::vector<std::string> messages_;
+    std::size_t messages_checked_ = 0; // messages_ seen by check_validation (under the mutex)
     uint64_t allocated_ = 0;
     uint64_t peak_allocated_ = 0;
 };

@@ -36,6 +36,7 @@ void OneShot::submit_and_wait(uint64_t timeout_ns) {
     if (submitted_) throw DeviceError("command buffer '" + name_ + "' submitted twice");
     submitted_ = true;
     FG_VK_CHECK(vkEndCommandBuffer(cmd_));
+    ctx_.check_validation("'" + name_ + "' not submitted");
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     si.commandBufferCount = 1;
     si.pCommandBuffers = &cmd_;

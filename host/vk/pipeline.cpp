@@ -55,7 +55,12 @@ ComputePipeline::ComputePipeline(Context& ctx, const PipelineDesc& desc)
         ci.layout = layout_;
         FG_VK_CHECK(vkCreateComputePipelines(dev, desc.cache, 1, &ci, nullptr, &pipeline_));
         ctx.set_name(VK_OBJECT_TYPE_PIPELINE, reinterpret_cast<uint64_t>(pipeline_), name_);
+        // A shader that does not match its layout is reported here; recording a dispatch with it
+        // can crash the driver before any submission would be refused.
+        ctx.check_validation("pipeline '" + name_ + "'");
     } catch (...) {
+        if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
+        pipeline_ = VK_NULL_HANDLE;
         if (module) vkDestroyShaderModule(dev, module, nullptr);
         if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
         if (set_layout_) vkDestroyDescriptorSetLayout(dev, set_layout_, nullptr);

@@ -1,8 +1,12 @@
 // The validation check itself must be able to fail: a deliberate API misuse on a private
 // context has to be caught and counted, or "no validation message" would prove nothing.
+#include "core/error.h"
 #include "vk/context.h"
+#include "vk/one_shot.h"
 
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace fg::test {
 namespace {
@@ -24,6 +28,21 @@ TEST(Validation, APlantedMisuseIsReported) {
     for (const auto& m : c.validation_messages())
         named = named || m.find("00912") != std::string::npos;
     EXPECT_TRUE(named) << "the message should carry the VUID";
+    // Nothing is submitted after a message (a driver may crash on invalid work); the next
+    // submission, with no new message, goes through.
+    {
+        vk::OneShot first(c, "after the misuse");
+        try {
+            first.submit_and_wait();
+            ADD_FAILURE() << "submitted after a validation message";
+        } catch (const DeviceError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("'after the misuse' not submitted"), std::string::npos) << what;
+            EXPECT_NE(what.find("00912"), std::string::npos) << what;
+        }
+    }
+    vk::OneShot second(c, "clean");
+    EXPECT_NO_THROW(second.submit_and_wait());
 }
 
 TEST(Validation, TheTestsRunOnLavapipe) {
