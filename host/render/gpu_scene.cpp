@@ -53,29 +53,27 @@ std::optional<Bounds> finite_bounds(const HairArrays& hair, const scene::Mesh* s
 
 glm::vec3 centre_of(const std::optional<Bounds>& b) { return b ? glm::vec3(0.5 * (b->lo + b->hi)) : glm::vec3(0.0f); }
 
-// The balls inside the closed parts of the skin as the device traces it (shifted, in float),
-// the largest kMaxSkinBalls, for ray origins on the hair and the skin (a box around both, grown
-// by a thousandth for the rays' offsets off the surfaces): `origins`, that box as shifted.
+// Where gather rays can start: the box around the hair and the skin as the device traces them
+// (shifted, in float), grown by a thousandth for the rays' offsets off the surfaces.
+Bounds ray_origins(const Bounds& shifted) {
+    const glm::dvec3 lo = shifted.lo, hi = shifted.hi;
+    const glm::dvec3 pad = 1e-3 * (hi - lo) + 1e-6 * glm::max(glm::abs(lo), glm::abs(hi));
+    return {lo - pad, hi + pad};
+}
+
+// The balls inside the closed parts of the skin, the largest kMaxSkinBalls, for rays from
+// `origins` (ray_origins).
 std::vector<glm::vec4> inner_balls(const scene::Mesh& skin, const std::vector<uint32_t>& parts,
                                    const Bounds& origins) {
-    const glm::dvec3 lo = origins.lo, hi = origins.hi;
-    const glm::dvec3 pad = 1e-3 * (hi - lo) + 1e-6 * glm::max(glm::abs(lo), glm::abs(hi));
     std::vector<glm::vec4> balls;
     uint32_t first = 0;
     for (uint32_t count : parts) {
-        if (const auto b = bvh::interior_ball(skin, {first, count}, lo - pad, hi + pad)) balls.push_back(*b);
+        if (const auto b = bvh::interior_ball(skin, {first, count}, origins.lo, origins.hi)) balls.push_back(*b);
         first += count;
     }
     std::sort(balls.begin(), balls.end(), [](const glm::vec4& a, const glm::vec4& b) { return a.w > b.w; });
     if (balls.size() > gpu::kMaxSkinBalls) balls.resize(gpu::kMaxSkinBalls);
     return balls;
-}
-
-// The skin's bounding ball for ray origins in `origins` (padded as inner_balls pads them).
-std::optional<glm::vec4> outer_ball(const scene::Mesh& skin, const Bounds& origins) {
-    const glm::dvec3 lo = origins.lo, hi = origins.hi;
-    const glm::dvec3 pad = 1e-3 * (hi - lo) + 1e-6 * glm::max(glm::abs(lo), glm::abs(hi));
-    return bvh::bounding_ball(skin, lo - pad, hi + pad);
 }
 
 } // namespace
@@ -113,9 +111,10 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     has_hair_ = hair_->strand_count() > 0;
     // The shifted box: rounding is monotone, so the shifted extremes are the extremes shifted.
     if (has_skin_ && bounds) {
-        const Bounds origins{glm::dvec3(glm::vec3(bounds->lo) - origin_), glm::dvec3(glm::vec3(bounds->hi) - origin_)};
+        const Bounds origins = ray_origins(
+            {glm::dvec3(glm::vec3(bounds->lo) - origin_), glm::dvec3(glm::vec3(bounds->hi) - origin_)});
         skin_balls_ = inner_balls(*skin_, scene.skin_parts, origins);
-        if (scene.bound_skin) skin_bound_ = outer_ball(*skin_, origins);
+        if (scene.bound_skin) skin_bound_ = bvh::bounding_ball(*skin_, origins.lo, origins.hi);
     }
 
     tile_order_ = spatial_strand_order({hair_->points, hair_->strand_offsets});
