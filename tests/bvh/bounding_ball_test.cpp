@@ -95,10 +95,7 @@ void check_culled_rays_miss(const scene::Mesh& skin, const char* name) {
 TEST(BoundingBall, EveryRayItProvesToMissMissesTheSkin) {
     check_culled_rays_miss(scene::make_sphere({0, 0, 0}, 1.0f, 5), "furball's sphere");
     check_culled_rays_miss(scene::make_sphere({3, -1, 2}, 0.25f, 1), "coarse sphere");
-    scene::Mesh ellipsoid = scene::make_sphere({0, 0, 0}, 1.0f, 3);
-    scene::transform_mesh(ellipsoid, glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(1, 1, 0)),
-                                                glm::vec3(3.0f, 1.0f, 0.5f)));
-    check_culled_rays_miss(ellipsoid, "ellipsoid");
+    check_culled_rays_miss(tilted_ellipsoid(), "ellipsoid");
     check_culled_rays_miss(cube(), "cube");
 }
 

@@ -3,8 +3,11 @@
 #include "bvh/ray_offset.h"
 
 #include "scene/obj_reader.h"
+#include "scene/procedural_skin.h"
+#include "scene/transform.h"
 
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <map>
@@ -30,6 +33,13 @@ scene::Mesh unit_cube() {
         m.triangles.push_back({f.x, f.y, f.z});
         m.triangles.push_back({f.x, f.z, f.w});
     }
+    return m;
+}
+
+scene::Mesh tilted_ellipsoid() {
+    scene::Mesh m = scene::make_sphere({0, 0, 0}, 1.0f, 3);
+    scene::transform_mesh(m, glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(1, 1, 0)),
+                                        glm::vec3(3.0f, 1.0f, 0.5f)));
     return m;
 }
 

@@ -30,6 +30,10 @@ glm::vec3 random_direction(std::mt19937& rng);
 // A cube [-1, 1]^3, two triangles a face, wound counter-clockwise seen from outside.
 scene::Mesh unit_cube();
 
+// A unit sphere (subdivision 3) stretched to semi-axes 3, 1, 0.5 and turned 0.7 rad about
+// (1, 1, 0): closed and convex, but no ball about its centre fits it well.
+scene::Mesh tilted_ellipsoid();
+
 // A ray origin just off a uniformly chosen point of a random triangle, on the side its winding
 // faces (outward) or the other (bvh::offset_ray_origin), as a gather ray leaves the skin.
 glm::vec3 point_off_skin(const scene::Mesh& mesh, std::mt19937& rng, bool outward);

@@ -133,10 +133,7 @@ void check_proved_rays_hit(const scene::Mesh& skin, const char* name) {
 TEST(InteriorBall, EveryRayItProvesBlockedHitsTheSkin) {
     check_proved_rays_hit(scene::make_sphere({0, 0, 0}, 1.0f, 5), "furball's sphere");
     check_proved_rays_hit(scene::make_sphere({3, -1, 2}, 0.25f, 1), "coarse sphere");
-    scene::Mesh ellipsoid = scene::make_sphere({0, 0, 0}, 1.0f, 3);
-    scene::transform_mesh(ellipsoid, glm::scale(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(1, 1, 0)),
-                                                glm::vec3(3.0f, 1.0f, 0.5f)));
-    check_proved_rays_hit(ellipsoid, "ellipsoid");
+    check_proved_rays_hit(tilted_ellipsoid(), "ellipsoid");
 }
 
 // Lines parallel to a face of the cube at 1 + delta from its centre (|delta| <= 0.02), from 8 to
