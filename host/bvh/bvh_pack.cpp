@@ -1,7 +1,10 @@
 #include "bvh/bvh_pack.h"
 
 #include "bvh/segment_bvh.h"
+#include "core/finite.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -16,35 +19,125 @@ uint32_t leaf_ref(uint32_t first, uint32_t count) {
     return gpu::kBvhLeafBit | (count << gpu::kBvhLeafCountShift) | first;
 }
 
-void set_child(const Node& child, const std::vector<uint32_t>& gpu_index, glm::vec3& lo, glm::vec3& hi,
-               uint32_t& ref, uint32_t& count, uint32_t host_index) {
-    lo = child.box.lo;
-    hi = child.box.hi;
+// One grid coordinate decoded, as lib/bvh_traverse_loop.glsl does: origin + q * cell, the product
+// rounded first (volatile: no contraction here) or fused.
+float decode(float origin, float cell, uint32_t q, bool fused) {
+    if (fused) return std::fma(float(q), cell, origin);
+    volatile float product = float(q) * cell;
+    return origin + product;
+}
+float decode_max(float origin, float cell, uint32_t q) {
+    return std::max(decode(origin, cell, q, false), decode(origin, cell, q, true));
+}
+float decode_min(float origin, float cell, uint32_t q) {
+    return std::min(decode(origin, cell, q, false), decode(origin, cell, q, true));
+}
+
+// The largest q whose decoded value, either way, is at most v; the smallest at least v. Both
+// decodings grow with q, so a search finds them: from the real-valued estimate, usually one step,
+// else by bisection. The grid makes q = 0 decode to at most and kBvhGridSteps to at least every
+// coordinate of the tree.
+uint32_t quantize_lo(float v, float origin, float cell) {
+    if (!(cell > 0.0f)) return 0;
+    const double guess = std::floor((double(v) - double(origin)) / double(cell));
+    uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
+    if (decode_max(origin, cell, q) <= v && (q == gpu::kBvhGridSteps || decode_max(origin, cell, q + 1) > v))
+        return q;
+    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_max(lo) <= v holds; find the last such
+    while (lo < hi) {
+        const uint32_t mid = lo + (hi - lo + 1) / 2;
+        if (decode_max(origin, cell, mid) <= v) lo = mid;
+        else hi = mid - 1;
+    }
+    return lo;
+}
+uint32_t quantize_hi(float v, float origin, float cell) {
+    if (!(cell > 0.0f)) return 0;
+    const double guess = std::ceil((double(v) - double(origin)) / double(cell));
+    uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
+    if (decode_min(origin, cell, q) >= v && (q == 0 || decode_min(origin, cell, q - 1) < v)) return q;
+    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_min(hi) >= v holds; find the first such
+    while (lo < hi) {
+        const uint32_t mid = lo + (hi - lo) / 2;
+        if (decode_min(origin, cell, mid) >= v) hi = mid;
+        else lo = mid + 1;
+    }
+    return lo;
+}
+
+// The grid over `root`: origin its low corner, per axis the smallest cell found whose top step
+// decodes (either way) to at least the high corner. A flat axis gets cell 0: every coordinate
+// on it equals the origin's.
+gpu::BvhGridGpu make_grid(const Aabb& root) {
+    gpu::BvhGridGpu g{};
+    if (root.empty() || !finite(root.lo) || !finite(root.hi)) return g;
+    g.origin = root.lo;
+    for (int a = 0; a < 3; ++a) {
+        const double extent = double(root.hi[a]) - double(root.lo[a]);
+        if (extent == 0.0) continue;
+        float cell = float(extent / double(gpu::kBvhGridSteps));
+        while (decode_min(g.origin[a], cell, gpu::kBvhGridSteps) < root.hi[a])
+            cell = std::nextafter(cell * (1.0f + 0x1p-20f), INFINITY);
+        g.cell[a] = cell;
+    }
+    return g;
+}
+
+glm::uvec3 pack_box(const gpu::BvhGridGpu& g, const Aabb& box) {
+    glm::uvec3 lo(0u), hi(0u);
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = quantize_lo(box.lo[a], g.origin[a], g.cell[a]);
+        hi[a] = quantize_hi(box.hi[a], g.origin[a], g.cell[a]);
+    }
+    return {lo.x | lo.y << 16, lo.z | hi.x << 16, hi.y | hi.z << 16};
+}
+
+void set_child(const gpu::BvhGridGpu& grid, const Node& child, const std::vector<uint32_t>& gpu_index,
+               glm::uvec3& box, uint32_t& ref, uint32_t host_index) {
+    box = pack_box(grid, child.box);
     ref = child.leaf() ? leaf_ref(child.first, child.count) : gpu_index[host_index];
-    count = child.leaf() ? child.count : 0u;
 }
 
 } // namespace
 
-std::vector<gpu::BvhNodeGpu> pack_nodes(const Bvh& bvh) {
-    std::vector<gpu::BvhNodeGpu> out;
+std::vector<glm::uvec4> PackedNodes::texels() const {
+    std::vector<glm::uvec4> out;
+    out.reserve(gpu::kBvhGridTexels + nodes.size() * gpu::kBvhNodeTexels);
+    out.emplace_back(glm::floatBitsToUint(grid.origin), 0u);
+    out.emplace_back(glm::floatBitsToUint(grid.cell), 0u);
+    for (const gpu::BvhNodeGpu& n : nodes) {
+        out.emplace_back(n.left_box, n.left_ref);
+        out.emplace_back(n.right_box, n.right_ref);
+    }
+    return out;
+}
+
+Aabb unpack_box(const gpu::BvhGridGpu& grid, const glm::uvec3& words, bool fused) {
+    const glm::uvec3 lo(words.x & 0xffffu, words.x >> 16, words.y & 0xffffu);
+    const glm::uvec3 hi(words.y >> 16, words.z & 0xffffu, words.z >> 16);
+    Aabb b;
+    for (int a = 0; a < 3; ++a) {
+        b.lo[a] = decode(grid.origin[a], grid.cell[a], lo[a], fused);
+        b.hi[a] = decode(grid.origin[a], grid.cell[a], hi[a], fused);
+    }
+    return b;
+}
+
+PackedNodes pack_nodes(const Bvh& bvh) {
+    PackedNodes out;
+    if (!bvh.empty()) out.grid = make_grid(bvh.nodes[0].box);
     if (bvh.empty() || bvh.nodes[0].leaf()) {
         // One node: the whole BVH as its left leaf (or nothing), an empty right leaf.
         gpu::BvhNodeGpu n{};
+        n.left_ref = gpu::kBvhLeafBit;
         if (!bvh.empty()) {
             const Node& root = bvh.nodes[0];
-            n.left_lo = root.box.lo;
-            n.left_hi = root.box.hi;
+            n.left_box = pack_box(out.grid, root.box);
             n.left_ref = leaf_ref(root.first, root.count);
-            n.left_count = root.count;
-        } else {
-            n.left_ref = gpu::kBvhLeafBit;
         }
-        n.right_lo = n.left_lo;
-        n.right_hi = n.left_hi;
+        n.right_box = n.left_box;
         n.right_ref = gpu::kBvhLeafBit;
-        n.right_count = 0;
-        out.push_back(n);
+        out.nodes.push_back(n);
         return out;
     }
     // Inner nodes keep their host order (depth-first from the builder), numbered densely.
@@ -52,14 +145,13 @@ std::vector<gpu::BvhNodeGpu> pack_nodes(const Bvh& bvh) {
     uint32_t inner = 0;
     for (std::size_t i = 0; i < bvh.nodes.size(); ++i)
         if (!bvh.nodes[i].leaf()) gpu_index[i] = inner++;
-    out.resize(inner);
+    out.nodes.resize(inner);
     for (std::size_t i = 0; i < bvh.nodes.size(); ++i) {
         const Node& n = bvh.nodes[i];
         if (n.leaf()) continue;
-        gpu::BvhNodeGpu& g = out[gpu_index[i]];
-        set_child(bvh.nodes[n.first], gpu_index, g.left_lo, g.left_hi, g.left_ref, g.left_count, n.first);
-        set_child(bvh.nodes[n.first + 1], gpu_index, g.right_lo, g.right_hi, g.right_ref, g.right_count,
-                  n.first + 1);
+        gpu::BvhNodeGpu& g = out.nodes[gpu_index[i]];
+        set_child(out.grid, bvh.nodes[n.first], gpu_index, g.left_box, g.left_ref, n.first);
+        set_child(out.grid, bvh.nodes[n.first + 1], gpu_index, g.right_box, g.right_ref, n.first + 1);
     }
     return out;
 }

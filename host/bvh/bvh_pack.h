@@ -11,8 +11,18 @@
 
 namespace fg::bvh {
 
-// Never empty: a single-leaf or empty BVH gives one node (see bvh_layout.h).
-std::vector<gpu::BvhNodeGpu> pack_nodes(const Bvh& bvh);
+// The node buffer: the grid the child boxes are quantized on (it spans the root's box) and the
+// inner nodes, never empty: a single-leaf or empty BVH gives one node (see bvh_layout.h).
+struct PackedNodes {
+    gpu::BvhGridGpu grid{};
+    std::vector<gpu::BvhNodeGpu> nodes;
+    std::vector<glm::uvec4> texels() const; // the grid's texels, then the nodes'
+};
+PackedNodes pack_nodes(const Bvh& bvh);
+
+// A child's packed box (BvhNodeGpu::left_box or right_box) decoded as the traversal decodes it,
+// with the multiply and add fused or not: the packer makes both hold the exact box.
+Aabb unpack_box(const gpu::BvhGridGpu& grid, const glm::uvec3& words, bool fused);
 
 // One entry per Bvh::prims slot (at least one: an unused zero entry for an empty BVH, since a
 // buffer cannot be empty).

@@ -21,7 +21,7 @@ void make_texels(vk::Context& ctx, const std::vector<T>& data, VkFormat format, 
 
 GpuBvh upload_skin_bvh(vk::Context& ctx, const Bvh& bvh, const scene::Mesh& mesh, const std::string& name) {
     GpuBvh g;
-    make_texels(ctx, pack_nodes(bvh), gpu::texel_format(gpu::kBindingSkinNodes), name + " nodes",
+    make_texels(ctx, pack_nodes(bvh).texels(), gpu::texel_format(gpu::kBindingSkinNodes), name + " nodes",
                 g.node_buffer, g.nodes);
     make_texels(ctx, pack_triangles(bvh, mesh), gpu::texel_format(gpu::kBindingSkinTriangles), name + " triangles",
                 g.prim_buffer, g.prims);
@@ -30,7 +30,7 @@ GpuBvh upload_skin_bvh(vk::Context& ctx, const Bvh& bvh, const scene::Mesh& mesh
 
 GpuBvh upload_hair_bvh(vk::Context& ctx, const Bvh& bvh, const scene::Groom& groom, const std::string& name) {
     GpuBvh g;
-    make_texels(ctx, pack_nodes(bvh), gpu::texel_format(gpu::kBindingHairNodes), name + " nodes",
+    make_texels(ctx, pack_nodes(bvh).texels(), gpu::texel_format(gpu::kBindingHairNodes), name + " nodes",
                 g.node_buffer, g.nodes);
     make_texels(ctx, pack_segments(bvh, groom), gpu::texel_format(gpu::kBindingHairSegments), name + " segments",
                 g.prim_buffer, g.prims);

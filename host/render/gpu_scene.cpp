@@ -120,7 +120,7 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     tile_order_ = spatial_strand_order({hair_->points, hair_->strand_offsets});
     hair_texels_ = upload_hair(ctx, *hair_);
     // Every pass that can trace declares both BVHs; a scene without one binds a stand-in.
-    dummy_rgba_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingSkinNodes),
+    dummy_rgba_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingSkinTriangles),
                                           "no BVH");
     dummy_rg_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingHairSegmentIds),
                                         "no BVH ids");
@@ -240,10 +240,10 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
 void GpuScene::bind(ResourceTable& table, bool raytraced, bool auto_layer, bool ray_cull,
                     float near_height, bool grid) const {
     for (const BoundTexels& t : hair_texels_) table.set(t.binding, t.texels.view);
-    for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals,
-                       gpu::kBindingHairNodes, gpu::kBindingHairSegments, gpu::kBindingStrandLayer,
-                       gpu::kBindingSkinLayer})
+    for (uint32_t b : {gpu::kBindingSkinTriangles, gpu::kBindingSkinNormals, gpu::kBindingHairSegments,
+                       gpu::kBindingStrandLayer, gpu::kBindingSkinLayer})
         table.set(b, dummy_rgba_.view);
+    for (uint32_t b : {gpu::kBindingSkinNodes, gpu::kBindingHairNodes}) table.set(b, dummy_rgba32ui_.view);
     table.set(gpu::kBindingHairSegmentIds, dummy_rg_.view);
     table.set(gpu::kBindingLayerCalibration, dummy_rg32f_.view);
     table.set(gpu::kBindingLayerBricks, dummy_r32ui_.view);

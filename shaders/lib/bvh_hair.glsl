@@ -13,7 +13,7 @@
 // never hit (lib/ray_round_cone.glsl: only entries count), whichever strand it belongs to.
 //
 // A pass that includes this file binds (set 0):
-//   kBindingHairNodes       uniform texel buffer RGBA32F  (host: GpuBvh::nodes)
+//   kBindingHairNodes       uniform texel buffer RGBA32UI (host: GpuBvh::nodes)
 //   kBindingHairSegments    uniform texel buffer RGBA32F  (host: GpuBvh::prims)
 //   kBindingHairSegmentIds  uniform texel buffer RG32UI   (host: GpuBvh::ids)
 //
@@ -28,7 +28,7 @@
 #include "lib/bvh_traverse.glsl"
 #include "lib/ray_round_cone.glsl"
 
-layout(set = 0, binding = kBindingHairNodes) uniform samplerBuffer fg_hair_nodes;
+layout(set = 0, binding = kBindingHairNodes) uniform usamplerBuffer fg_hair_nodes;
 layout(set = 0, binding = kBindingHairSegments) uniform samplerBuffer fg_hair_segments;
 layout(set = 0, binding = kBindingHairSegmentIds) uniform usamplerBuffer fg_hair_segment_ids;
 

@@ -15,7 +15,7 @@
 // geometric normal on the side they leave to: then they never hit their own triangle.
 //
 // A pass that includes this file binds (set 0):
-//   kBindingSkinNodes      uniform texel buffer RGBA32F (host: GpuBvh::nodes)
+//   kBindingSkinNodes      uniform texel buffer RGBA32UI (host: GpuBvh::nodes)
 //   kBindingSkinTriangles  uniform texel buffer RGBA32F (host: GpuBvh::prims)
 //
 // Traversal: lib/bvh_traverse_loop.glsl (one loop for both BVHs) with the leaf test below.
@@ -28,7 +28,7 @@
 #include "lib/bvh_traverse.glsl"
 #include "lib/ray_triangle.glsl"
 
-layout(set = 0, binding = kBindingSkinNodes) uniform samplerBuffer fg_skin_nodes;
+layout(set = 0, binding = kBindingSkinNodes) uniform usamplerBuffer fg_skin_nodes;
 layout(set = 0, binding = kBindingSkinTriangles) uniform samplerBuffer fg_skin_triangles;
 
 // Intersects leaf [first, first + count); true when `any` and something was hit.

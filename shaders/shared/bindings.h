@@ -18,9 +18,9 @@
 
 // clang-format off
 #define FG_BINDINGS(X)                                                                             \
-    X(SkinNodes,        0, TEXEL,   R32G32B32A32_SFLOAT) /* kBvhNodeTexels per node            */ \
+    X(SkinNodes,        0, TEXEL,   R32G32B32A32_UINT)   /* the grid, kBvhNodeTexels per node */ \
     X(SkinTriangles,    1, TEXEL,   R32G32B32A32_SFLOAT) /* kSkinTriangleTexels per triangle   */ \
-    X(HairNodes,        2, TEXEL,   R32G32B32A32_SFLOAT) /* kBvhNodeTexels per node            */ \
+    X(HairNodes,        2, TEXEL,   R32G32B32A32_UINT)   /* the grid, kBvhNodeTexels per node */ \
     X(HairSegments,     3, TEXEL,   R32G32B32A32_SFLOAT) /* kHairSegmentTexels per segment     */ \
     X(HairSegmentIds,   4, TEXEL,   R32G32_UINT)         /* per segment: id, strand            */ \
     /* Skin culling masks of the gather rays (ray_cull_layout.h; GLSL: lib/ray_cull.glsl): */     \

@@ -1,27 +1,31 @@
 // GPU layout of the skin and hair BVHs, byte by byte, for the host packer (host/bvh/bvh_pack.h)
 // and the GLSL traversals (shaders/lib/bvh_skin.glsl, bvh_hair.glsl). Everything is read-only
 // and lives in uniform texel buffers of 16-byte texels (texelFetch), which lavapipe reads about
-// 7x faster than storage buffers (docs/model.md section 3); integers travel in the float channels
-// as raw bits (floatBitsToUint). Word counts per traversal step, the cost that bounds lavapipe:
-// a node step fetches 4 texels and tests two boxes, a triangle 3 texels, a segment 2 texels.
+// 7x faster than storage buffers (docs/model.md section 3); integers in the primitives' float
+// channels travel as raw bits (floatBitsToUint), the grid's floats in the nodes' integer ones
+// likewise. Texels per traversal step, the cost that bounds lavapipe: a node step fetches 2
+// and tests two boxes, a triangle 3, a segment 2.
 //
-// Node (kBvhNodeTexels = 4 texels, 64 bytes): one inner node of the binary BVH, holding the
-// boxes of both children so one fetch decides both, and the order to visit them in.
-//   texel 0  bytes  0-11  left child box lo.xyz   (3 x f32)
-//            bytes 12-15  left child ref          (u32: see below)
-//   texel 1  bytes 16-27  left child box hi.xyz   (3 x f32)
-//            bytes 28-31  left child count        (u32: primitives of a leaf, 0 for a node)
-//   texel 2  bytes 32-43  right child box lo.xyz
-//            bytes 44-47  right child ref
-//   texel 3  bytes 48-59  right child box hi.xyz
-//            bytes 60-63  right child count
-// A child ref with kBvhLeafBit clear is the index of another node (texel index = 4 x ref);
-// with it set, the child is a leaf of `count` primitives stored consecutively in leaf order:
-// bits 26-29 of the ref repeat the count and bits 0-25 hold the first primitive, so the
-// traversal (and its stack) carries a child as this one word, as it is fetched; the count
-// words are kept for the host and its tests. Node 0 is the root. A BVH that is a single leaf
-// (or empty) gets one node whose right child is an empty leaf (count 0), so traversal needs no
-// special case.
+// Node buffer (RGBA32UI): the grid (BvhGridGpu, kBvhGridTexels = 2 texels), then the nodes, node
+// n at texel kBvhGridTexels + kBvhNodeTexels n. Node 0 is the root.
+//   grid texel 0  bytes  0-11  origin.xyz (f32 bits)
+//        texel 1  bytes 16-27  cell.xyz   (f32 bits)
+// Node (kBvhNodeTexels = 2 texels, 32 bytes): one inner node of the binary BVH, holding the
+// boxes of both children so one step decides both, and the order to visit them in.
+//   texel 0  bytes  0-11  left child box: six u16 grid coordinates q, in the words
+//                         lo.x | lo.y << 16, lo.z | hi.x << 16, hi.y | hi.z << 16
+//            bytes 12-15  left child ref (u32: see below)
+//   texel 1  bytes 16-31  the right child's, the same way
+// A coordinate decodes as origin + q * cell (per axis; lib/bvh_traverse_loop.glsl), a float
+// multiply and add, fused or not: the packer (host/bvh/bvh_pack.h) picks each q so that both
+// evaluations give a box holding the child's exact box, so the traversal visits every subtree
+// the exact boxes would (a few more): the hits, and so the images, are the same. Half the
+// texels of 32-bit boxes: the node step is the traversal's cost on lavapipe.
+// A child ref with kBvhLeafBit clear is the index of another node; with it set, the child is
+// a leaf of primitives stored consecutively in leaf order: bits 26-29 of the ref hold their
+// count and bits 0-25 the first one, so the traversal (and its stack) carries a child as this
+// one word, as it is fetched. A BVH that is a single leaf (or empty) gets one node whose right
+// child is an empty leaf (count 0), so traversal needs no special case.
 //
 // Skin triangle (kSkinTriangleTexels = 3 texels, 48 bytes), in leaf order:
 //   texel 0  bytes  0-11  v0.xyz (f32)   bytes 12-15  triangle index in the mesh (u32 bits)
@@ -37,7 +41,7 @@
 //   bytes 4-7  strand index
 //
 // Limits: every buffer stays within maxTexelBufferElements (2^27 texels on lavapipe, the
-// Vulkan minimum is 2^16: the packer checks the device's value), i.e. up to 2^25 nodes,
+// Vulkan minimum is 2^16: the packer checks the device's value), i.e. up to 2^26 - 1 nodes,
 // 44.7M triangles or 2^26 segments. The builder bounds the depth to kBvhStackSize, the size
 // of the traversal's local stack.
 #ifndef FG_BVH_LAYOUT_H
@@ -46,7 +50,9 @@
 
 FG_BEGIN_NAMESPACE
 
-FG_CONST uint kBvhNodeTexels = 4;
+FG_CONST uint kBvhGridTexels = 2;
+FG_CONST uint kBvhNodeTexels = 2;
+FG_CONST uint kBvhGridSteps = 65535; // the largest grid coordinate q
 FG_CONST uint kSkinTriangleTexels = 3;
 FG_CONST uint kHairSegmentTexels = 2;
 FG_CONST uint kBvhLeafBit = 0x80000000u;
@@ -60,24 +66,25 @@ FG_CONST uint kBvhMaxLeafSize = 15;
 FG_CONST uint kBvhMaxPrimitives = 1u << 26;
 
 // Host mirrors of the texels above, for packing (GLSL reads texels, not these structs).
-struct BvhNodeGpu {
-    vec3 left_lo;
-    uint left_ref;
-    vec3 left_hi;
-    uint left_count;
-    vec3 right_lo;
-    uint right_ref;
-    vec3 right_hi;
-    uint right_count;
+struct BvhGridGpu {
+    vec3 origin;
+    uint pad0;
+    vec3 cell;
+    uint pad1;
 };
-FG_CHECK_SIZE(BvhNodeGpu, 64);
+FG_CHECK_SIZE(BvhGridGpu, 32);
+FG_CHECK_OFFSET(BvhGridGpu, cell, 16);
+
+struct BvhNodeGpu {
+    uvec3 left_box; // lo.x | lo.y << 16, lo.z | hi.x << 16, hi.y | hi.z << 16
+    uint left_ref;
+    uvec3 right_box;
+    uint right_ref;
+};
+FG_CHECK_SIZE(BvhNodeGpu, 32);
 FG_CHECK_OFFSET(BvhNodeGpu, left_ref, 12);
-FG_CHECK_OFFSET(BvhNodeGpu, left_hi, 16);
-FG_CHECK_OFFSET(BvhNodeGpu, left_count, 28);
-FG_CHECK_OFFSET(BvhNodeGpu, right_lo, 32);
-FG_CHECK_OFFSET(BvhNodeGpu, right_ref, 44);
-FG_CHECK_OFFSET(BvhNodeGpu, right_hi, 48);
-FG_CHECK_OFFSET(BvhNodeGpu, right_count, 60);
+FG_CHECK_OFFSET(BvhNodeGpu, right_box, 16);
+FG_CHECK_OFFSET(BvhNodeGpu, right_ref, 28);
 
 struct SkinTriangleGpu {
     vec3 v0;

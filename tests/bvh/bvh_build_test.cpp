@@ -1,6 +1,6 @@
 // The binned SAH builder: structural invariants on real and degenerate inputs, the same tree
 // for any thread count, bounded depth and leaf size, and a packed GPU layout that covers every
-// primitive once.
+// primitive once and whose quantized boxes hold the exact ones at any scale.
 #include "bvh/bvh_test_scenes.h"
 
 #include "bvh/bvh_build.h"
@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <random>
 
 namespace fg::test {
 namespace {
@@ -130,48 +132,112 @@ TEST(BvhBuild, DegenerateInputs) {
     EXPECT_THROW(bvh::build_bvh(same, std::vector<glm::vec3>(3), o), std::invalid_argument);
 }
 
-TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndMirrorTheHostBoxes) {
-    const scene::Mesh& mesh = shared_mesh("sintel/sintel.obj");
-    const Bvh b = bvh::build_triangle_bvh(mesh);
-    const auto nodes = bvh::pack_nodes(b);
-    const auto tris = bvh::pack_triangles(b, mesh);
-    ASSERT_EQ(tris.size(), mesh.triangles.size());
+// Walks the packed nodes beside the host tree: every primitive referenced once, every node reached
+// once, and each child's packed box, decoded with the multiply and add fused and not, holding
+// the host box and no more than a grid cell (and the rounding) larger on any side. Returns the
+// number of inner nodes.
+std::size_t check_packed(const Bvh& b) {
+    const bvh::PackedNodes packed = bvh::pack_nodes(b);
+    const std::vector<gpu::BvhNodeGpu>& nodes = packed.nodes;
+    EXPECT_EQ(packed.texels().size(), gpu::kBvhGridTexels + nodes.size() * gpu::kBvhNodeTexels);
     std::vector<int> seen(b.prims.size(), 0);
     std::vector<int> visited(nodes.size(), 0);
-    std::vector<uint32_t> stack{0};
-    while (!stack.empty()) {
-        const uint32_t i = stack.back();
+    std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}}; // packed node, host node
+    const glm::vec3 cell = packed.grid.cell;
+    auto slack = [&](float exact, int a) {
+        const float ulp = std::nextafter(std::fabs(exact), INFINITY) - std::fabs(exact);
+        return 1.001f * cell[a] + 4.0f * ulp;
+    };
+    while (!stack.empty() && !b.empty() && !b.nodes[0].leaf()) {
+        const auto [i, h] = stack.back();
         stack.pop_back();
         ++visited.at(i);
         const gpu::BvhNodeGpu& n = nodes[i];
-        for (auto [ref, count] : {std::pair{n.left_ref, n.left_count}, std::pair{n.right_ref, n.right_count}}) {
+        const bvh::Node& host = b.nodes.at(h);
+        for (int side = 0; side < 2; ++side) {
+            const uint32_t ref = side ? n.right_ref : n.left_ref;
+            const bvh::Node& child = b.nodes.at(host.first + side);
+            for (bool fused : {false, true}) {
+                const Aabb d = bvh::unpack_box(packed.grid, side ? n.right_box : n.left_box, fused);
+                EXPECT_TRUE(contains(d, child.box)) << "node " << i << " side " << side << " fused " << fused;
+                for (int a = 0; a < 3; ++a) {
+                    EXPECT_LE(child.box.lo[a] - d.lo[a], slack(child.box.lo[a], a)) << "node " << i << " axis " << a;
+                    EXPECT_LE(d.hi[a] - child.box.hi[a], slack(child.box.hi[a], a)) << "node " << i << " axis " << a;
+                }
+            }
             if (ref & gpu::kBvhLeafBit) {
-                EXPECT_EQ(ref >> gpu::kBvhLeafCountShift & 15u, count);
+                const uint32_t count = ref >> gpu::kBvhLeafCountShift & 15u;
+                EXPECT_EQ(count, child.count);
                 const uint32_t first = ref & gpu::kBvhLeafFirstMask;
                 for (uint32_t k = first; k < first + count; ++k) ++seen.at(k);
             } else {
-                stack.push_back(ref);
+                EXPECT_FALSE(child.leaf());
+                stack.emplace_back(ref, host.first + side);
             }
         }
     }
-    for (int v : visited) EXPECT_EQ(v, 1);
-    for (int s : seen) EXPECT_EQ(s, 1);
+    if (!b.empty() && !b.nodes[0].leaf()) {
+        for (int v : visited) EXPECT_EQ(v, 1);
+        for (int s : seen) EXPECT_EQ(s, 1);
+    }
+    return nodes.size();
+}
+
+TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndHoldTheHostBoxes) {
+    const scene::Mesh& mesh = shared_mesh("sintel/sintel.obj");
+    const Bvh b = bvh::build_triangle_bvh(mesh);
+    EXPECT_GT(check_packed(b), 1000u);
+    const auto tris = bvh::pack_triangles(b, mesh);
+    ASSERT_EQ(tris.size(), mesh.triangles.size());
     // Leaf-order triangles carry their mesh index and its vertices.
     for (std::size_t i = 0; i < tris.size(); ++i) {
         EXPECT_EQ(tris[i].triangle, b.prims[i]);
         EXPECT_EQ(tris[i].v2, mesh.positions[mesh.triangles[b.prims[i]][2]]);
     }
-    // A single-leaf BVH: one node, an empty right leaf.
+    // A single-leaf BVH: one node, its whole box on the left, an empty right leaf.
     scene::Mesh tiny;
     tiny.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     tiny.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
     tiny.triangles = {{0, 1, 2}};
-    const auto tiny_nodes = bvh::pack_nodes(bvh::build_triangle_bvh(tiny));
-    ASSERT_EQ(tiny_nodes.size(), 1u);
-    EXPECT_EQ(tiny_nodes[0].left_ref, gpu::kBvhLeafBit | 1u << gpu::kBvhLeafCountShift);
-    EXPECT_EQ(tiny_nodes[0].left_count, 1u);
-    EXPECT_EQ(tiny_nodes[0].right_count, 0u);
-    EXPECT_EQ(bvh::pack_nodes(Bvh{}).size(), 1u);
+    const Bvh tiny_bvh = bvh::build_triangle_bvh(tiny);
+    const auto tiny_nodes = bvh::pack_nodes(tiny_bvh);
+    ASSERT_EQ(tiny_nodes.nodes.size(), 1u);
+    EXPECT_EQ(tiny_nodes.nodes[0].left_ref, gpu::kBvhLeafBit | 1u << gpu::kBvhLeafCountShift);
+    EXPECT_EQ(tiny_nodes.nodes[0].right_ref, gpu::kBvhLeafBit);
+    for (bool fused : {false, true})
+        EXPECT_TRUE(contains(bvh::unpack_box(tiny_nodes.grid, tiny_nodes.nodes[0].left_box, fused),
+                             tiny_bvh.nodes[0].box));
+    EXPECT_EQ(bvh::pack_nodes(Bvh{}).nodes.size(), 1u);
+}
+
+// The grid's rounding where floats are coarse: boxes far from the origin (the cell below the
+// coordinates' ulp), spanning nearly the whole float range, flat along an axis, and a wide
+// spread of sizes; every decoded box must still hold its exact box.
+TEST(BvhPack, QuantizedBoxesHoldTheirBoxesAtAnyScale) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    struct Case {
+        glm::vec3 offset;
+        float scale, size;
+        bool flat_z;
+    };
+    for (const Case& c : {Case{{0, 0, 0}, 1.0f, 1e-3f, false}, Case{{1e6f, -3e5f, 7e4f}, 1.0f, 1e-4f, false},
+                          Case{{-2.5e7f, 0, 1}, 1e3f, 1.0f, true}, Case{{0, 0, 0}, 1.5e38f, 0.1f, false},
+                          Case{{-1e-30f, 0, 0}, 1e-30f, 0.3f, false}}) {
+        std::vector<Aabb> boxes(4000);
+        for (Aabb& box : boxes) {
+            const float size = c.size * std::pow(10.0f, -3.0f * unit(rng));
+            glm::vec3 p(unit(rng), unit(rng), c.flat_z ? 0.5f : unit(rng));
+            p = c.offset + c.scale * (2.0f * p - 1.0f);
+            box.grow(p);
+            box.grow(p + c.scale * size * glm::vec3(unit(rng), unit(rng), c.flat_z ? 0.0f : unit(rng)));
+        }
+        bvh::BuildOptions o;
+        o.max_leaf_size = 4;
+        const Bvh b = bvh::build_bvh(boxes, {}, o);
+        SCOPED_TRACE("offset " + std::to_string(c.offset.x) + " scale " + std::to_string(c.scale));
+        EXPECT_GT(check_packed(b), 500u);
+    }
 }
 
 } // namespace
