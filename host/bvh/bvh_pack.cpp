@@ -4,6 +4,7 @@
 #include "core/finite.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,34 +20,59 @@ uint32_t leaf_ref(uint32_t first, uint32_t count) {
     return gpu::kBvhLeafBit | (count << gpu::kBvhLeafCountShift) | first;
 }
 
-// One grid coordinate decoded, as lib/bvh_traverse_loop.glsl does: origin + q * cell, the product
-// rounded first (volatile: no contraction here) or fused.
+// One grid coordinate decoded as lib/bvh_traverse.glsl does, origin + q * cell, in round to
+// nearest: the product rounded first (volatile: no contraction here) or fused. What the tests
+// compare against; the packer bounds every evaluation (decode_upper, decode_lower).
 float decode(float origin, float cell, uint32_t q, bool fused) {
     if (fused) return std::fma(float(q), cell, origin);
     volatile float product = float(q) * cell;
     return origin + product;
 }
-float decode_max(float origin, float cell, uint32_t q) {
-    return std::max(decode(origin, cell, q, false), decode(origin, cell, q, true));
+
+// The float nearest x at least (up) or at most (down) x.
+float round_up(double x) {
+    const float f = float(x);
+    return double(f) < x ? std::nextafter(f, INFINITY) : f;
 }
-float decode_min(float origin, float cell, uint32_t q) {
-    return std::min(decode(origin, cell, q, false), decode(origin, cell, q, true));
+float round_down(double x) {
+    const float f = float(x);
+    return double(f) > x ? std::nextafter(f, -INFINITY) : f;
+}
+// o + p rounded up or down: the double sum and its error (Knuth's TwoSum) hold the exact sum.
+float sum_rounded(float o, float p, bool up) {
+    if (std::isinf(p)) return p;
+    const double a = o, b = p, s = a + b, t = s - a, e = (a - (s - t)) + (b - t);
+    float f = float(s);
+    if (up && (double(f) < s || (double(f) == s && e > 0.0))) f = std::nextafter(f, INFINITY);
+    if (!up && (double(f) > s || (double(f) == s && e < 0.0))) f = std::nextafter(f, -INFINITY);
+    return f;
+}
+// Bounds on every way a device may evaluate origin + q * cell: fused or not, each rounding to
+// nearest or toward zero (Vulkan leaves the mode to the implementation), a result below the
+// smallest normal flushed to zero. float(q) * cell is exact in double (16 + 24 bits).
+float decode_upper(float origin, float cell, uint32_t q) {
+    const float r = sum_rounded(origin, round_up(double(q) * double(cell)), true);
+    return r < 0.0f && r > -FLT_MIN ? 0.0f : r;
+}
+float decode_lower(float origin, float cell, uint32_t q) {
+    const float r = sum_rounded(origin, round_down(double(q) * double(cell)), false);
+    return r > 0.0f && r < FLT_MIN ? 0.0f : r;
 }
 
-// The largest q whose decoded value, either way, is at most v; the smallest at least v. Both
-// decodings grow with q, so a search finds them: from the real-valued estimate, usually one step,
+// The largest q whose decoded value, any way, is at most v; the smallest at least v. Both
+// bounds grow with q, so a search finds them: from the real-valued estimate, usually one step,
 // else by bisection. The grid makes q = 0 decode to at most and kBvhGridSteps to at least every
-// coordinate of the tree.
+// coordinate of the tree (pack_box checks).
 uint32_t quantize_lo(float v, float origin, float cell) {
     if (!(cell > 0.0f)) return 0;
     const double guess = std::floor((double(v) - double(origin)) / double(cell));
     uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
-    if (decode_max(origin, cell, q) <= v && (q == gpu::kBvhGridSteps || decode_max(origin, cell, q + 1) > v))
+    if (decode_upper(origin, cell, q) <= v && (q == gpu::kBvhGridSteps || decode_upper(origin, cell, q + 1) > v))
         return q;
-    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_max(lo) <= v holds; find the last such
+    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_upper(0) <= v holds; find the last such
     while (lo < hi) {
         const uint32_t mid = lo + (hi - lo + 1) / 2;
-        if (decode_max(origin, cell, mid) <= v) lo = mid;
+        if (decode_upper(origin, cell, mid) <= v) lo = mid;
         else hi = mid - 1;
     }
     return lo;
@@ -55,29 +81,36 @@ uint32_t quantize_hi(float v, float origin, float cell) {
     if (!(cell > 0.0f)) return 0;
     const double guess = std::ceil((double(v) - double(origin)) / double(cell));
     uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
-    if (decode_min(origin, cell, q) >= v && (q == 0 || decode_min(origin, cell, q - 1) < v)) return q;
-    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_min(hi) >= v holds; find the first such
+    if (decode_lower(origin, cell, q) >= v && (q == 0 || decode_lower(origin, cell, q - 1) < v)) return q;
+    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_lower(top) >= v holds; find the first such
     while (lo < hi) {
         const uint32_t mid = lo + (hi - lo) / 2;
-        if (decode_min(origin, cell, mid) >= v) hi = mid;
+        if (decode_lower(origin, cell, mid) >= v) hi = mid;
         else lo = mid + 1;
     }
     return lo;
 }
 
-// The grid over `root`: origin its low corner, per axis the smallest cell found whose top step
-// decodes (either way) to at least the high corner. A flat axis gets cell 0: every coordinate
-// on it equals the origin's.
+// The grid over `root`: per axis an origin at most its low corner and a cell whose top step
+// decodes, any way, to at least the high corner. Both are normal floats or zero, which no device
+// flushes: a flat axis gets cell 0 (every coordinate on it decodes to the origin, exactly), a
+// tiny one the smallest normal cell.
 gpu::BvhGridGpu make_grid(const Aabb& root) {
     gpu::BvhGridGpu g{};
     if (root.empty() || !finite(root.lo) || !finite(root.hi)) return g;
-    g.origin = root.lo;
     for (int a = 0; a < 3; ++a) {
-        const double extent = double(root.hi[a]) - double(root.lo[a]);
+        const float lo = root.lo[a];
+        g.origin[a] = std::fabs(lo) >= FLT_MIN || lo == 0.0f ? lo : lo > 0.0f ? 0.0f : -FLT_MIN;
+        const double extent = double(root.hi[a]) - double(g.origin[a]);
         if (extent == 0.0) continue;
-        float cell = float(extent / double(gpu::kBvhGridSteps));
-        while (decode_min(g.origin[a], cell, gpu::kBvhGridSteps) < root.hi[a])
+        float cell = std::max(float(extent / double(gpu::kBvhGridSteps)), FLT_MIN);
+        while (decode_lower(g.origin[a], cell, gpu::kBvhGridSteps) < root.hi[a]) {
+            // Past this the product may round to FLT_MAX (toward zero), and no cell reaches hi.
+            if (cell > FLT_MAX / float(gpu::kBvhGridSteps))
+                throw std::length_error("BVH packing: the scene's bounds span more than a float can bound (" +
+                                        std::to_string(extent) + " along an axis)");
             cell = std::nextafter(cell * (1.0f + 0x1p-20f), INFINITY);
+        }
         g.cell[a] = cell;
     }
     return g;
@@ -86,8 +119,12 @@ gpu::BvhGridGpu make_grid(const Aabb& root) {
 glm::uvec3 pack_box(const gpu::BvhGridGpu& g, const Aabb& box) {
     glm::uvec3 lo(0u), hi(0u);
     for (int a = 0; a < 3; ++a) {
-        lo[a] = quantize_lo(box.lo[a], g.origin[a], g.cell[a]);
-        hi[a] = quantize_hi(box.hi[a], g.origin[a], g.cell[a]);
+        const float o = g.origin[a], c = g.cell[a];
+        lo[a] = quantize_lo(box.lo[a], o, c);
+        hi[a] = quantize_hi(box.hi[a], o, c);
+        // Only a box outside the root's grid could fail (a caller's bug): never pack it.
+        if (!(decode_upper(o, c, lo[a]) <= box.lo[a] && decode_lower(o, c, hi[a]) >= box.hi[a]))
+            throw std::logic_error("BVH packing: a child box lies outside the root box's grid");
     }
     return {lo.x | lo.y << 16, lo.z | hi.x << 16, hi.y | hi.z << 16};
 }
@@ -121,6 +158,12 @@ Aabb unpack_box(const gpu::BvhGridGpu& grid, const glm::uvec3& words, bool fused
         b.hi[a] = decode(grid.origin[a], grid.cell[a], hi[a], fused);
     }
     return b;
+}
+
+std::size_t packed_node_bytes(const Bvh& bvh) {
+    const std::size_t inner =
+        std::size_t(std::count_if(bvh.nodes.begin(), bvh.nodes.end(), [](const Node& n) { return !n.leaf(); }));
+    return (gpu::kBvhGridTexels + gpu::kBvhNodeTexels * std::max<std::size_t>(inner, 1)) * sizeof(glm::uvec4);
 }
 
 PackedNodes pack_nodes(const Bvh& bvh) {

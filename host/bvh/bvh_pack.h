@@ -19,6 +19,8 @@ struct PackedNodes {
     std::vector<glm::uvec4> texels() const; // the grid's texels, then the nodes'
 };
 PackedNodes pack_nodes(const Bvh& bvh);
+// The size of pack_nodes(bvh).texels() in bytes, without packing.
+std::size_t packed_node_bytes(const Bvh& bvh);
 
 // A child's packed box (BvhNodeGpu::left_box or right_box) decoded as the traversal decodes it,
 // with the multiply and add fused or not: the packer makes both hold the exact box.

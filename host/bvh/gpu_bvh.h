@@ -18,7 +18,7 @@ namespace fg::bvh {
 
 struct GpuBvh {
     vk::Buffer node_buffer;
-    vk::TexelView nodes;      // RGBA32F
+    vk::TexelView nodes;      // RGBA32UI: the grid, then the nodes
     vk::Buffer prim_buffer;
     vk::TexelView prims;      // RGBA32F: triangles or segments
     vk::Buffer id_buffer;     // hair only

@@ -20,7 +20,7 @@ namespace fg::bvh {
 // Leaves of up to 8 segments with a node step priced at 2 segment tests: on lavapipe this
 // traces the furball as fast as 1:1 pricing (whose leaves average 1.3 segments) with half the
 // nodes, so the build takes ~20% less time and the nodes half the memory (measured,
-// docs/benchmarks.md).
+// docs/benchmarks.md, with the nodes of 4 float texels; not measured again on 2-texel nodes).
 inline BuildOptions segment_build_options() {
     BuildOptions o;
     o.max_leaf_size = 8;

@@ -160,7 +160,7 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
         std::fprintf(out, "skin BVH '%s': %s, built in %.3f s\n", s.skins[i].name.c_str(),
                      bvh::format_stats(st).c_str(), skin_build_s[i]);
         const std::string n = "skin '" + s.skins[i].name + "' ";
-        buffers.push_back({n + "BVH nodes", bvh::pack_nodes(skin_bvhs[i]).texels().size() * sizeof(glm::uvec4),
+        buffers.push_back({n + "BVH nodes", bvh::packed_node_bytes(skin_bvhs[i]),
                            "32 B per inner node, on a 16-bit grid"});
         buffers.push_back({n + "triangles", std::max<std::size_t>(1, skin_bvhs[i].prims.size()) *
                                                 sizeof(gpu::SkinTriangleGpu),
@@ -202,7 +202,7 @@ int inspect_command(const std::optional<std::filesystem::path>& scene_path, std:
         buffers.push_back({"point strand", ps.points_out * 4, "R32UI"});
         buffers.push_back({"strands", ps.strands * 16, "RGBA32UI first, count, seed"});
         buffers.push_back({"strand normals", ps.strands * 16, "RGBA32F N_O.xyz, length"});
-        buffers.push_back({"hair BVH nodes (raytraced)", bvh::pack_nodes(hair_bvh).texels().size() * sizeof(glm::uvec4),
+        buffers.push_back({"hair BVH nodes (raytraced)", bvh::packed_node_bytes(hair_bvh),
                            "32 B per inner node, on a 16-bit grid"});
         buffers.push_back({"hair BVH segments (raytraced)",
                            hair_bvh.prims.size() * (sizeof(gpu::HairSegmentGpu) + sizeof(gpu::HairSegmentIdGpu)),

@@ -127,7 +127,7 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
     dummy_rg32f_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingLayerCalibration),
                                            "no layer calibration");
     dummy_rgba32ui_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingRayCull),
-                                              "no ray cull masks");
+                                              "no BVH nodes, ray cull masks or layer voxels");
     dummy_r32ui_ = vk::TexelBuffer::create(ctx, nullptr, 0, gpu::texel_format(gpu::kBindingLayerBricks),
                                            "no layer grid");
     const auto t_skin = std::chrono::steady_clock::now();

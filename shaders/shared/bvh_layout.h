@@ -16,11 +16,16 @@
 //                         lo.x | lo.y << 16, lo.z | hi.x << 16, hi.y | hi.z << 16
 //            bytes 12-15  left child ref (u32: see below)
 //   texel 1  bytes 16-31  the right child's, the same way
-// A coordinate decodes as origin + q * cell (per axis; lib/bvh_traverse_loop.glsl), a float
-// multiply and add, fused or not: the packer (host/bvh/bvh_pack.h) picks each q so that both
-// evaluations give a box holding the child's exact box, so the traversal visits every subtree
-// the exact boxes would (a few more): the hits, and so the images, are the same. Half the
-// texels of 32-bit boxes: the node step is the traversal's cost on lavapipe.
+// A coordinate decodes as origin + q * cell (per axis; lib/bvh_traverse.glsl), a float
+// multiply and add. The packer (host/bvh/bvh_pack.h) picks each q so that every evaluation a
+// device may make (fused or not, rounding to nearest or toward zero, a tiny result flushed to
+// zero; origin and cell are normal floats or zero) gives a box holding the child's exact box, so
+// the traversal visits every subtree the exact boxes would (a few more): any-hit answers and
+// closest distances are the same. The visit order follows the decoded boxes, so at an exact tie
+// of distances another primitive may be reported (no render here changed). A top coordinate may
+// decode to +inf (the slab test takes it); bounds wider than a float cell can span are refused.
+// Half the texels of 32-bit boxes: node memory halves, and the node fetch is a fifth of a
+// traversal's time on lavapipe.
 // A child ref with kBvhLeafBit clear is the index of another node; with it set, the child is
 // a leaf of primitives stored consecutively in leaf order: bits 26-29 of the ref hold their
 // count and bits 0-25 the first one, so the traversal (and its stack) carries a child as this

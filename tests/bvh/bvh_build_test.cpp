@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -132,21 +133,31 @@ TEST(BvhBuild, DegenerateInputs) {
     EXPECT_THROW(bvh::build_bvh(same, std::vector<glm::vec3>(3), o), std::invalid_argument);
 }
 
+// What check_packed found: inner nodes, and the decoded coordinates where the fused and the
+// unfused evaluations differ (so that a packer verifying only one would be caught).
+struct PackedCheck {
+    std::size_t nodes = 0, fused_differs = 0;
+};
+
 // Walks the packed nodes beside the host tree: every primitive referenced once, every node reached
-// once, and each child's packed box, decoded with the multiply and add fused and not, holding
-// the host box and no more than a grid cell (and the rounding) larger on any side. Returns the
-// number of inner nodes.
-std::size_t check_packed(const Bvh& b) {
+// once, leaves matching, and each child's packed box, decoded with the multiply and add fused and
+// not, holding the host box and no more than a grid cell (and the roundings) larger on any side.
+PackedCheck check_packed(const Bvh& b) {
     const bvh::PackedNodes packed = bvh::pack_nodes(b);
     const std::vector<gpu::BvhNodeGpu>& nodes = packed.nodes;
     EXPECT_EQ(packed.texels().size(), gpu::kBvhGridTexels + nodes.size() * gpu::kBvhNodeTexels);
+    EXPECT_EQ(bvh::packed_node_bytes(b), packed.texels().size() * sizeof(glm::uvec4));
+    PackedCheck out{nodes.size(), 0};
     std::vector<int> seen(b.prims.size(), 0);
     std::vector<int> visited(nodes.size(), 0);
     std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}}; // packed node, host node
     const glm::vec3 cell = packed.grid.cell;
+    // A cell, the product's ulp that the packer's directed rounding gives up (at most 65535 x
+    // 2^-23 < 1/64 of a cell), a few ulps of the coordinate for the sum, and the smallest normal
+    // float for a result a device could flush to zero.
     auto slack = [&](float exact, int a) {
         const float ulp = std::nextafter(std::fabs(exact), INFINITY) - std::fabs(exact);
-        return 1.001f * cell[a] + 4.0f * ulp;
+        return (1.0f + 1.0f / 64.0f) * cell[a] + 4.0f * ulp + FLT_MIN;
     };
     while (!stack.empty() && !b.empty() && !b.nodes[0].leaf()) {
         const auto [i, h] = stack.back();
@@ -157,9 +168,13 @@ std::size_t check_packed(const Bvh& b) {
         for (int side = 0; side < 2; ++side) {
             const uint32_t ref = side ? n.right_ref : n.left_ref;
             const bvh::Node& child = b.nodes.at(host.first + side);
-            for (bool fused : {false, true}) {
-                const Aabb d = bvh::unpack_box(packed.grid, side ? n.right_box : n.left_box, fused);
-                EXPECT_TRUE(contains(d, child.box)) << "node " << i << " side " << side << " fused " << fused;
+            const glm::uvec3 words = side ? n.right_box : n.left_box;
+            const Aabb unfused = bvh::unpack_box(packed.grid, words, false);
+            const Aabb fused = bvh::unpack_box(packed.grid, words, true);
+            for (int a = 0; a < 3; ++a)
+                out.fused_differs += (unfused.lo[a] != fused.lo[a]) + (unfused.hi[a] != fused.hi[a]);
+            for (const Aabb& d : {unfused, fused}) {
+                EXPECT_TRUE(contains(d, child.box)) << "node " << i << " side " << side;
                 for (int a = 0; a < 3; ++a) {
                     EXPECT_LE(child.box.lo[a] - d.lo[a], slack(child.box.lo[a], a)) << "node " << i << " axis " << a;
                     EXPECT_LE(d.hi[a] - child.box.hi[a], slack(child.box.hi[a], a)) << "node " << i << " axis " << a;
@@ -167,8 +182,9 @@ std::size_t check_packed(const Bvh& b) {
             }
             if (ref & gpu::kBvhLeafBit) {
                 const uint32_t count = ref >> gpu::kBvhLeafCountShift & 15u;
-                EXPECT_EQ(count, child.count);
                 const uint32_t first = ref & gpu::kBvhLeafFirstMask;
+                EXPECT_EQ(count, child.count);
+                EXPECT_EQ(first, child.first);
                 for (uint32_t k = first; k < first + count; ++k) ++seen.at(k);
             } else {
                 EXPECT_FALSE(child.leaf());
@@ -180,13 +196,13 @@ std::size_t check_packed(const Bvh& b) {
         for (int v : visited) EXPECT_EQ(v, 1);
         for (int s : seen) EXPECT_EQ(s, 1);
     }
-    return nodes.size();
+    return out;
 }
 
 TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndHoldTheHostBoxes) {
     const scene::Mesh& mesh = shared_mesh("sintel/sintel.obj");
     const Bvh b = bvh::build_triangle_bvh(mesh);
-    EXPECT_GT(check_packed(b), 1000u);
+    EXPECT_GT(check_packed(b).nodes, 1000u);
     const auto tris = bvh::pack_triangles(b, mesh);
     ASSERT_EQ(tris.size(), mesh.triangles.size());
     // Leaf-order triangles carry their mesh index and its vertices.
@@ -208,36 +224,57 @@ TEST(BvhPack, NodesReferenceEveryPrimitiveOnceAndHoldTheHostBoxes) {
         EXPECT_TRUE(contains(bvh::unpack_box(tiny_nodes.grid, tiny_nodes.nodes[0].left_box, fused),
                              tiny_bvh.nodes[0].box));
     EXPECT_EQ(bvh::pack_nodes(Bvh{}).nodes.size(), 1u);
+    EXPECT_EQ(bvh::packed_node_bytes(Bvh{}), bvh::pack_nodes(Bvh{}).texels().size() * sizeof(glm::uvec4));
+    EXPECT_EQ(bvh::packed_node_bytes(tiny_bvh), tiny_nodes.texels().size() * sizeof(glm::uvec4));
+}
+
+// Random boxes about `offset`, `scale` wide, of sizes down to a thousandth of `size` (flat along
+// z when asked), in a tree of leaves of 4.
+Bvh random_tree(std::mt19937& rng, glm::vec3 offset, float scale, float size, bool flat_z) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<Aabb> boxes(4000);
+    for (Aabb& box : boxes) {
+        const float s = size * std::pow(10.0f, -3.0f * unit(rng));
+        glm::vec3 p(unit(rng), unit(rng), flat_z ? 0.5f : unit(rng));
+        p = offset + scale * (2.0f * p - 1.0f);
+        box.grow(p);
+        box.grow(p + scale * s * glm::vec3(unit(rng), unit(rng), flat_z ? 0.0f : unit(rng)));
+    }
+    bvh::BuildOptions o;
+    o.max_leaf_size = 4;
+    return bvh::build_bvh(boxes, {}, o);
 }
 
 // The grid's rounding where floats are coarse: boxes far from the origin (the cell below the
-// coordinates' ulp), spanning nearly the whole float range, flat along an axis, and a wide
-// spread of sizes; every decoded box must still hold its exact box.
+// coordinates' ulp), spanning nearly the float range, flat along an axis, tiny (the cell would
+// be a denormal, which a device may flush: the packer keeps it normal), and a wide spread of
+// sizes; every decoded box must still hold its exact box. Bounds no float cell can span are
+// refused, not packed wrong.
 TEST(BvhPack, QuantizedBoxesHoldTheirBoxesAtAnyScale) {
     std::mt19937 rng(7);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     struct Case {
         glm::vec3 offset;
         float scale, size;
         bool flat_z;
+        bool fused_differs; // the case exercises both evaluations
     };
-    for (const Case& c : {Case{{0, 0, 0}, 1.0f, 1e-3f, false}, Case{{1e6f, -3e5f, 7e4f}, 1.0f, 1e-4f, false},
-                          Case{{-2.5e7f, 0, 1}, 1e3f, 1.0f, true}, Case{{0, 0, 0}, 1.5e38f, 0.1f, false},
-                          Case{{-1e-30f, 0, 0}, 1e-30f, 0.3f, false}}) {
-        std::vector<Aabb> boxes(4000);
-        for (Aabb& box : boxes) {
-            const float size = c.size * std::pow(10.0f, -3.0f * unit(rng));
-            glm::vec3 p(unit(rng), unit(rng), c.flat_z ? 0.5f : unit(rng));
-            p = c.offset + c.scale * (2.0f * p - 1.0f);
-            box.grow(p);
-            box.grow(p + c.scale * size * glm::vec3(unit(rng), unit(rng), c.flat_z ? 0.0f : unit(rng)));
-        }
-        bvh::BuildOptions o;
-        o.max_leaf_size = 4;
-        const Bvh b = bvh::build_bvh(boxes, {}, o);
+    for (const Case& c : {Case{{0, 0, 0}, 1.0f, 1e-3f, false, true}, Case{{1e6f, -3e5f, 7e4f}, 1.0f, 1e-4f, false, false},
+                          Case{{-2.5e7f, 0, 1}, 1e3f, 1.0f, true, false}, Case{{0, 0, 0}, 1.5e38f, 0.1f, false, true},
+                          Case{{-1e-30f, 0, 0}, 1e-30f, 0.3f, false, false},
+                          Case{{1e-37f, 1e-37f, 0}, 1e-37f, 0.5f, false, false}}) {
+        const Bvh b = random_tree(rng, c.offset, c.scale, c.size, c.flat_z);
         SCOPED_TRACE("offset " + std::to_string(c.offset.x) + " scale " + std::to_string(c.scale));
-        EXPECT_GT(check_packed(b), 500u);
+        const PackedCheck r = check_packed(b);
+        EXPECT_GT(r.nodes, 500u);
+        if (c.fused_differs) {
+            EXPECT_GT(r.fused_differs, 0u);
+        }
+        for (int a = 0; a < 3; ++a) {
+            const float cell = bvh::pack_nodes(b).grid.cell[a];
+            EXPECT_TRUE(cell == 0.0f || cell >= FLT_MIN) << "axis " << a << " cell " << cell;
+        }
     }
+    EXPECT_THROW(bvh::pack_nodes(random_tree(rng, {1e38f, 0, 0}, 2.2e38f, 0.01f, false)), std::length_error);
 }
 
 } // namespace
