@@ -2,8 +2,10 @@
 
 #include "bvh/segment_bvh.h"
 #include "core/finite.h"
+#include "core/parallel_for.h"
 
 #include <algorithm>
+#include <bit>
 #include <cfloat>
 #include <cmath>
 #include <stdexcept>
@@ -29,22 +31,32 @@ float decode(float origin, float cell, uint32_t q, bool fused) {
     return origin + product;
 }
 
+// The next float above (below) f, for f not NaN: std::nextafter without its library call, which
+// packing a large tree would otherwise spend most of its time in.
+float next_up(float f) {
+    if (f == INFINITY) return f;
+    if (f == 0.0f) return FLT_TRUE_MIN;
+    const uint32_t bits = std::bit_cast<uint32_t>(f);
+    return std::bit_cast<float>(f > 0.0f ? bits + 1 : bits - 1);
+}
+float next_down(float f) { return -next_up(-f); }
+
 // The float nearest x at least (up) or at most (down) x.
 float round_up(double x) {
     const float f = float(x);
-    return double(f) < x ? std::nextafter(f, INFINITY) : f;
+    return double(f) < x ? next_up(f) : f;
 }
 float round_down(double x) {
     const float f = float(x);
-    return double(f) > x ? std::nextafter(f, -INFINITY) : f;
+    return double(f) > x ? next_down(f) : f;
 }
 // o + p rounded up or down: the double sum and its error (Knuth's TwoSum) hold the exact sum.
 float sum_rounded(float o, float p, bool up) {
     if (std::isinf(p)) return p;
     const double a = o, b = p, s = a + b, t = s - a, e = (a - (s - t)) + (b - t);
     float f = float(s);
-    if (up && (double(f) < s || (double(f) == s && e > 0.0))) f = std::nextafter(f, INFINITY);
-    if (!up && (double(f) > s || (double(f) == s && e < 0.0))) f = std::nextafter(f, -INFINITY);
+    if (up && (double(f) < s || (double(f) == s && e > 0.0))) f = next_up(f);
+    if (!up && (double(f) > s || (double(f) == s && e < 0.0))) f = next_down(f);
     return f;
 }
 // Bounds on every way a device may evaluate origin + q * cell: fused or not, each rounding to
@@ -59,17 +71,18 @@ float decode_lower(float origin, float cell, uint32_t q) {
     return r > 0.0f && r < FLT_MIN ? 0.0f : r;
 }
 
-// The largest q whose decoded value, any way, is at most v; the smallest at least v. Both
-// bounds grow with q, so a search finds them: from the real-valued estimate, usually one step,
-// else by bisection. The grid makes q = 0 decode to at most and kBvhGridSteps to at least every
-// coordinate of the tree (pack_box checks).
+// A q whose decoded value, any way, is at most v (quantize_lo) or at least v (quantize_hi):
+// the real-valued estimate, which is the tightest such q but where the double quotient rounds
+// across an integer, checked; else the next one in; else a bisection (both bounds grow with q).
+// The grid makes q = 0 decode to at most and kBvhGridSteps to at least every coordinate within
+// the root's box (pack_box checks that the box is).
 uint32_t quantize_lo(float v, float origin, float cell) {
     if (!(cell > 0.0f)) return 0;
     const double guess = std::floor((double(v) - double(origin)) / double(cell));
-    uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
-    if (decode_upper(origin, cell, q) <= v && (q == gpu::kBvhGridSteps || decode_upper(origin, cell, q + 1) > v))
-        return q;
-    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_upper(0) <= v holds; find the last such
+    const uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
+    if (decode_upper(origin, cell, q) <= v) return q;
+    if (decode_upper(origin, cell, q - 1) <= v) return q - 1; // q > 0: q = 0 passed above
+    uint32_t lo = 0, hi = q - 1; // decode_upper(lo) <= v holds; find the last such
     while (lo < hi) {
         const uint32_t mid = lo + (hi - lo + 1) / 2;
         if (decode_upper(origin, cell, mid) <= v) lo = mid;
@@ -80,9 +93,10 @@ uint32_t quantize_lo(float v, float origin, float cell) {
 uint32_t quantize_hi(float v, float origin, float cell) {
     if (!(cell > 0.0f)) return 0;
     const double guess = std::ceil((double(v) - double(origin)) / double(cell));
-    uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
-    if (decode_lower(origin, cell, q) >= v && (q == 0 || decode_lower(origin, cell, q - 1) < v)) return q;
-    uint32_t lo = 0, hi = gpu::kBvhGridSteps; // decode_lower(top) >= v holds; find the first such
+    const uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
+    if (decode_lower(origin, cell, q) >= v) return q;
+    if (decode_lower(origin, cell, q + 1) >= v) return q + 1; // q < top: top passed above
+    uint32_t lo = q + 1, hi = gpu::kBvhGridSteps; // decode_lower(hi) >= v holds; find the first such
     while (lo < hi) {
         const uint32_t mid = lo + (hi - lo) / 2;
         if (decode_lower(origin, cell, mid) >= v) hi = mid;
@@ -116,22 +130,21 @@ gpu::BvhGridGpu make_grid(const Aabb& root) {
     return g;
 }
 
-glm::uvec3 pack_box(const gpu::BvhGridGpu& g, const Aabb& box) {
+glm::uvec3 pack_box(const gpu::BvhGridGpu& g, const Aabb& root, const Aabb& box) {
+    // A child outside its root (a Bvh built by hand wrongly) would be packed smaller than it is.
+    if (!(glm::all(glm::lessThanEqual(root.lo, box.lo)) && glm::all(glm::lessThanEqual(box.hi, root.hi))))
+        throw std::logic_error("BVH packing: a node's box is not inside the root's box");
     glm::uvec3 lo(0u), hi(0u);
     for (int a = 0; a < 3; ++a) {
-        const float o = g.origin[a], c = g.cell[a];
-        lo[a] = quantize_lo(box.lo[a], o, c);
-        hi[a] = quantize_hi(box.hi[a], o, c);
-        // Only a box outside the root's grid could fail (a caller's bug): never pack it.
-        if (!(decode_upper(o, c, lo[a]) <= box.lo[a] && decode_lower(o, c, hi[a]) >= box.hi[a]))
-            throw std::logic_error("BVH packing: a child box lies outside the root box's grid");
+        lo[a] = quantize_lo(box.lo[a], g.origin[a], g.cell[a]);
+        hi[a] = quantize_hi(box.hi[a], g.origin[a], g.cell[a]);
     }
     return {lo.x | lo.y << 16, lo.z | hi.x << 16, hi.y | hi.z << 16};
 }
 
-void set_child(const gpu::BvhGridGpu& grid, const Node& child, const std::vector<uint32_t>& gpu_index,
-               glm::uvec3& box, uint32_t& ref, uint32_t host_index) {
-    box = pack_box(grid, child.box);
+void set_child(const gpu::BvhGridGpu& grid, const Aabb& root, const Node& child,
+               const std::vector<uint32_t>& gpu_index, glm::uvec3& box, uint32_t& ref, uint32_t host_index) {
+    box = pack_box(grid, root, child.box);
     ref = child.leaf() ? leaf_ref(child.first, child.count) : gpu_index[host_index];
 }
 
@@ -175,7 +188,7 @@ PackedNodes pack_nodes(const Bvh& bvh) {
         n.left_ref = gpu::kBvhLeafBit;
         if (!bvh.empty()) {
             const Node& root = bvh.nodes[0];
-            n.left_box = pack_box(out.grid, root.box);
+            n.left_box = pack_box(out.grid, root.box, root.box);
             n.left_ref = leaf_ref(root.first, root.count);
         }
         n.right_box = n.left_box;
@@ -189,13 +202,16 @@ PackedNodes pack_nodes(const Bvh& bvh) {
     for (std::size_t i = 0; i < bvh.nodes.size(); ++i)
         if (!bvh.nodes[i].leaf()) gpu_index[i] = inner++;
     out.nodes.resize(inner);
-    for (std::size_t i = 0; i < bvh.nodes.size(); ++i) {
+    // On every thread (each node its own slot): the quantization's exact roundings cost about
+    // 0.2 s of one thread for a furball's 440k hair nodes.
+    const Aabb& root = bvh.nodes[0].box;
+    parallel_for(bvh.nodes.size(), [&](std::size_t i) {
         const Node& n = bvh.nodes[i];
-        if (n.leaf()) continue;
+        if (n.leaf()) return;
         gpu::BvhNodeGpu& g = out.nodes[gpu_index[i]];
-        set_child(out.grid, bvh.nodes[n.first], gpu_index, g.left_box, g.left_ref, n.first);
-        set_child(out.grid, bvh.nodes[n.first + 1], gpu_index, g.right_box, g.right_ref, n.first + 1);
-    }
+        set_child(out.grid, root, bvh.nodes[n.first], gpu_index, g.left_box, g.left_ref, n.first);
+        set_child(out.grid, root, bvh.nodes[n.first + 1], gpu_index, g.right_box, g.right_ref, n.first + 1);
+    }, 0, 4096);
     return out;
 }
 

@@ -275,6 +275,16 @@ TEST(BvhPack, QuantizedBoxesHoldTheirBoxesAtAnyScale) {
         }
     }
     EXPECT_THROW(bvh::pack_nodes(random_tree(rng, {1e38f, 0, 0}, 2.2e38f, 0.01f, false)), std::length_error);
+    // A hand-made tree whose child pokes out of the root's box cannot be packed on its grid.
+    Bvh bad;
+    Aabb unit, wide;
+    unit.grow(glm::vec3(0.0f));
+    unit.grow(glm::vec3(1.0f));
+    wide.grow(glm::vec3(0.0f));
+    wide.grow(glm::vec3(2.0f));
+    bad.nodes = {{unit, 1, 0}, {wide, 0, 1}, {unit, 1, 1}};
+    bad.prims = {0, 1};
+    EXPECT_THROW(bvh::pack_nodes(bad), std::logic_error);
 }
 
 } // namespace
