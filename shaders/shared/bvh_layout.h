@@ -24,8 +24,8 @@
 // closest distances are the same. The visit order follows the decoded boxes, so at an exact tie
 // of distances another primitive may be reported (no render here changed). A top coordinate may
 // decode to +inf (the slab test takes it); bounds wider than a float cell can span are refused.
-// Half the texels of 32-bit boxes: node memory halves, and the node fetch is a fifth of a
-// traversal's time on lavapipe.
+// Half the texels of 32-bit boxes: node memory halves (with float boxes the node fetches were
+// a fifth of the traversals' time on lavapipe; docs/benchmarks.md, "BVH nodes in two texels").
 // A child ref with kBvhLeafBit clear is the index of another node; with it set, the child is
 // a leaf of primitives stored consecutively in leaf order: bits 26-29 of the ref hold their
 // count and bits 0-25 the first one, so the traversal (and its stack) carries a child as this
