@@ -71,6 +71,17 @@ float decode_lower(float origin, float cell, uint32_t q) {
     return r > 0.0f && r < FLT_MIN ? 0.0f : r;
 }
 
+// The first q in [lo, hi] where `past` holds, for a `past` that once true stays true as q grows
+// (hi when it holds nowhere before).
+template <class Past> uint32_t first_past(uint32_t lo, uint32_t hi, Past past) {
+    while (lo < hi) {
+        const uint32_t mid = lo + (hi - lo) / 2;
+        if (past(mid)) hi = mid;
+        else lo = mid + 1;
+    }
+    return lo;
+}
+
 // A q whose decoded value, any way, is at most v (quantize_lo) or at least v (quantize_hi):
 // the real-valued estimate, which is the tightest such q but where the double quotient rounds
 // across an integer, checked; else the next one in; else a bisection (both bounds grow with q).
@@ -82,13 +93,8 @@ uint32_t quantize_lo(float v, float origin, float cell) {
     const uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
     if (decode_upper(origin, cell, q) <= v) return q;
     if (decode_upper(origin, cell, q - 1) <= v) return q - 1; // q > 0: q = 0 passed above
-    uint32_t lo = 0, hi = q - 1; // decode_upper(lo) <= v holds; find the last such
-    while (lo < hi) {
-        const uint32_t mid = lo + (hi - lo + 1) / 2;
-        if (decode_upper(origin, cell, mid) <= v) lo = mid;
-        else hi = mid - 1;
-    }
-    return lo;
+    // The last q still at most v: one before the first past it, which lies in [1, q - 1].
+    return first_past(1, q - 1, [&](uint32_t m) { return decode_upper(origin, cell, m) > v; }) - 1;
 }
 uint32_t quantize_hi(float v, float origin, float cell) {
     if (!(cell > 0.0f)) return 0;
@@ -96,13 +102,7 @@ uint32_t quantize_hi(float v, float origin, float cell) {
     const uint32_t q = uint32_t(std::clamp(guess, 0.0, double(gpu::kBvhGridSteps)));
     if (decode_lower(origin, cell, q) >= v) return q;
     if (decode_lower(origin, cell, q + 1) >= v) return q + 1; // q < top: top passed above
-    uint32_t lo = q + 1, hi = gpu::kBvhGridSteps; // decode_lower(hi) >= v holds; find the first such
-    while (lo < hi) {
-        const uint32_t mid = lo + (hi - lo) / 2;
-        if (decode_lower(origin, cell, mid) >= v) hi = mid;
-        else lo = mid + 1;
-    }
-    return lo;
+    return first_past(q + 2, gpu::kBvhGridSteps, [&](uint32_t m) { return decode_lower(origin, cell, m) >= v; });
 }
 
 // The grid over `root`: per axis an origin at most its low corner and a cell whose top step

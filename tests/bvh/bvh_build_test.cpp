@@ -137,6 +137,7 @@ TEST(BvhBuild, DegenerateInputs) {
 // unfused evaluations differ (so that a packer verifying only one would be caught).
 struct PackedCheck {
     std::size_t nodes = 0, fused_differs = 0;
+    gpu::BvhGridGpu grid{};
 };
 
 // Walks the packed nodes beside the host tree: every primitive referenced once, every node reached
@@ -147,7 +148,7 @@ PackedCheck check_packed(const Bvh& b) {
     const std::vector<gpu::BvhNodeGpu>& nodes = packed.nodes;
     EXPECT_EQ(packed.texels().size(), gpu::kBvhGridTexels + nodes.size() * gpu::kBvhNodeTexels);
     EXPECT_EQ(bvh::packed_node_bytes(b), packed.texels().size() * sizeof(glm::uvec4));
-    PackedCheck out{nodes.size(), 0};
+    PackedCheck out{nodes.size(), 0, packed.grid};
     std::vector<int> seen(b.prims.size(), 0);
     std::vector<int> visited(nodes.size(), 0);
     std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}}; // packed node, host node
@@ -270,7 +271,7 @@ TEST(BvhPack, QuantizedBoxesHoldTheirBoxesAtAnyScale) {
             EXPECT_GT(r.fused_differs, 0u);
         }
         for (int a = 0; a < 3; ++a) {
-            const float cell = bvh::pack_nodes(b).grid.cell[a];
+            const float cell = r.grid.cell[a];
             EXPECT_TRUE(cell == 0.0f || cell >= FLT_MIN) << "axis " << a << " cell " << cell;
         }
     }
