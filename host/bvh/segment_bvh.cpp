@@ -1,26 +1,56 @@
 #include "bvh/segment_bvh.h"
 
+#include <algorithm>
+
 namespace fg::bvh {
 
-Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options) {
+Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, uint32_t chunk) {
+    chunk = std::max(chunk, 1u);
     std::vector<Aabb> bounds;
-    std::vector<uint32_t> first_point;
-    bounds.reserve(groom.points.size());
-    first_point.reserve(groom.points.size());
+    std::vector<uint32_t> first_point, segments; // per primitive: its first segment, how many
+    bounds.reserve(groom.points.size() / chunk + groom.strand_count());
+    first_point.reserve(bounds.capacity());
+    segments.reserve(bounds.capacity());
     for (std::size_t s = 0; s < groom.strand_count(); ++s) {
-        for (uint32_t i = groom.strand_offsets[s]; i + 1 < groom.strand_offsets[s + 1]; ++i) {
-            const glm::vec3 r0(groom.radii[i]), r1(groom.radii[i + 1]);
+        const uint32_t end = groom.strand_offsets[s + 1];
+        for (uint32_t i = groom.strand_offsets[s]; i + 1 < end; i += chunk) {
             Aabb b;
-            b.grow(groom.points[i] - r0);
-            b.grow(groom.points[i] + r0);
-            b.grow(groom.points[i + 1] - r1);
-            b.grow(groom.points[i + 1] + r1);
+            const uint32_t n = std::min(chunk, end - 1 - i);
+            for (uint32_t k = i; k <= i + n; ++k) {
+                const glm::vec3 r(groom.radii[k]);
+                b.grow(groom.points[k] - r);
+                b.grow(groom.points[k] + r);
+            }
             bounds.push_back(b);
             first_point.push_back(i);
+            segments.push_back(n);
         }
     }
-    Bvh bvh = build_bvh(bounds, {}, options);
-    for (uint32_t& p : bvh.prims) p = first_point[p];
+    BuildOptions o = options;
+    o.max_leaf_size = std::max(1u, options.max_leaf_size / chunk);
+    o.primitive_cost = options.primitive_cost * float(chunk);
+    Bvh bvh = build_bvh(bounds, {}, o);
+    if (chunk == 1) {
+        for (uint32_t& p : bvh.prims) p = first_point[p];
+        return bvh;
+    }
+    // Each leaf's chunks become their segments, in order: prims[] is in leaf order, so a leaf's
+    // new range starts where the segments of the chunks before it end.
+    std::vector<uint32_t> start(bvh.prims.size() + 1, 0), prims;
+    prims.reserve(groom.points.size());
+    for (std::size_t k = 0; k < bvh.prims.size(); ++k) {
+        start[k] = uint32_t(prims.size());
+        const uint32_t c = bvh.prims[k];
+        for (uint32_t j = 0; j < segments[c]; ++j) prims.push_back(first_point[c] + j);
+    }
+    start[bvh.prims.size()] = uint32_t(prims.size());
+    for (Node& n : bvh.nodes)
+        if (n.leaf()) {
+            const uint32_t a = start[n.first], b = start[n.first + n.count];
+            n.first = a;
+            n.count = b - a;
+        }
+    bvh.prims = std::move(prims);
     return bvh;
 }
 

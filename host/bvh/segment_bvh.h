@@ -28,7 +28,12 @@ inline BuildOptions segment_build_options() {
     return o;
 }
 
-Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options = segment_build_options());
+// `chunk` > 1: the tree is built over runs of up to `chunk` consecutive segments of a strand
+// (a box each), leaves of at most max_leaf_size / chunk runs, and each leaf then lists its runs'
+// segments: a faster build (fewer primitives) of a tree with looser leaves, whose queries find
+// the same hits (the same segment tests, in another order).
+Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options = segment_build_options(),
+                      uint32_t chunk = 1);
 
 // The strand of every control point (for packing segment ids).
 std::vector<uint32_t> strand_of_points(const scene::Groom& groom);

@@ -101,6 +101,34 @@ TEST(BvhBuild, SameTreeForAnyThreadCount) {
     EXPECT_EQ(a.prims.size(), segments);
 }
 
+// The calibration's tree over runs of segments (bvh/segment_bvh.h): each leaf lists whole runs'
+// segments, every segment once, each inside its leaf's box, leaves within the plain limit.
+TEST(BvhBuild, ChunkedSegmentTreeHoldsEverySegmentOnce) {
+    const scene::Groom groom = sphere_groom(3000, 5, 0.2f, 0.01f, 0.002f, 2); // runs of 3 leave 2
+    std::vector<Aabb> boxes(groom.points.size()); // by segment id: its first point
+    std::size_t segments = 0;
+    for (std::size_t s = 0; s < groom.strand_count(); ++s)
+        for (uint32_t i = groom.strand_offsets[s]; i + 1 < groom.strand_offsets[s + 1]; ++i, ++segments)
+            for (uint32_t k : {i, i + 1}) {
+                boxes[i].grow(groom.points[k] - glm::vec3(groom.radii[k]));
+                boxes[i].grow(groom.points[k] + glm::vec3(groom.radii[k]));
+            }
+    for (uint32_t chunk : {2u, 3u, 8u}) {
+        SCOPED_TRACE("chunk " + std::to_string(chunk));
+        const Bvh b = bvh::build_segment_bvh(groom, bvh::segment_build_options(), chunk);
+        check_structure(b, boxes, bvh::segment_build_options().max_leaf_size, segments);
+        // a leaf lists runs of one strand's consecutive segments, each starting at a multiple
+        // of the run length along its strand (6 points per strand)
+        for (const bvh::Node& n : b.nodes)
+            if (n.leaf())
+                for (uint32_t k = n.first; k < n.first + n.count; ++k) {
+                    if (k == n.first || b.prims[k] != b.prims[k - 1] + 1) {
+                        EXPECT_EQ(b.prims[k] % 6 % chunk, 0u) << "a run starts mid-strand at segment " << b.prims[k];
+                    }
+                }
+    }
+}
+
 TEST(BvhBuild, DegenerateInputs) {
     bvh::BuildOptions o;
     o.max_leaf_size = 4;

@@ -95,9 +95,14 @@ INSTANTIATE_TEST_SUITE_P(Skins, HostTraversal,
                          ::testing::Values("bear/bear.obj", "ratboy/ratboy_body.obj", "sintel/sintel.obj"),
                          [](const auto& param_info) { return std::string(param_info.param).substr(0, std::string(param_info.param).find('/')); });
 
-TEST(HostTraversal, HairQueriesEqualBruteForce) {
+// Plain (one segment per box) and chunked trees (bvh/segment_bvh.h, the calibration's): 6
+// segments per strand, so runs of 4 leave a run of 2.
+class HairTraversal : public ::testing::TestWithParam<uint32_t> {};
+
+TEST_P(HairTraversal, QueriesEqualBruteForce) {
     const scene::Groom groom = sphere_groom(500, 6, 0.3f, 0.01f, 0.002f, 7);
-    const bvh::Bvh b = bvh::build_segment_bvh(groom);
+    const bvh::Bvh b = bvh::build_segment_bvh(groom, bvh::segment_build_options(), GetParam());
+    const bvh::Bvh plain = bvh::build_segment_bvh(groom);
     const std::vector<uint32_t> strand_of = bvh::strand_of_points(groom);
     std::mt19937 rng(3);
     std::vector<bvh::Ray> rays = random_rays(lower(groom.points), upper(groom.points), kRayScale * 400, rng);
@@ -111,6 +116,8 @@ TEST(HostTraversal, HairQueriesEqualBruteForce) {
         ASSERT_EQ(a.hit(), e.hit()) << "ray " << i;
         if (a.hit()) {
             ASSERT_LE(std::abs(a.t - e.t), 1e-6f * e.t) << "ray " << i;
+            // the same segment tests in another order: the same nearest distance, to the bit
+            ASSERT_EQ(a.t, bvh::closest_hit(plain, groom, strand_of, rays[i], ignore).t) << "ray " << i;
         }
         ASSERT_EQ(a.strand == ignore && a.hit(), false);
         ASSERT_EQ(bvh::any_hit(b, groom, strand_of, rays[i], ignore), bvh::brute_any_hit(groom, rays[i], ignore));
@@ -118,6 +125,8 @@ TEST(HostTraversal, HairQueriesEqualBruteForce) {
     }
     EXPECT_GT(hits, rays.size() / 10);
 }
+
+INSTANTIATE_TEST_SUITE_P(SegmentsPerBox, HairTraversal, ::testing::Values(1u, 3u, 4u));
 
 } // namespace
 } // namespace fg::test
