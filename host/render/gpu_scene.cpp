@@ -149,10 +149,21 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
 
 GpuScene::~GpuScene() = default;
 
+const bvh::Bvh& GpuScene::calibration_hair_bvh() {
+    if (hair_host_bvh_) return *hair_host_bvh_;
+    if (!hair_calibration_bvh_) {
+        if (!hair_groom_) hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
+        hair_calibration_bvh_ = std::make_unique<bvh::Bvh>(
+            bvh::build_segment_bvh(*hair_groom_, bvh::segment_build_options(), kCalibrationSegmentsPerBox));
+    }
+    return *hair_calibration_bvh_;
+}
+
 const bvh::Bvh& GpuScene::host_hair_bvh() {
     if (!hair_host_bvh_) {
-        hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
+        if (!hair_groom_) hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
         hair_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_segment_bvh(*hair_groom_));
+        hair_calibration_bvh_.reset(); // later calibrations trace this one
     }
     return *hair_host_bvh_;
 }
@@ -177,11 +188,11 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     if (layer_calibrations_.count({grid, near_height})) return;
     const auto t0 = std::chrono::steady_clock::now();
     const scene::Mesh* skin = has_skin_ ? skin_ : nullptr;
-    // The host hair BVH (the calibration traces it) is built beside the bake: neither reads the
-    // other, and the build's serial top levels leave a core to the bake's threads.
+    // The calibration's hair BVH is built beside the bake: neither reads the other, and the
+    // build's serial top levels leave a core to the bake's threads.
     std::future<double> hair_bvh_ms = std::async(std::launch::async, [this] {
         const auto t_bvh = std::chrono::steady_clock::now();
-        host_hair_bvh(); // builds hair_groom_ too
+        calibration_hair_bvh(); // builds hair_groom_ too
         return ms_since(t_bvh);
     });
     if (grid && !layer_grid_) {
@@ -204,7 +215,7 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
                                                   gpu::texel_format(gpu::kBindingSkinLayer), "skin layer");
     }
     const double bvh_ms = hair_bvh_ms.get();
-    const bvh::Bvh& hair_bvh = *hair_host_bvh_;
+    const bvh::Bvh& hair_bvh = calibration_hair_bvh();
     CalibrationOptions options;
     options.near_height = near_height;
     options.near_distance = near_distance;

@@ -103,6 +103,9 @@ private:
     // The hair as a groom and its host BVH, built once on first use: the ray-traced mode uploads
     // it, the auto layer's calibration traces it.
     const bvh::Bvh& host_hair_bvh();
+    // The tree the auto layer's calibration traces: host_hair_bvh() where it was built already
+    // (the device traces it), else a faster build with the same hits (kCalibrationSegmentsPerBox).
+    const bvh::Bvh& calibration_hair_bvh();
 
     vk::Context& ctx_;
     glm::vec3 origin_{0.0f};
@@ -120,6 +123,7 @@ private:
     std::unique_ptr<bvh::Bvh> skin_host_bvh_; // kept for the auto layer's calibration
     std::unique_ptr<scene::Groom> hair_groom_;
     std::unique_ptr<bvh::Bvh> hair_host_bvh_;
+    std::unique_ptr<bvh::Bvh> hair_calibration_bvh_; // none where hair_host_bvh_ came first
     vk::TexelBuffer skin_normals_;
     vk::TexelBuffer strand_layer_, skin_layer_;       // the auto layer's tables
     std::unique_ptr<OcclusionDensity> layer_density_; // kept for further calibrations

@@ -36,6 +36,13 @@ namespace fg::render {
 using CalibratedLayer =
     std::variant<std::reference_wrapper<const OcclusionDensity>, std::reference_wrapper<const OcclusionGrid>>;
 
+// The host hair BVH the calibration traces where the renderer needs no other (no ray-traced
+// hair on the device): built over runs of this many segments (bvh/segment_bvh.h), the same
+// hits. The bear with children (2.5 M segments): its build 1.7-1.8 s -> 1.0-1.4 s, the auto
+// layer median 2.02 -> 1.62 s; Figure 1's auto layer unchanged (the bake is its longer branch);
+// runs of 4 slow Figure 1's calibration more (docs/benchmarks.md, "The calibration's hair tree").
+inline constexpr uint32_t kCalibrationSegmentsPerBox = 3;
+
 struct CalibrationOptions {
     uint32_t points = 12288;  // random points on the strands
     uint32_t directions = 8;  // uniform random directions from each

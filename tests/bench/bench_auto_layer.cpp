@@ -79,7 +79,10 @@ int main(int argc, char** argv) {
     if (argc > 2 && std::string(argv[2]) == "grid") return 0;
     const scene::Groom groom = render::groom_of(hair);
     bvh::Bvh hair_bvh;
-    measure("hair BVH", reps, [&] { hair_bvh = bvh::build_segment_bvh(render::groom_of(hair)); });
+    measure("hair BVH", reps, [&] {
+        hair_bvh = bvh::build_segment_bvh(render::groom_of(hair), bvh::segment_build_options(),
+                                          render::kCalibrationSegmentsPerBox);
+    });
     render::CalibrationOptions o;
     o.threads = threads;
     render::LayerCalibration cal;
