@@ -1,11 +1,35 @@
 #include "bvh/segment_bvh.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fg::bvh {
 
+namespace {
+
+Aabb segment_box(const scene::Groom& groom, uint32_t i) {
+    const glm::vec3 r0(groom.radii[i]), r1(groom.radii[i + 1]);
+    Aabb b;
+    b.grow(groom.points[i] - r0);
+    b.grow(groom.points[i] + r0);
+    b.grow(groom.points[i + 1] - r1);
+    b.grow(groom.points[i + 1] + r1);
+    return b;
+}
+
+// Whether build_bvh keeps a primitive with this box: finite, not empty, its centre finite. A
+// run of such segments is such a box too (its centre's sum is bounded by a member's).
+bool kept_box(const Aabb& b) {
+    const glm::vec3 c = b.center();
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(b.lo[k]) || !std::isfinite(b.hi[k]) || !std::isfinite(c[k])) return false;
+    return !b.empty();
+}
+
+} // namespace
+
 Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, uint32_t chunk) {
-    chunk = std::max(chunk, 1u);
+    chunk = std::clamp(chunk, 1u, std::max(options.max_leaf_size, 1u));
     std::vector<Aabb> bounds;
     std::vector<uint32_t> first_point, segments; // per primitive: its first segment, how many
     bounds.reserve(groom.points.size() / chunk + groom.strand_count());
@@ -13,17 +37,21 @@ Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, ui
     segments.reserve(bounds.capacity());
     for (std::size_t s = 0; s < groom.strand_count(); ++s) {
         const uint32_t end = groom.strand_offsets[s + 1];
-        for (uint32_t i = groom.strand_offsets[s]; i + 1 < end; i += chunk) {
-            Aabb b;
-            const uint32_t n = std::min(chunk, end - 1 - i);
-            for (uint32_t k = i; k <= i + n; ++k) {
-                const glm::vec3 r(groom.radii[k]);
-                b.grow(groom.points[k] - r);
-                b.grow(groom.points[k] + r);
-            }
+        for (uint32_t i = groom.strand_offsets[s]; i + 1 < end;) {
+            // A run ends before a segment the builder would leave out, which stays alone (and
+            // is left out, as from the plain tree).
+            Aabb b = segment_box(groom, i);
+            uint32_t n = 1;
+            if (kept_box(b))
+                for (; n < chunk && i + n + 1 < end; ++n) {
+                    const Aabb next = segment_box(groom, i + n);
+                    if (!kept_box(next)) break;
+                    b.grow(next);
+                }
             bounds.push_back(b);
             first_point.push_back(i);
             segments.push_back(n);
+            i += n;
         }
     }
     BuildOptions o = options;

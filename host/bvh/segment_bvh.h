@@ -28,10 +28,11 @@ inline BuildOptions segment_build_options() {
     return o;
 }
 
-// `chunk` > 1: the tree is built over runs of up to `chunk` consecutive segments of a strand
-// (a box each), leaves of at most max_leaf_size / chunk runs, and each leaf then lists its runs'
-// segments: a faster build (fewer primitives) of a tree with looser leaves, whose queries find
-// the same hits (the same segment tests, in another order).
+// `chunk` > 1 (at most max_leaf_size): the tree is built over runs of up to `chunk` consecutive
+// segments of a strand (a box each), leaves of at most max_leaf_size / chunk runs, and each leaf
+// then lists its runs' segments: a faster build (fewer primitives) of a tree with looser leaves.
+// Queries run the same segment tests in another order: the same any-hit answers and nearest
+// distances (only at an exact tie of two segments' distances may another one be reported).
 Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options = segment_build_options(),
                       uint32_t chunk = 1);
 

@@ -127,6 +127,18 @@ TEST(BvhBuild, ChunkedSegmentTreeHoldsEverySegmentOnce) {
                     }
                 }
     }
+    // An infinite point: the plain tree leaves out its two segments, and so do the runs,
+    // keeping the rest of the strand.
+    scene::Groom bad = groom;
+    bad.points[6 * 7 + 2].y = std::numeric_limits<float>::infinity();
+    std::vector<uint32_t> plain = bvh::build_segment_bvh(bad).prims;
+    std::sort(plain.begin(), plain.end());
+    EXPECT_EQ(plain.size(), segments - 2);
+    for (uint32_t chunk : {2u, 3u, 8u}) {
+        std::vector<uint32_t> runs = bvh::build_segment_bvh(bad, bvh::segment_build_options(), chunk).prims;
+        std::sort(runs.begin(), runs.end());
+        EXPECT_EQ(runs, plain) << "chunk " << chunk;
+    }
 }
 
 TEST(BvhBuild, DegenerateInputs) {
