@@ -50,7 +50,6 @@ struct Box4 {
 // not depend on it, only the node order does, and it is a constant so that order is fixed.
 constexpr uint32_t kParallelSubtreeSize = 1u << 15;
 constexpr uint32_t kMaxBins = 64;
-constexpr uint32_t kMaxLeafSize = 15; // gpu::kBvhMaxLeafSize: the traversal packs a leaf in a word
 
 struct alignas(16) Ref {
     float lo[4]; // box corners as 4 floats (w = 0) for load4
@@ -90,7 +89,7 @@ class Builder {
 public:
     Builder(std::vector<Ref>& refs, const BuildOptions& o) : refs_(refs), o_(o) {
         o_.bins = std::clamp(o_.bins, 4u, kMaxBins);
-        o_.max_leaf_size = std::clamp(o_.max_leaf_size, 1u, kMaxLeafSize);
+        o_.max_leaf_size = std::clamp(o_.max_leaf_size, 1u, kMaxLeafPrimitives);
         // The fixed traversal stacks (GPU kBvhStackSize, host traverse.cpp) hold 64 levels.
         o_.max_depth = std::clamp(o_.max_depth, 16u, 64u);
     }
@@ -273,6 +272,13 @@ void Builder::build(std::vector<Node>& nodes, Task root, std::vector<Deferred>* 
 
 } // namespace
 
+bool kept_primitive(const Aabb& b, const glm::vec3& c) {
+    const bool finite = std::isfinite(b.lo.x) && std::isfinite(b.lo.y) && std::isfinite(b.lo.z) &&
+                        std::isfinite(b.hi.x) && std::isfinite(b.hi.y) && std::isfinite(b.hi.z) &&
+                        std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+    return finite && !b.empty();
+}
+
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const glm::vec3> centroids,
               const BuildOptions& options) {
     if (!centroids.empty() && centroids.size() != bounds.size())
@@ -284,10 +290,7 @@ Bvh build_bvh(std::span<const Aabb> bounds, std::span<const glm::vec3> centroids
     for (std::size_t i = 0; i < bounds.size(); ++i) {
         const Aabb& b = bounds[i];
         const glm::vec3 c = centroids.empty() ? b.center() : centroids[i];
-        const bool finite = std::isfinite(b.lo.x) && std::isfinite(b.lo.y) && std::isfinite(b.lo.z) &&
-                            std::isfinite(b.hi.x) && std::isfinite(b.hi.y) && std::isfinite(b.hi.z) &&
-                            std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
-        if (!finite || b.empty()) continue;
+        if (!kept_primitive(b, c)) continue;
         refs.push_back({{b.lo.x, b.lo.y, b.lo.z, 0.0f}, {b.hi.x, b.hi.y, b.hi.z, 0.0f}, c, static_cast<uint32_t>(i)});
         root_box.grow(b);
         root_centroids.grow(c);

@@ -21,7 +21,14 @@ struct BuildOptions {
     uint32_t threads = 1;        // 0: one per hardware thread
 };
 
-// Primitives whose box is empty or not finite are left out of the tree. `centroids` may be empty,
+// A leaf never holds more primitives (gpu::kBvhMaxLeafSize: the traversal packs a leaf in a
+// word); BuildOptions::max_leaf_size is clamped to it.
+inline constexpr uint32_t kMaxLeafPrimitives = 15;
+
+// Whether build_bvh keeps a primitive with this box and centroid: both finite, the box not empty.
+bool kept_primitive(const Aabb& box, const glm::vec3& centroid);
+
+// Primitives whose box is empty or not finite are left out of the tree (kept_primitive). `centroids` may be empty,
 // then box centres are used. Throws std::invalid_argument when the sizes disagree.
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const glm::vec3> centroids,
               const BuildOptions& options = {});

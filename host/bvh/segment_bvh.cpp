@@ -1,7 +1,6 @@
 #include "bvh/segment_bvh.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace fg::bvh {
 
@@ -17,19 +16,15 @@ Aabb segment_box(const scene::Groom& groom, uint32_t i) {
     return b;
 }
 
-// Whether build_bvh keeps a primitive with this box: finite, not empty, its centre finite. A
-// run of such segments is such a box too (its centre's sum is bounded by a member's).
-bool kept_box(const Aabb& b) {
-    const glm::vec3 c = b.center();
-    for (int k = 0; k < 3; ++k)
-        if (!std::isfinite(b.lo[k]) || !std::isfinite(b.hi[k]) || !std::isfinite(c[k])) return false;
-    return !b.empty();
-}
+// Whether build_bvh keeps the segment (its box's centre is its centroid). A run of kept
+// segments is kept too: its centre's sum lo + hi lies between two members' sums.
+bool kept_box(const Aabb& b) { return kept_primitive(b, b.center()); }
 
 } // namespace
 
 Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, uint32_t chunk) {
-    chunk = std::clamp(chunk, 1u, std::max(options.max_leaf_size, 1u));
+    const uint32_t leaf = std::clamp(options.max_leaf_size, 1u, kMaxLeafPrimitives); // as build_bvh clamps it
+    chunk = std::clamp(chunk, 1u, leaf);
     std::vector<Aabb> bounds;
     std::vector<uint32_t> first_point, segments; // per primitive: its first segment, how many
     bounds.reserve(groom.points.size() / chunk + groom.strand_count());
@@ -55,7 +50,7 @@ Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, ui
         }
     }
     BuildOptions o = options;
-    o.max_leaf_size = std::max(1u, options.max_leaf_size / chunk);
+    o.max_leaf_size = leaf / chunk;
     o.primitive_cost = options.primitive_cost * float(chunk);
     Bvh bvh = build_bvh(bounds, {}, o);
     if (chunk == 1) {

@@ -31,8 +31,9 @@ inline BuildOptions segment_build_options() {
 // `chunk` > 1 (at most max_leaf_size): the tree is built over runs of up to `chunk` consecutive
 // segments of a strand (a box each), leaves of at most max_leaf_size / chunk runs, and each leaf
 // then lists its runs' segments: a faster build (fewer primitives) of a tree with looser leaves.
-// Queries run the same segment tests in another order: the same any-hit answers and nearest
-// distances (only at an exact tie of two segments' distances may another one be reported).
+// Queries run the same segment tests in another order, so they find the same hits, up to what
+// any two trees may differ by: a hit within rounding of a box's face or of tmax (the traversal
+// culls a box whose rounded entry is not below tmax), or an exact tie of two distances.
 Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options = segment_build_options(),
                       uint32_t chunk = 1);
 

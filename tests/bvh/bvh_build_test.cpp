@@ -139,6 +139,13 @@ TEST(BvhBuild, ChunkedSegmentTreeHoldsEverySegmentOnce) {
         std::sort(runs.begin(), runs.end());
         EXPECT_EQ(runs, plain) << "chunk " << chunk;
     }
+    // Runs never make a leaf longer than the builder allows: a run longer than the leaf size is
+    // cut to it, and the leaf size to the builder's limit.
+    bvh::BuildOptions small = bvh::segment_build_options(), large = small;
+    small.max_leaf_size = 2;
+    large.max_leaf_size = 64; // the builder clamps it to kMaxLeafPrimitives
+    check_structure(bvh::build_segment_bvh(groom, small, 5), boxes, 2, segments);
+    check_structure(bvh::build_segment_bvh(groom, large, 2), boxes, bvh::kMaxLeafPrimitives, segments);
 }
 
 TEST(BvhBuild, DegenerateInputs) {

@@ -116,7 +116,7 @@ TEST_P(HairTraversal, QueriesEqualBruteForce) {
         ASSERT_EQ(a.hit(), e.hit()) << "ray " << i;
         if (a.hit()) {
             ASSERT_LE(std::abs(a.t - e.t), 1e-6f * e.t) << "ray " << i;
-            // the same segment tests in another order: the same nearest distance, to the bit
+            // the same segment tests in another order: the same nearest distance on these rays
             ASSERT_EQ(a.t, bvh::closest_hit(plain, groom, strand_of, rays[i], ignore).t) << "ray " << i;
         }
         ASSERT_EQ(a.strand == ignore && a.hit(), false);

@@ -112,5 +112,24 @@ TEST(LayerCalibration, TheGridFollowsTheStripsSidesWithoutALargeCorrection) {
     EXPECT_GE(decided, 24u);
 }
 
+// The renderer calibrates against a tree over runs of segments (kCalibrationSegmentsPerBox,
+// bvh/segment_bvh.h) where the device traces no hair: on the strip, whose rays cross dense
+// hair from every side, the same table and the same traced means as with the plain tree.
+TEST(LayerCalibration, TheTreeOverRunsOfSegmentsGivesTheSameTable) {
+    const render::HairArrays hair = strip_groom();
+    const render::OcclusionGrid grid = render::bake_occlusion_grid(hair, nullptr, 1.0f);
+    const scene::Groom groom = render::groom_of(hair);
+    const bvh::Bvh plain = bvh::build_segment_bvh(groom);
+    const bvh::Bvh runs = bvh::build_segment_bvh(groom, bvh::segment_build_options(), render::kCalibrationSegmentsPerBox);
+    ASSERT_NE(runs.prims, plain.prims); // a different tree
+    const render::LayerCalibration a = render::calibrate_layer(hair, groom, plain, grid, nullptr, nullptr);
+    const render::LayerCalibration b = render::calibrate_layer(hair, groom, runs, grid, nullptr, nullptr);
+    EXPECT_EQ(a.omega, b.omega);
+    EXPECT_EQ(a.rays, b.rays);
+    EXPECT_EQ(a.traced_visible, b.traced_visible);
+    EXPECT_GT(a.traced, 0u);
+    EXPECT_EQ(a.traced, b.traced);
+}
+
 } // namespace
 } // namespace fg::test
