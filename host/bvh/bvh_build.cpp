@@ -89,7 +89,7 @@ class Builder {
 public:
     Builder(std::vector<Ref>& refs, const BuildOptions& o) : refs_(refs), o_(o) {
         o_.bins = std::clamp(o_.bins, 4u, kMaxBins);
-        o_.max_leaf_size = std::clamp(o_.max_leaf_size, 1u, kMaxLeafPrimitives);
+        o_.max_leaf_size = std::clamp(o_.max_leaf_size, 1u, gpu::kBvhMaxLeafSize);
         // The fixed traversal stacks (GPU kBvhStackSize, host traverse.cpp) hold 64 levels.
         o_.max_depth = std::clamp(o_.max_depth, 16u, 64u);
     }

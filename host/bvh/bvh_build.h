@@ -4,6 +4,7 @@
 // kParallelSubtreeSize primitives are built on `threads` threads and stitched back in a fixed
 // order, so the tree (node order included) is the same for any thread count.
 #include "bvh/bvh.h"
+#include "bvh_layout.h"
 
 #include <glm/glm.hpp>
 
@@ -21,15 +22,13 @@ struct BuildOptions {
     uint32_t threads = 1;        // 0: one per hardware thread
 };
 
-// A leaf never holds more primitives (gpu::kBvhMaxLeafSize: the traversal packs a leaf in a
-// word); BuildOptions::max_leaf_size is clamped to it.
-inline constexpr uint32_t kMaxLeafPrimitives = 15;
-
 // Whether build_bvh keeps a primitive with this box and centroid: both finite, the box not empty.
 bool kept_primitive(const Aabb& box, const glm::vec3& centroid);
 
-// Primitives whose box is empty or not finite are left out of the tree (kept_primitive). `centroids` may be empty,
-// then box centres are used. Throws std::invalid_argument when the sizes disagree.
+// Primitives whose box is empty or not finite are left out of the tree (kept_primitive). A leaf
+// holds at most gpu::kBvhMaxLeafSize (bvh_layout.h: the traversal packs a leaf in a word), to
+// which max_leaf_size is clamped. `centroids` may be empty, then box centres are used. Throws
+// std::invalid_argument when the sizes disagree.
 Bvh build_bvh(std::span<const Aabb> bounds, std::span<const glm::vec3> centroids,
               const BuildOptions& options = {});
 

@@ -123,7 +123,7 @@ gpu::BvhGridGpu make_grid(const Aabb& root) {
             if (cell > FLT_MAX / float(gpu::kBvhGridSteps))
                 throw std::length_error("BVH packing: the scene's bounds span more than a float can bound (" +
                                         std::to_string(extent) + " along an axis)");
-            cell = std::nextafter(cell * (1.0f + 0x1p-20f), INFINITY);
+            cell = next_up(cell * (1.0f + 0x1p-20f));
         }
         g.cell[a] = cell;
     }

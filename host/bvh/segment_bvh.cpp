@@ -23,7 +23,7 @@ bool kept_box(const Aabb& b) { return kept_primitive(b, b.center()); }
 } // namespace
 
 Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, uint32_t chunk) {
-    const uint32_t leaf = std::clamp(options.max_leaf_size, 1u, kMaxLeafPrimitives); // as build_bvh clamps it
+    const uint32_t leaf = std::clamp(options.max_leaf_size, 1u, gpu::kBvhMaxLeafSize); // as build_bvh clamps it
     chunk = std::clamp(chunk, 1u, leaf);
     std::vector<Aabb> bounds;
     std::vector<uint32_t> first_point, segments; // per primitive: its first segment, how many
@@ -53,12 +53,8 @@ Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, ui
     o.max_leaf_size = leaf / chunk;
     o.primitive_cost = options.primitive_cost * float(chunk);
     Bvh bvh = build_bvh(bounds, {}, o);
-    if (chunk == 1) {
-        for (uint32_t& p : bvh.prims) p = first_point[p];
-        return bvh;
-    }
-    // Each leaf's chunks become their segments, in order: prims[] is in leaf order, so a leaf's
-    // new range starts where the segments of the chunks before it end.
+    // Each leaf's runs become their segments, in order: prims[] is in leaf order, so a leaf's
+    // new range starts where the segments of the runs before it end (runs of 1: the same range).
     std::vector<uint32_t> start(bvh.prims.size() + 1, 0), prims;
     prims.reserve(groom.points.size());
     for (std::size_t k = 0; k < bvh.prims.size(); ++k) {

@@ -149,20 +149,22 @@ GpuScene::GpuScene(vk::Context& ctx, const RenderScene& scene)
 
 GpuScene::~GpuScene() = default;
 
+const scene::Groom& GpuScene::hair_groom() {
+    if (!hair_groom_) hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
+    return *hair_groom_;
+}
+
 const bvh::Bvh& GpuScene::calibration_hair_bvh() {
     if (hair_host_bvh_) return *hair_host_bvh_;
-    if (!hair_calibration_bvh_) {
-        if (!hair_groom_) hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
+    if (!hair_calibration_bvh_)
         hair_calibration_bvh_ = std::make_unique<bvh::Bvh>(
-            bvh::build_segment_bvh(*hair_groom_, bvh::segment_build_options(), kCalibrationSegmentsPerBox));
-    }
+            bvh::build_segment_bvh(hair_groom(), bvh::segment_build_options(), kCalibrationSegmentsPerBox));
     return *hair_calibration_bvh_;
 }
 
 const bvh::Bvh& GpuScene::host_hair_bvh() {
     if (!hair_host_bvh_) {
-        if (!hair_groom_) hair_groom_ = std::make_unique<scene::Groom>(groom_of(*hair_));
-        hair_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_segment_bvh(*hair_groom_));
+        hair_host_bvh_ = std::make_unique<bvh::Bvh>(bvh::build_segment_bvh(hair_groom()));
         hair_calibration_bvh_.reset(); // later calibrations trace this one
     }
     return *hair_host_bvh_;
@@ -172,7 +174,7 @@ void GpuScene::ensure_hair_bvh() {
     if (hair_bvh_ || !has_hair_) return;
     const auto t0 = std::chrono::steady_clock::now();
     const bvh::Bvh& bvh = host_hair_bvh();
-    hair_bvh_ = std::make_unique<bvh::GpuBvh>(bvh::upload_hair_bvh(ctx_, bvh, *hair_groom_, "hair BVH"));
+    hair_bvh_ = std::make_unique<bvh::GpuBvh>(bvh::upload_hair_bvh(ctx_, bvh, hair_groom(), "hair BVH"));
     times_.hair_bvh_ms += ms_since(t0);
 }
 
@@ -192,7 +194,7 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     // build's serial top levels leave a core to the bake's threads.
     std::future<double> hair_bvh_ms = std::async(std::launch::async, [this] {
         const auto t_bvh = std::chrono::steady_clock::now();
-        calibration_hair_bvh(); // builds hair_groom_ too
+        calibration_hair_bvh(); // builds the groom too
         return ms_since(t_bvh);
     });
     if (grid && !layer_grid_) {
@@ -221,7 +223,7 @@ void GpuScene::ensure_auto_layer(float near_height, float near_distance, bool gr
     options.near_distance = near_distance;
     const CalibratedLayer layer = grid ? CalibratedLayer(*layer_grid_) : CalibratedLayer(*layer_density_);
     const LayerCalibration cal =
-        calibrate_layer(*hair_, *hair_groom_, hair_bvh, layer, skin, skin ? skin_host_bvh_.get() : nullptr, options);
+        calibrate_layer(*hair_, hair_groom(), hair_bvh, layer, skin, skin ? skin_host_bvh_.get() : nullptr, options);
     const std::vector<glm::vec2> cal_texels = cal.texels();
     layer_calibrations_[{grid, near_height}] = vk::TexelBuffer::create(ctx_, std::span<const glm::vec2>(cal_texels),
                                                  gpu::texel_format(gpu::kBindingLayerCalibration),

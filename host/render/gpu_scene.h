@@ -103,6 +103,7 @@ private:
     // The hair as a groom and its host BVH, built once on first use: the ray-traced mode and the
     // hybrid upload it (and then the auto layer's calibration traces it too).
     const bvh::Bvh& host_hair_bvh();
+    const scene::Groom& hair_groom(); // built on first use
     // The tree the auto layer's calibration traces: host_hair_bvh() where it was built already
     // (the device traces it), else a faster build with the same hits (kCalibrationSegmentsPerBox).
     const bvh::Bvh& calibration_hair_bvh();

@@ -143,9 +143,9 @@ TEST(BvhBuild, ChunkedSegmentTreeHoldsEverySegmentOnce) {
     // cut to it, and the leaf size to the builder's limit.
     bvh::BuildOptions small = bvh::segment_build_options(), large = small;
     small.max_leaf_size = 2;
-    large.max_leaf_size = 64; // the builder clamps it to kMaxLeafPrimitives
+    large.max_leaf_size = 64; // the builder clamps it to gpu::kBvhMaxLeafSize
     check_structure(bvh::build_segment_bvh(groom, small, 5), boxes, 2, segments);
-    check_structure(bvh::build_segment_bvh(groom, large, 2), boxes, bvh::kMaxLeafPrimitives, segments);
+    check_structure(bvh::build_segment_bvh(groom, large, 2), boxes, gpu::kBvhMaxLeafSize, segments);
 }
 
 TEST(BvhBuild, DegenerateInputs) {
