@@ -3,7 +3,8 @@
 // its own frame by the caller. Integer results only (32-bit, umulExtended for one 24x24-bit
 // product; the divisions' float estimate is corrected to the exact quotient), so every device
 // computes the same bits; host/model/strand_samples_ref.h is the same
-// code in C++ and the tests compare the two bit for bit.
+// code in C++ (without the shortcuts below: the permutations tabled, one division per stratum)
+// and the tests compare the two bit for bit.
 //
 // The set is a randomized correlated multi-jittered set (after Kensler 2013, "Correlated
 // multi-jittered sampling"), for any n in [1, kStrandSamplesMax]: with n = m k, m the largest
@@ -64,6 +65,9 @@ uint strand_permute(uint i, uint len, uint seed) {
     return x;
 }
 
+// The seeds of a set's two permutations: sigma over its rows, tau over its columns.
+const uint kStrandSigmaSalt = 0xa511e9b3u, kStrandTauSalt = 0x63d83595u;
+
 struct StrandSampleSet {
     uint seed;
     uint n; // samples in the set
@@ -74,7 +78,29 @@ struct StrandSampleSet {
     // 2^24 / n and 2^24 mod n for the strata.
     float inv_n, inv_m;
     uint q_b, r_b;
+    // Both permutations of a set with k <= kStrandPermuteTableLen (so m <= k too), tabled once
+    // per set (strand_permute_table) instead of cycle-walked twice per sample: the same values,
+    // a shift and a mask each. The default ray counts (16, 30, 50, 64) all fit.
+    bool tabled;
+    uvec2 sigma, tau; // sigma over [0, k), tau over [0, m); zero when not tabled
 };
+
+// Sets whose rows (and so columns) fit 4-bit entries in two words.
+const uint kStrandPermuteTableLen = 16u;
+
+// strand_permute(j, len, seed) for every j < len <= kStrandPermuteTableLen, entry j in bits
+// [4 (j % 8), 4 (j % 8) + 4) of word j / 8.
+uvec2 strand_permute_table(uint len, uint seed) {
+    uvec2 t = uvec2(0u);
+    for (uint j = 0u; j < len; ++j) {
+        uint v = strand_permute(j, len, seed) << (4u * (j & 7u));
+        if (j < 8u) t.x |= v;
+        else t.y |= v;
+    }
+    return t;
+}
+
+uint strand_table_entry(uvec2 t, uint j) { return ((j < 8u ? t.x : t.y) >> (4u * (j & 7u))) & 15u; }
 
 StrandSampleSet strand_sample_set(uint strand_id, uint stream, uint n) {
     StrandSampleSet set;
@@ -91,18 +117,27 @@ StrandSampleSet strand_sample_set(uint strand_id, uint stream, uint n) {
     set.inv_m = 1.0 / float(set.m);
     set.q_b = 16777216u / set.n;
     set.r_b = 16777216u % set.n;
+    set.tabled = set.k <= kStrandPermuteTableLen;
+    set.sigma = set.tau = uvec2(0u);
+    if (set.tabled) {
+        set.sigma = strand_permute_table(set.k, set.seed ^ kStrandSigmaSalt);
+        set.tau = strand_permute_table(set.m, set.seed ^ kStrandTauSalt);
+    }
     return set;
 }
 
 // 24-bit fixed-point u in stratum j of n (width 2^24 / n): u in [ceil(j 2^24 / n),
 // ceil((j + 1) 2^24 / n)), picked by the 24-bit jitter d. j rB < n^2 <= 2^30: no overflow.
-// (qB, rB: 2^24 = qB n + rB; the quotients below are at most n + 1, their numerators under 2^31.)
+// (qB, rB: 2^24 = qB n + rB; the quotient below is at most n, its numerator under 2^31.) One
+// division: with j rB + n - 1 = c n + r, the next stratum's ceil((j + 1) rB / n) is c + 1 when
+// r + rB >= n and c otherwise (r, rB < n), so the width is qB or qB + 1.
 uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
     uint n = set.n, qB = set.q_b, rB = set.r_b;
-    uint lo = j * qB + divmod_small(j * rB + n - 1u, n, set.inv_n).x;
-    uint hi = (j + 1u) * qB + divmod_small((j + 1u) * rB + n - 1u, n, set.inv_n).x;
+    uvec2 c = divmod_small(j * rB + n - 1u, n, set.inv_n); // ceil(j rB / n), and r
+    uint lo = j * qB + c.x;
+    uint width = qB + (c.y + rB >= n ? 1u : 0u);
     uint msb, lsb;
-    umulExtended(d, hi - lo, msb, lsb);
+    umulExtended(d, width, msb, lsb);
     return lo + ((msb << 8) | (lsb >> 24));
 }
 
@@ -110,8 +145,16 @@ uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
 uvec2 strand_sample_fixed(StrandSampleSet set, uint i) {
     uvec2 ba = divmod_small(i, set.m, set.inv_m);
     uint a = ba.y, b = ba.x;
-    uint sx = a * set.k + strand_permute(b, set.k, set.seed ^ 0xa511e9b3u);
-    uint sy = b * set.m + strand_permute(a, set.m, set.seed ^ 0x63d83595u);
+    uint sigma_b = strand_table_entry(set.sigma, b);
+    uint tau_a = strand_table_entry(set.tau, a);
+    // The walk as a loop that a subgroup of tabled sets never enters: lavapipe runs both sides of
+    // an `if` under a mask, but skips a loop no lane is in.
+    for (bool walk = !set.tabled; walk; walk = false) {
+        sigma_b = strand_permute(b, set.k, set.seed ^ kStrandSigmaSalt);
+        tau_a = strand_permute(a, set.m, set.seed ^ kStrandTauSalt);
+    }
+    uint sx = a * set.k + sigma_b;
+    uint sy = b * set.m + tau_a;
     uint h = strand_hash2(set.seed, i);
     uint dx = h >> 8;
     uint dy = strand_hash(h ^ 0x2c1b3c6du) >> 8;

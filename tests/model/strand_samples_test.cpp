@@ -115,7 +115,10 @@ class StrandSamplesGpu : public GpuTest {
 TEST_F(StrandSamplesGpu, GlslSetsAreBitIdenticalToTheReferenceAndStratified) {
     std::vector<gpu::StrandSampleQuery> q;
     const uint32_t strand_ids[] = {0u, 1u, 2u, 77u, 12345u, 0x7fffffffu, 0xffffffffu};
-    const uint32_t sizes[] = {1u, 2u, 3u, 7u, 16u, 30u, 50u, 64u, 97u, 1000u, 4093u, 32767u, 32768u, 40000u};
+    // k <= 16 (the shader tables both permutations) and above (it walks them): 128 (8 x 16) and
+    // 256 (16 x 16) at the table's limit, 17 and 34 (k = 17) just past it.
+    const uint32_t sizes[] = {1u, 2u, 3u, 7u, 16u, 17u, 30u, 34u, 50u, 64u, 97u, 128u, 256u, 1000u, 4093u,
+                              32767u, 32768u, 40000u};
     for (uint32_t s : strand_ids)
         for (uint32_t stream : {gpu::kStrandStreamDiffuse, gpu::kStrandStreamSpecular})
             for (uint32_t n : sizes) {
