@@ -145,11 +145,13 @@ uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
 uvec2 strand_sample_fixed(StrandSampleSet set, uint i) {
     uvec2 ba = divmod_small(i, set.m, set.inv_m);
     uint a = ba.y, b = ba.x;
-    uint sigma_b = strand_table_entry(set.sigma, b);
-    uint tau_a = strand_table_entry(set.tau, a);
-    // The walk as a loop that a subgroup of tabled sets never enters: lavapipe runs both sides of
-    // an `if` under a mask, but skips a loop no lane is in.
-    for (bool walk = !set.tabled; walk; walk = false) {
+    // (lavapipe runs the walk's code once under a mask even where every lane reads its table:
+    // an `if`, and a loop's first pass, run whatever the mask; the walk's keys are invariant.)
+    uint sigma_b, tau_a;
+    if (set.tabled) {
+        sigma_b = strand_table_entry(set.sigma, b);
+        tau_a = strand_table_entry(set.tau, a);
+    } else {
         sigma_b = strand_permute(b, set.k, set.seed ^ kStrandSigmaSalt);
         tau_a = strand_permute(a, set.m, set.seed ^ kStrandTauSalt);
     }
