@@ -80,7 +80,8 @@ struct StrandSampleSet {
     uint q_b, r_b;
     // Both permutations of a set with k <= kStrandPermuteTableLen (so m <= k too), tabled once
     // per set (strand_permute_table) instead of cycle-walked twice per sample: the same values,
-    // a shift and a mask each. The default ray counts (16, 30, 50, 64) all fit.
+    // a shift and a mask each. The default 50 diffuse and 30 specular rays fit, as does any n up
+    // to 256 whose grid has k <= 16.
     bool tabled;
     uvec2 sigma, tau; // sigma over [0, k), tau over [0, m); zero when not tabled
 };
@@ -145,8 +146,8 @@ uint strand_stratum_fixed(StrandSampleSet set, uint j, uint d) {
 uvec2 strand_sample_fixed(StrandSampleSet set, uint i) {
     uvec2 ba = divmod_small(i, set.m, set.inv_m);
     uint a = ba.y, b = ba.x;
-    // (lavapipe runs the walk's code once under a mask even where every lane reads its table:
-    // an `if`, and a loop's first pass, run whatever the mask; the walk's keys are invariant.)
+    // (lavapipe runs both sides of this `if` under a mask, so a tabled sample still pays one
+    // pass of each walk; the table saves the further passes, which run for the slowest lane.)
     uint sigma_b, tau_a;
     if (set.tabled) {
         sigma_b = strand_table_entry(set.sigma, b);
