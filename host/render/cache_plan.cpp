@@ -1,5 +1,7 @@
 #include "render/cache_plan.h"
 
+#include "core/parallel_for.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -49,22 +51,29 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
     CachePlan plan;
     plan.strands.resize(strands);
     std::vector<CacheLevel> diffuse(strands), specular(strands);
+    std::vector<StrandScreenExtent> extent(strands);
+    // The projections on every thread (each strand's own outputs), the sums in strand order after,
+    // so the plan is the same bits on any thread count: a frame's only serial host work besides
+    // the uploads (Figure 1: 35-37 ms on one thread).
+    parallel_for(strands, [&](std::size_t i) {
+        const auto pts = hair.points.subspan(hair.strand_offsets[i],
+                                             hair.strand_offsets[i + 1] - hair.strand_offsets[i]);
+        extent[i] = strand_screen_extent(pts, camera, near_depth);
+        if (!extent[i].on_screen) return;
+        diffuse[i] = cache_level(extent[i].length_px, settings.diffuse_density_px, settings.min_points,
+                                 settings.max_points);
+        specular[i] = cache_level(extent[i].length_px, settings.specular_density_px, settings.min_points,
+                                  settings.max_points);
+    }, 0, 1024);
     std::vector<char> kept(strands, 0);
     double length_sum = 0.0;
     for (std::size_t i = 0; i < strands; ++i) {
-        const auto pts = hair.points.subspan(hair.strand_offsets[i],
-                                             hair.strand_offsets[i + 1] - hair.strand_offsets[i]);
-        const StrandScreenExtent e = strand_screen_extent(pts, camera, near_depth);
-        if (!e.on_screen) {
+        if (!extent[i].on_screen) {
             ++plan.culled_strands;
             continue;
         }
         kept[i] = 1;
-        length_sum += e.length_px;
-        diffuse[i] = cache_level(e.length_px, settings.diffuse_density_px, settings.min_points,
-                                 settings.max_points);
-        specular[i] = cache_level(e.length_px, settings.specular_density_px, settings.min_points,
-                                  settings.max_points);
+        length_sum += extent[i].length_px;
         plan.diffuse_entries += diffuse[i].n + 1;
         if (settings.specular) plan.specular_entries += specular[i].n + 1;
     }
@@ -72,28 +81,37 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
     plan.mean_screen_length_px = kept_count ? length_sum / double(kept_count) : 0.0;
 
     plan.entry_owner.resize(std::size_t(plan.diffuse_entries) + plan.specular_entries);
-    uint32_t next_d = 0, next_s = plan.diffuse_entries;
     if (!tile_order.empty() && tile_order.size() != strands)
         throw std::logic_error("plan_cache: the tile order has " + std::to_string(tile_order.size()) +
                                " strands, the hair " + std::to_string(strands));
+    // Each kept strand's tiles, laid out in tile order (a running sum), then filled on every thread.
     const bool ordered = !tile_order.empty();
+    std::vector<uint32_t> first_d(strands, 0), first_s(strands, 0);
+    uint32_t next_d = 0, next_s = plan.diffuse_entries;
     for (std::size_t k = 0; k < strands; ++k) {
         const std::size_t i = ordered ? tile_order[k] : k;
+        if (!kept[i]) continue;
+        first_d[i] = next_d;
+        next_d += diffuse[i].n + 1;
+        if (settings.specular) {
+            first_s[i] = next_s;
+            next_s += specular[i].n + 1;
+        }
+    }
+    parallel_for(strands, [&](std::size_t i) {
         gpu::StrandCacheTexel& t = plan.strands[i];
         if (!kept[i]) {
             t = {gpu::kNoTile, gpu::kNoTile, 0u, 0u};
-            continue;
+            return;
         }
-        t.diffuse_tile = next_d;
-        std::fill_n(plan.entry_owner.begin() + next_d, diffuse[i].n + 1, uint32_t(i));
-        next_d += diffuse[i].n + 1;
+        t.diffuse_tile = first_d[i];
+        std::fill_n(plan.entry_owner.begin() + first_d[i], diffuse[i].n + 1, uint32_t(i));
         t.specular_tile = gpu::kNoTile;
         uint32_t n_s = 0;
         float f_s = 0.0f;
         if (settings.specular) {
-            t.specular_tile = next_s;
-            std::fill_n(plan.entry_owner.begin() + next_s, specular[i].n + 1, uint32_t(i));
-            next_s += specular[i].n + 1;
+            t.specular_tile = first_s[i];
+            std::fill_n(plan.entry_owner.begin() + first_s[i], specular[i].n + 1, uint32_t(i));
             n_s = specular[i].n;
             f_s = specular[i].f;
         }
@@ -103,7 +121,7 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
             return static_cast<uint32_t>(std::lround(std::clamp(f, 0.0f, 1.0f) * 65535.0f));
         };
         t.fractions = unorm16(diffuse[i].f) | (unorm16(f_s) << 16);
-    }
+    }, 0, 1024);
     return plan;
 }
 

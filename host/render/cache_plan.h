@@ -47,7 +47,8 @@ struct CachePlan {
 };
 
 // Tiles are laid out in `tile_order` (a permutation of the strands, render/strand_order.h), or
-// in strand order when it is empty.
+// in strand order when it is empty. Projected on every hardware thread; the same plan on any
+// number of them.
 CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float near_depth,
                      const CacheSettings& settings, std::span<const uint32_t> tile_order = {});
 
