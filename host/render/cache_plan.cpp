@@ -53,8 +53,8 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
     std::vector<CacheLevel> diffuse(strands), specular(strands);
     std::vector<StrandScreenExtent> extent(strands);
     // The projections on every thread (each strand's own outputs), the sums in strand order after,
-    // so the plan is the same bits on any thread count: a frame's only serial host work besides
-    // the uploads (Figure 1: 35-37 ms on one thread).
+    // so the plan is the same bits on any thread count. Most of a frame's host work besides the
+    // uploads: Figure 1's took 35-37 ms on one thread.
     parallel_for(strands, [&](std::size_t i) {
         const auto pts = hair.points.subspan(hair.strand_offsets[i],
                                              hair.strand_offsets[i + 1] - hair.strand_offsets[i]);
