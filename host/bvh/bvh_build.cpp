@@ -89,7 +89,7 @@ class Builder {
 public:
     Builder(std::vector<Ref>& refs, const BuildOptions& o) : refs_(refs), o_(o) {
         o_.bins = std::clamp(o_.bins, 4u, kMaxBins);
-        o_.max_leaf_size = std::clamp(o_.max_leaf_size, 1u, gpu::kBvhMaxLeafSize);
+        o_.max_leaf_size = leaf_size_limit(o_);
         // The fixed traversal stacks (GPU kBvhStackSize, host traverse.cpp) hold 64 levels.
         o_.max_depth = std::clamp(o_.max_depth, 16u, 64u);
     }
@@ -271,6 +271,10 @@ void Builder::build(std::vector<Node>& nodes, Task root, std::vector<Deferred>* 
 }
 
 } // namespace
+
+uint32_t leaf_size_limit(const BuildOptions& options) {
+    return std::clamp(options.max_leaf_size, 1u, gpu::kBvhMaxLeafSize);
+}
 
 bool kept_primitive(const Aabb& b, const glm::vec3& c) {
     const bool finite = std::isfinite(b.lo.x) && std::isfinite(b.lo.y) && std::isfinite(b.lo.z) &&

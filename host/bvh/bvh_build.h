@@ -25,6 +25,9 @@ struct BuildOptions {
 // Whether build_bvh keeps a primitive with this box and centroid: both finite, the box not empty.
 bool kept_primitive(const Aabb& box, const glm::vec3& centroid);
 
+// The leaf size build_bvh builds with: options.max_leaf_size clamped to [1, gpu::kBvhMaxLeafSize].
+uint32_t leaf_size_limit(const BuildOptions& options);
+
 // Primitives whose box is empty or not finite are left out of the tree (kept_primitive). A leaf
 // holds at most gpu::kBvhMaxLeafSize (bvh_layout.h: the traversal packs a leaf in a word), to
 // which max_leaf_size is clamped. `centroids` may be empty, then box centres are used. Throws

@@ -23,7 +23,7 @@ bool kept_box(const Aabb& b) { return kept_primitive(b, b.center()); }
 } // namespace
 
 Bvh build_segment_bvh(const scene::Groom& groom, const BuildOptions& options, uint32_t chunk) {
-    const uint32_t leaf = std::clamp(options.max_leaf_size, 1u, gpu::kBvhMaxLeafSize); // as build_bvh clamps it
+    const uint32_t leaf = leaf_size_limit(options);
     chunk = std::clamp(chunk, 1u, leaf);
     std::vector<Aabb> bounds;
     std::vector<uint32_t> first_point, segments; // per primitive: its first segment, how many

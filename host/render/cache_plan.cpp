@@ -65,14 +65,12 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
         specular[i] = cache_level(extent[i].length_px, settings.specular_density_px, settings.min_points,
                                   settings.max_points);
     }, 0, 1024);
-    std::vector<char> kept(strands, 0);
     double length_sum = 0.0;
     for (std::size_t i = 0; i < strands; ++i) {
         if (!extent[i].on_screen) {
             ++plan.culled_strands;
             continue;
         }
-        kept[i] = 1;
         length_sum += extent[i].length_px;
         plan.diffuse_entries += diffuse[i].n + 1;
         if (settings.specular) plan.specular_entries += specular[i].n + 1;
@@ -86,32 +84,27 @@ CachePlan plan_cache(const StrandGeometryView& hair, const Camera& camera, float
                                " strands, the hair " + std::to_string(strands));
     // Each kept strand's tiles, laid out in tile order (a running sum), then filled on every thread.
     const bool ordered = !tile_order.empty();
-    std::vector<uint32_t> first_d(strands, 0), first_s(strands, 0);
     uint32_t next_d = 0, next_s = plan.diffuse_entries;
     for (std::size_t k = 0; k < strands; ++k) {
         const std::size_t i = ordered ? tile_order[k] : k;
-        if (!kept[i]) continue;
-        first_d[i] = next_d;
+        gpu::StrandCacheTexel& t = plan.strands[i];
+        t = {gpu::kNoTile, gpu::kNoTile, 0u, 0u};
+        if (!extent[i].on_screen) continue;
+        t.diffuse_tile = next_d;
         next_d += diffuse[i].n + 1;
         if (settings.specular) {
-            first_s[i] = next_s;
+            t.specular_tile = next_s;
             next_s += specular[i].n + 1;
         }
     }
     parallel_for(strands, [&](std::size_t i) {
         gpu::StrandCacheTexel& t = plan.strands[i];
-        if (!kept[i]) {
-            t = {gpu::kNoTile, gpu::kNoTile, 0u, 0u};
-            return;
-        }
-        t.diffuse_tile = first_d[i];
-        std::fill_n(plan.entry_owner.begin() + first_d[i], diffuse[i].n + 1, uint32_t(i));
-        t.specular_tile = gpu::kNoTile;
+        if (!extent[i].on_screen) return;
+        std::fill_n(plan.entry_owner.begin() + t.diffuse_tile, diffuse[i].n + 1, uint32_t(i));
         uint32_t n_s = 0;
         float f_s = 0.0f;
         if (settings.specular) {
-            t.specular_tile = first_s[i];
-            std::fill_n(plan.entry_owner.begin() + first_s[i], specular[i].n + 1, uint32_t(i));
+            std::fill_n(plan.entry_owner.begin() + t.specular_tile, specular[i].n + 1, uint32_t(i));
             n_s = specular[i].n;
             f_s = specular[i].f;
         }
